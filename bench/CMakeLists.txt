@@ -1,0 +1,6 @@
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(src ${bench_sources})
+  get_filename_component(bench_name ${src} NAME_WE)
+  add_executable(${bench_name} ${src})
+  target_link_libraries(${bench_name} PRIVATE tlsph_lib benchmark::benchmark)
+endforeach()

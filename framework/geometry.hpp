@@ -1,0 +1,35 @@
+#pragma once
+// Shapes: fill a body with particles on a cubic lattice, or select a region of particles for a
+// particle set (boundary conditions, probes). Registered by name (box, cylinder, sphere, file).
+#include <string>
+#include <vector>
+
+#include "framework/input.hpp"
+#include "framework/registry.hpp"
+
+namespace tlsph {
+
+struct ParticleCloud {
+  std::vector<Vec3> X;  // reference positions (m)
+  std::vector<Real> V;  // reference volumes (m^3)
+};
+
+class Geometry {
+ public:
+  static constexpr const char* category = "geometry";
+  virtual ~Geometry() = default;
+  // Particles on a cubic lattice of spacing dr whose centres lie inside the shape, each with
+  // volume dr^3. File geometries ignore dr for positions and read volumes from the file.
+  virtual ParticleCloud fill(Real dr) const = 0;
+  // Whether a point lies inside (inclusive within a tolerance of 1e-9 of the shape's size).
+  virtual bool contains(const Vec3& p) const = 0;
+};
+
+using GeometryRegistry = Registry<Geometry>;
+
+// Reads particles from a CSV file (header x,y,z[,volume], metres) or a VTU file (points and an
+// optional point-data array "volume"). Throws InputError naming file, line and value for
+// unreadable, non-finite or duplicate particles.
+ParticleCloud readParticleFile(const std::string& path, Real defaultVolume);
+
+}  // namespace tlsph

@@ -1,0 +1,472 @@
+#include "framework/input.hpp"
+
+#include <cmath>
+#include <map>
+#include <sstream>
+
+namespace tlsph {
+
+const char* paramTypeName(ParamType type) {
+  switch (type) {
+    case ParamType::Real: return "number";
+    case ParamType::Integer: return "integer";
+    case ParamType::Bool: return "boolean";
+    case ParamType::String: return "string";
+    case ParamType::Vec3: return "vector [x, y, z]";
+    case ParamType::RealList: return "list of numbers";
+    case ParamType::Section: return "section";
+    case ParamType::SectionList: return "list of sections";
+  }
+  return "?";
+}
+
+namespace {
+
+std::string formatNumber(Real v) {
+  std::ostringstream os;
+  os.precision(12);
+  os << v;
+  return os.str();
+}
+
+// Units a user may write instead of the SI unit a key declares: {value: 25.4, unit: mm}.
+// Each maps to (SI unit, factor, offset): si = value * factor + offset.
+struct UnitConversion {
+  const char* si;
+  Real factor;
+  Real offset;
+};
+const std::map<std::string, UnitConversion>& unitTable() {
+  static const std::map<std::string, UnitConversion> table = {
+      {"mm", {"m", 1e-3, 0}},           {"um", {"m", 1e-6, 0}},
+      {"cm", {"m", 1e-2, 0}},           {"kPa", {"Pa", 1e3, 0}},
+      {"MPa", {"Pa", 1e6, 0}},          {"GPa", {"Pa", 1e9, 0}},
+      {"ms", {"s", 1e-3, 0}},           {"us", {"s", 1e-6, 0}},
+      {"ns", {"s", 1e-9, 0}},           {"mm/s", {"m/s", 1e-3, 0}},
+      {"degC", {"K", 1.0, 273.15}},     {"g/cm^3", {"kg/m^3", 1e3, 0}},
+      {"kN", {"N", 1e3, 0}},            {"mm^3", {"m^3", 1e-9, 0}},
+  };
+  return table;
+}
+
+}  // namespace
+
+std::string yamlText(const YAML::Node& n) {
+  if (!n || n.IsNull()) return "nothing";
+  YAML::Emitter e;
+  e.SetMapFormat(YAML::Flow);
+  e.SetSeqFormat(YAML::Flow);
+  e << n;
+  std::string s = e.c_str();
+  if (s.size() > 60) s = s.substr(0, 57) + "...";
+  return n.IsScalar() ? s : s;
+}
+
+ParamSpec& ParamSpec::defaultValue(Real v) { return defaultValue(formatNumber(v)); }
+
+std::string ParamSpec::expected() const {
+  std::string s;
+  switch (type) {
+    case ParamType::Real: s = "a number"; break;
+    case ParamType::Integer: s = "an integer"; break;
+    case ParamType::Bool: s = "true or false"; break;
+    case ParamType::String: s = "a string"; break;
+    case ParamType::Vec3: s = "a vector of 3 numbers [x, y, z]"; break;
+    case ParamType::RealList: s = "a list of numbers"; break;
+    case ParamType::Section: s = "a section (key: value map)"; break;
+    case ParamType::SectionList: s = "a list of sections"; break;
+  }
+  if (min) s += std::string(minOpen ? " > " : " >= ") + formatNumber(*min);
+  if (max) s += std::string(min ? " and" : "") + (maxOpen ? " < " : " <= ") + formatNumber(*max);
+  if (!choices.empty()) {
+    s = "one of";
+    for (size_t i = 0; i < choices.size(); ++i) s += (i ? ", " : " ") + choices[i];
+  }
+  if (!unit.empty() && unit != "1") s += " (" + unit + ")";
+  return s;
+}
+
+// ---- Schema ----------------------------------------------------------------------------------
+
+ParamSpec& Schema::add(const std::string& key, ParamType type, const std::string& unit,
+                       const std::string& doc) {
+  for (const auto& p : params_)
+    if (p.key == key) throw SetupError("schema '" + name_ + "' declares key '" + key + "' twice");
+  ParamSpec& p = params_.emplace_back();
+  p.key = key;
+  p.type = type;
+  p.unit = unit;
+  p.doc = doc;
+  return p;
+}
+ParamSpec& Schema::real(const std::string& k, const std::string& u, const std::string& d) {
+  return add(k, ParamType::Real, u, d);
+}
+ParamSpec& Schema::integer(const std::string& k, const std::string& d) {
+  return add(k, ParamType::Integer, "1", d);
+}
+ParamSpec& Schema::boolean(const std::string& k, const std::string& d) {
+  return add(k, ParamType::Bool, "", d);
+}
+ParamSpec& Schema::string(const std::string& k, const std::string& d) {
+  return add(k, ParamType::String, "", d);
+}
+ParamSpec& Schema::vec3(const std::string& k, const std::string& u, const std::string& d) {
+  return add(k, ParamType::Vec3, u, d);
+}
+ParamSpec& Schema::reals(const std::string& k, const std::string& u, const std::string& d) {
+  return add(k, ParamType::RealList, u, d);
+}
+ParamSpec& Schema::section(const std::string& k, const std::string& d) {
+  return add(k, ParamType::Section, "", d);
+}
+ParamSpec& Schema::sectionList(const std::string& k, const std::string& d) {
+  return add(k, ParamType::SectionList, "", d);
+}
+
+const ParamSpec* Schema::find(const std::string& key) const {
+  for (const auto& p : params_)
+    if (p.key == key) return &p;
+  return nullptr;
+}
+
+std::string Schema::describe() const {
+  std::ostringstream os;
+  os << name_ << "\n  " << doc_ << "\n";
+  if (params_.empty()) return os.str();
+  os << "\n  keys:\n";
+  for (const auto& p : params_) {
+    os << "    " << p.key << " (" << paramTypeName(p.type);
+    if (!p.unit.empty()) os << ", " << (p.unit == "1" ? "dimensionless" : p.unit);
+    os << (p.required ? ", required" : "");
+    if (p.defaultText) os << ", default " << *p.defaultText;
+    os << ")\n        " << p.doc;
+    if (p.min || p.max || !p.choices.empty()) os << "\n        expected: " << p.expected();
+    if (!p.sectionSchema.empty()) os << "\n        see: tlsph help " << p.sectionSchema;
+    os << "\n";
+  }
+  return os.str();
+}
+
+// ---- Input -----------------------------------------------------------------------------------
+
+Input::Input(YAML::Node node, std::shared_ptr<const InputSource> source, std::string path)
+    : node_(std::move(node)), source_(std::move(source)), path_(std::move(path)) {}
+
+namespace {
+
+// Applies one `a.b[0].c=value` override to the tree; creates missing map keys.
+void applyOverride(YAML::Node root, const std::string& assignment, InputSource& src) {
+  auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--set " + assignment + ": expected key.path=value");
+  std::string path = assignment.substr(0, eq);
+  std::string value = assignment.substr(eq + 1);
+  // Split on '.' and '[i]'.
+  std::vector<std::string> parts;
+  std::string cur;
+  for (char c : path) {
+    if (c == '.' || c == '[' || c == ']') {
+      if (!cur.empty()) parts.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  if (!cur.empty()) parts.push_back(cur);
+  YAML::Node parsed;
+  try {
+    parsed = YAML::Load(value);
+  } catch (const YAML::Exception& e) {
+    throw InputError("--set " + assignment + ": the value is not valid YAML (" + e.msg + ")");
+  }
+  // yaml-cpp nodes are handles: walk with a chain of handles and assign at the end.
+  std::vector<YAML::Node> chain{root};
+  std::string canonical;
+  for (size_t i = 0; i < parts.size(); ++i) {
+    YAML::Node parent = chain.back();
+    const std::string& p = parts[i];
+    bool isIndex = !p.empty() && std::all_of(p.begin(), p.end(), ::isdigit);
+    if (isIndex) {
+      if (!parent.IsSequence() || std::stoul(p) >= parent.size())
+        throw InputError("--set " + assignment + ": '" + canonical + "' has no element " + p);
+      canonical += "[" + p + "]";
+      chain.push_back(parent[std::stoul(p)]);
+    } else {
+      if (parent.IsDefined() && !parent.IsNull() && !parent.IsMap())
+        throw InputError("--set " + assignment + ": '" + canonical + "' is not a section");
+      canonical += (canonical.empty() ? "" : ".") + p;
+      chain.push_back(parent[p]);
+    }
+  }
+  chain.back() = parsed;
+  src.overridden.insert(canonical);
+}
+
+Input load(YAML::Node root, const std::string& name, const std::vector<std::string>& overrides) {
+  auto src = std::make_shared<InputSource>();
+  src->file = name;
+  if (!root.IsMap())
+    throw InputError(name + ":1:1: expected the case file to be a map of sections, found " +
+                     yamlText(root));
+  for (const auto& o : overrides) applyOverride(root, o, *src);
+  return Input(root, src, "");
+}
+
+}  // namespace
+
+Input Input::loadFile(const std::string& file, const std::vector<std::string>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::BadFile&) {
+    throw InputError(file + ": cannot open the case file");
+  } catch (const YAML::ParserException& e) {
+    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ":" +
+                     std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
+  }
+  return load(root, file, overrides);
+}
+
+Input Input::loadString(const std::string& text, const std::string& name,
+                        const std::vector<std::string>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(name + ":" + std::to_string(e.mark.line + 1) + ":" +
+                     std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
+  }
+  return load(root, name, overrides);
+}
+
+std::string Input::keyPath(const std::string& key) const {
+  if (key.empty()) return path_;
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+std::string Input::where(const std::string& key) const {
+  std::string full = keyPath(key);
+  if (source_) {
+    for (const auto& o : source_->overridden)
+      if (full == o || full.rfind(o + ".", 0) == 0 || full.rfind(o + "[", 0) == 0)
+        return source_->file + ": --set " + o;
+  }
+  YAML::Node n = node_;
+  if (!key.empty() && node_.IsMap() && node_[key]) n = node_[key];
+  YAML::Mark m = n.Mark();
+  std::string file = source_ ? source_->file : "<input>";
+  if (m.is_null()) return file;
+  return file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+}
+
+void Input::fail(const std::string& key, const std::string& found,
+                 const std::string& expected) const {
+  std::string k = keyPath(key);
+  throw InputError(where(key) + ": " + (k.empty() ? "case" : k) + ": found " + found +
+                   ", expected " + expected);
+}
+
+Real Input::number(const YAML::Node& v, const ParamSpec& s, const std::string& key) const {
+  YAML::Node value = v;
+  std::string unit = s.unit;
+  Real factor = 1.0, offset = 0.0;
+  if (v.IsMap()) {  // {value: 25.4, unit: mm}
+    if (!v["value"] || !v["unit"] || v.size() != 2)
+      fail(key, yamlText(v), s.expected() + " or {value: number, unit: \"" + s.unit + "\"}");
+    value = v["value"];
+    std::string given = v["unit"].as<std::string>();
+    if (given != s.unit) {
+      auto it = unitTable().find(given);
+      if (it == unitTable().end() || s.unit != it->second.si)
+        fail(key, "unit '" + given + "'",
+             "a value in '" + s.unit + "' (inconsistent units: '" + given +
+                 "' is not a unit of this quantity)");
+      factor = it->second.factor;
+      offset = it->second.offset;
+    }
+  }
+  Real x;
+  try {
+    if (!value.IsScalar()) throw YAML::Exception(YAML::Mark::null_mark(), "");
+    x = value.as<Real>();
+  } catch (const YAML::Exception&) {
+    fail(key, yamlText(value), s.expected());
+  }
+  if (!std::isfinite(x)) fail(key, yamlText(value), "a finite number");
+  return x * factor + offset;
+}
+
+Input Input::validated(const Schema& schema) const {
+  Input checked = *this;
+  checked.schema_ = std::make_shared<Schema>(schema);
+  if (node_ && !node_.IsNull() && !node_.IsMap())
+    fail("", yamlText(node_), "a section with the keys of '" + schema.name() + "'");
+  // Unknown keys.
+  if (node_.IsMap()) {
+    for (const auto& kv : node_) {
+      std::string k = kv.first.as<std::string>();
+      if (!schema.find(k)) {
+        std::string known;
+        for (const auto& p : schema.params()) known += (known.empty() ? "" : ", ") + p.key;
+        Input at(kv.first, source_, path_);
+        throw InputError(at.where() + ": " + keyPath(k) + ": unknown key '" + k +
+                         "' in a '" + schema.name() + "' section, expected one of: " + known +
+                         " (see tlsph help " + schema.name() + ")");
+      }
+    }
+  }
+  // Missing keys and value checks (types, ranges, choices).
+  for (const auto& p : schema.params()) {
+    if (!has(p.key)) {
+      if (p.required)
+        throw InputError(where() + ": " + (path_.empty() ? std::string("case") : path_) +
+                         ": missing required key '" + p.key + "' (" + p.doc + "), expected " +
+                         p.expected());
+      continue;
+    }
+    switch (p.type) {
+      case ParamType::Real: checked.real(p.key); break;
+      case ParamType::Integer: checked.integer(p.key); break;
+      case ParamType::Bool: checked.boolean(p.key); break;
+      case ParamType::String: checked.string(p.key); break;
+      case ParamType::Vec3: checked.vec3(p.key); break;
+      case ParamType::RealList: checked.reals(p.key); break;
+      case ParamType::Section: checked.section(p.key); break;
+      case ParamType::SectionList: checked.sectionList(p.key); break;
+    }
+  }
+  return checked;
+}
+
+const ParamSpec& Input::spec(const std::string& key) const {
+  if (!schema_) throw SetupError("internal: key '" + keyPath(key) + "' read before validation");
+  const ParamSpec* s = schema_->find(key);
+  if (!s)
+    throw SetupError("internal: key '" + key + "' is not declared in schema '" +
+                     schema_->name() + "'");
+  return *s;
+}
+
+bool Input::has(const std::string& key) const {
+  return node_.IsMap() && node_[key] && !node_[key].IsNull();
+}
+
+YAML::Node Input::valueNode(const std::string& key) const {
+  const ParamSpec& s = spec(key);
+  if (has(key)) return node_[key];
+  if (s.defaultText) return YAML::Load(*s.defaultText);
+  if (s.required) fail(key, "nothing", s.expected());
+  throw SetupError("internal: optional key '" + keyPath(key) +
+                   "' without default read without has()");
+}
+
+namespace {
+void checkRange(const Input& in, const std::string& key, const ParamSpec& s, Real x,
+                const std::string& text) {
+  bool bad = (s.min && (s.minOpen ? x <= *s.min : x < *s.min)) ||
+             (s.max && (s.maxOpen ? x >= *s.max : x > *s.max));
+  if (bad) in.fail(key, text, s.expected());
+}
+}  // namespace
+
+Real Input::real(const std::string& key) const {
+  const ParamSpec& s = spec(key);
+  YAML::Node v = valueNode(key);
+  Real x = number(v, s, key);
+  checkRange(*this, key, s, x, yamlText(v));
+  return x;
+}
+
+long Input::integer(const std::string& key) const {
+  const ParamSpec& s = spec(key);
+  YAML::Node v = valueNode(key);
+  long x = 0;
+  try {
+    if (!v.IsScalar()) throw YAML::Exception(YAML::Mark::null_mark(), "");
+    x = v.as<long>();
+  } catch (const YAML::Exception&) {
+    fail(key, yamlText(v), s.expected());
+  }
+  checkRange(*this, key, s, static_cast<Real>(x), yamlText(v));
+  return x;
+}
+
+bool Input::boolean(const std::string& key) const {
+  const ParamSpec& s = spec(key);
+  YAML::Node v = valueNode(key);
+  try {
+    if (!v.IsScalar()) throw YAML::Exception(YAML::Mark::null_mark(), "");
+    return v.as<bool>();
+  } catch (const YAML::Exception&) {
+    fail(key, yamlText(v), s.expected());
+  }
+}
+
+std::string Input::string(const std::string& key) const {
+  const ParamSpec& s = spec(key);
+  YAML::Node v = valueNode(key);
+  if (!v.IsScalar()) fail(key, yamlText(v), s.expected());
+  std::string x = v.as<std::string>();
+  if (!s.choices.empty() && std::find(s.choices.begin(), s.choices.end(), x) == s.choices.end())
+    fail(key, "'" + x + "'", s.expected());
+  return x;
+}
+
+Vec3 Input::vec3(const std::string& key) const {
+  const ParamSpec& s = spec(key);
+  YAML::Node v = valueNode(key);
+  if (!v.IsSequence() || v.size() != 3) fail(key, yamlText(v), s.expected());
+  ParamSpec component = s;
+  component.type = ParamType::Real;
+  Vec3 x;
+  for (int i = 0; i < 3; ++i) x[i] = number(v[i], component, key);
+  return x;
+}
+
+std::vector<Real> Input::reals(const std::string& key) const {
+  const ParamSpec& s = spec(key);
+  YAML::Node v = valueNode(key);
+  if (!v.IsSequence()) fail(key, yamlText(v), s.expected());
+  ParamSpec component = s;
+  component.type = ParamType::Real;
+  std::vector<Real> x;
+  for (size_t i = 0; i < v.size(); ++i) {
+    x.push_back(number(v[i], component, key));
+    checkRange(*this, key, s, x.back(), yamlText(v[i]));
+  }
+  return x;
+}
+
+Input Input::section(const std::string& key) const {
+  const ParamSpec& s = spec(key);
+  YAML::Node v = has(key) ? node_[key] : valueNode(key);
+  if (!v.IsMap()) fail(key, yamlText(v), s.expected());
+  return Input(v, source_, keyPath(key));
+}
+
+std::vector<Input> Input::sectionList(const std::string& key) const {
+  const ParamSpec& s = spec(key);
+  YAML::Node v = has(key) ? node_[key] : valueNode(key);
+  if (!v.IsSequence()) fail(key, yamlText(v), s.expected());
+  std::vector<Input> out;
+  for (size_t i = 0; i < v.size(); ++i) {
+    Input item(v[i], source_, keyPath(key) + "[" + std::to_string(i) + "]");
+    if (!v[i].IsMap()) item.fail("", yamlText(v[i]), "a section (key: value map)");
+    out.push_back(item);
+  }
+  return out;
+}
+
+std::string Input::typeName() const {
+  if (!node_.IsMap() || !node_["type"])
+    throw InputError(where() + ": " + (path_.empty() ? "case" : path_) +
+                     ": missing required key 'type'");
+  if (!node_["type"].IsScalar()) {
+    Input at(node_["type"], source_, keyPath("type"));
+    at.fail("", yamlText(node_["type"]), "a type name");
+  }
+  return node_["type"].as<std::string>();
+}
+
+}  // namespace tlsph

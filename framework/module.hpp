@@ -1,0 +1,41 @@
+#pragma once
+// A physics module (mechanics, thermal, a user's own) acting on the scene's bodies. Modules are
+// registered by name and built from their section of the case file's `modules:`. A module owns
+// the fields it declares and its own integrator; it knows nothing of other modules: what flows
+// between modules goes through fields and the coupling exchanges.
+//
+// Lifecycle: constructor (validated section, scene: declare fields) -> initialize(scene) (look
+// up fields other modules declared, precompute) -> per step/window: stableStep, advance ->
+// recordHistory at history outputs -> writeSummary at the end.
+#include <limits>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "framework/history.hpp"
+#include "framework/registry.hpp"
+#include "framework/scene.hpp"
+
+namespace tlsph {
+
+class Module {
+ public:
+  static constexpr const char* category = "module";
+  virtual ~Module() = default;
+  virtual std::string name() const = 0;
+  virtual void initialize(Scene& scene) {}
+  // The largest stable step of this module's own integrator in the current state (s).
+  virtual Real stableStep(const Scene& scene) const {
+    return std::numeric_limits<Real>::infinity();
+  }
+  // Advances this module's state from t to t + dt.
+  virtual void advance(Scene& scene, Real t, Real dt) = 0;
+  // Checks the state after a step; throws InstabilityError naming step, particle and quantity.
+  virtual void checkState(const Scene& scene) const {}
+  virtual void recordHistory(const Scene& scene, HistoryRow& row) const {}
+  virtual void writeSummary(nlohmann::json& summary) const {}
+};
+
+using ModuleRegistry = Registry<Module, Scene&>;
+
+}  // namespace tlsph
