@@ -1,0 +1,62 @@
+#include "framework/corrected_gradient.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "framework/errors.hpp"
+
+namespace tlsph {
+
+CorrectedGradient CorrectedGradient::build(const std::vector<Vec3>& X, const std::vector<Real>& V,
+                                           const NeighbourGraph& graph, const Kernel& kernel,
+                                           const std::string& bodyName) {
+  const Index n = static_cast<Index>(X.size());
+  CorrectedGradient cg;
+  cg.grad.resize(graph.numPairs());
+  cg.Linv.resize(n);
+  // The first singular particle found, reported after the parallel loop.
+  Index bad = -1;
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    Mat3 L = Mat3::Zero();
+    for (Offset k = graph.begin(i); k < graph.end(i); ++k) {
+      const Index j = graph.neighbours[k];
+      const Vec3 g = kernel.gradient(X[i] - X[j]);
+      cg.grad[k] = g;
+      L += V[j] * g * (X[j] - X[i]).transpose();
+    }
+    // A well-posed L has eigenvalues of order 1 (it is I for a full, uniform neighbourhood);
+    // the condition test rejects flat or nearly empty neighbourhoods.
+    const Real det = L.determinant();
+    if (!(std::abs(det) > 1e-6) || !std::isfinite(det)) {
+#pragma omp critical
+      if (bad < 0 || i < bad) bad = i;
+      cg.Linv[i] = Mat3::Identity();
+    } else {
+      cg.Linv[i] = L.inverse();
+    }
+  }
+  if (bad >= 0) {
+    std::ostringstream os;
+    os << "body '" << bodyName << "': the kernel correction matrix of particle " << bad
+       << " at X = (" << X[bad].transpose() << ") m is singular: it has " << graph.degree(bad)
+       << " neighbours within 2h = " << kernel.support()
+       << " m, not enough for a 3D gradient (increase smoothing_ratio, or the body is thinner "
+          "than the kernel support in some direction)";
+    throw SetupError(os.str());
+  }
+  return cg;
+}
+
+Mat3 CorrectedGradient::vectorGradient(Index i, const std::vector<Vec3>& u,
+                                       const std::vector<Real>& V,
+                                       const NeighbourGraph& graph) const {
+  Mat3 A = Mat3::Zero();
+  for (Offset k = graph.begin(i); k < graph.end(i); ++k) {
+    const Index j = graph.neighbours[k];
+    A += V[j] * (u[j] - u[i]) * grad[k].transpose();
+  }
+  return A * Linv[i].transpose();
+}
+
+}  // namespace tlsph

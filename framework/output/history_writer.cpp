@@ -1,0 +1,65 @@
+#include "framework/output/history_writer.hpp"
+
+#include <map>
+
+#include "framework/errors.hpp"
+#include "framework/output/atomic_file.hpp"
+#include "framework/output/number_format.hpp"
+
+namespace tlsph {
+
+namespace {
+std::string cell(const std::string& name, const std::string& unit) {
+  return name + " [" + unit + "]";
+}
+}  // namespace
+
+void HistoryWriter::write(Real time, long step, const HistoryRow& row) {
+  const std::string where = path_ + ": step " + std::to_string(step) + ": ";
+  std::map<std::string, const HistoryRow::Column*> byName;
+  for (const auto& c : row.columns()) {
+    if (c.name == "time" || c.name == "step")
+      throw SetupError(where + "history column '" + c.name +
+                       "' is reserved (history.csv always starts with time and step)");
+    if (!byName.emplace(c.name, &c).second)
+      throw SetupError(where + "history column '" + c.name + "' is recorded twice");
+  }
+
+  // The first row defines the columns; they are committed only once the file exists.
+  const bool first = header_.empty();
+  const std::vector<HistoryRow::Column>& columns = first ? row.columns() : columns_;
+
+  std::string line = exactNumber(time) + "," + std::to_string(step);
+  for (const auto& c : columns) {
+    auto it = byName.find(c.name);
+    if (it == byName.end())
+      throw SetupError(where + "history column '" + cell(c.name, c.unit) +
+                       "' is missing (the column set is fixed by the first row)");
+    if (it->second->unit != c.unit)
+      throw SetupError(where + "history column '" + c.name + "' changed unit from '" + c.unit +
+                       "' to '" + it->second->unit + "'");
+    line += "," + exactNumber(it->second->value);
+    byName.erase(it);
+  }
+  if (!byName.empty()) {
+    const auto& extra = *byName.begin()->second;
+    throw SetupError(where + "history column '" + cell(extra.name, extra.unit) +
+                     "' was not in the first row (the column set is fixed by the first row)");
+  }
+  line += "\n";
+
+  if (first) {
+    std::vector<std::string> header = {cell("time", "s"), cell("step", "1")};
+    for (const auto& c : columns) header.push_back(cell(c.name, c.unit));
+    std::string head;
+    for (const auto& h : header) head += (head.empty() ? "" : ",") + h;
+    writeTextAtomically(path_, head + "\n" + line);
+    columns_ = columns;
+    header_ = std::move(header);
+  } else {
+    appendRecord(path_, line);
+  }
+  ++rows_;
+}
+
+}  // namespace tlsph

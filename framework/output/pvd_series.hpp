@@ -1,0 +1,30 @@
+#pragma once
+// The ParaView collection file (frames/series.pvd) listing every frame of every body with its
+// time, so ParaView opens the whole run as one time series with one block per body.
+#include <string>
+#include <vector>
+
+#include "framework/types.hpp"
+
+namespace tlsph {
+
+class PvdSeries {
+ public:
+  struct DataSet {
+    Real time;         // s
+    int part;          // body index in the scene
+    std::string name;  // body name
+    std::string file;  // relative to the .pvd's directory
+  };
+
+  void add(DataSet d) { dataSets_.push_back(std::move(d)); }
+  const std::vector<DataSet>& dataSets() const { return dataSets_; }
+  std::string xml() const;
+  // Rewrites the whole collection atomically (it is small: one line per frame and body).
+  void write(const std::string& path) const;
+
+ private:
+  std::vector<DataSet> dataSets_;
+};
+
+}  // namespace tlsph

@@ -1,0 +1,31 @@
+// An infinite rigid plane (a wall, a flat die). The tool fills the half-space behind the plane:
+// points with (p - point) . normal < 0 are inside it.
+#include "framework/tool.hpp"
+
+namespace tlsph {
+namespace {
+
+class PlaneTool : public Tool {
+ public:
+  static Schema schema() {
+    Schema s = baseSchema("plane", "Infinite rigid plane; the tool is the half-space behind it.");
+    s.vec3("point", "m", "a point of the plane at t = 0");
+    s.vec3("normal", "1", "normal pointing out of the tool, towards the bodies");
+    return s;
+  }
+  explicit PlaneTool(const Input& in) : Tool(in), point_(in.vec3("point")), n_(in.vec3("normal")) {
+    if (n_.norm() == 0.0) in.fail("normal", "[0, 0, 0]", "a non-zero direction");
+    n_.normalize();
+  }
+  Real signedDistance(const Vec3& p, Vec3& normal) const override {
+    normal = n_;
+    return (p - point_ - displacement()).dot(n_);
+  }
+
+ private:
+  Vec3 point_, n_;
+};
+
+}  // namespace
+TLSPH_REGISTER(ToolRegistry, PlaneTool, "plane")
+}  // namespace tlsph
