@@ -1,1 +1,107 @@
-int main() { return 0; }
+// The tlsph command line: run, check, help, study.
+//   tlsph run CASE [-o OUT] [--set key.path=value]... [--overwrite]
+//   tlsph check CASE [--set ...]      validate and print the plan; runs nothing
+//   tlsph help [NAME]                 the case-file reference, from the objects' own schemas
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <map>
+
+#include "framework/errors.hpp"
+#include "framework/registry.hpp"
+#include "framework/simulation.hpp"
+
+namespace {
+
+using namespace tlsph;
+
+int printHelp(const std::string& name) {
+  const auto& entries = HelpIndex::instance().entries();
+  if (name.empty()) {
+    std::cout << "tlsph case-file reference. `tlsph help NAME` describes one entry.\n";
+    std::map<std::string, std::vector<std::string>> byCategory;
+    for (const auto& e : entries) byCategory[e.category].push_back(e.name);
+    for (const auto& [cat, names] : byCategory) {
+      std::cout << "\n" << cat << ":\n ";
+      for (const auto& n : names) std::cout << " " << n;
+      std::cout << "\n";
+    }
+    return kExitOk;
+  }
+  int found = 0;
+  for (const auto& e : entries) {
+    const Schema s = e.schema();
+    if (e.name != name && s.name() != name) continue;
+    std::cout << (found++ ? "\n" : "") << "[" << e.category << "] " << s.describe();
+  }
+  if (!found) {
+    std::cerr << "tlsph help: no entry named '" << name << "' (run `tlsph help` for the list)\n";
+    return kExitInput;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"tlsph: coupled thermomechanical total-Lagrangian SPH for solids"};
+  app.set_version_flag("--version", std::string("tlsph ") + TLSPH_VERSION);
+  app.require_subcommand(1);
+
+  std::string caseFile, outDir = "out", helpName;
+  std::vector<std::string> overrides;
+  bool overwrite = false, quiet = false;
+
+  auto* run = app.add_subcommand("run", "run a case");
+  run->add_option("case", caseFile, "case file (YAML)")->required();
+  run->add_option("-o,--output", outDir, "output folder")->capture_default_str();
+  run->add_option("--set", overrides, "override a case-file key: key.path=value (repeatable)");
+  run->add_flag("--overwrite", overwrite, "replace an existing output folder");
+  run->add_flag("-q,--quiet", quiet, "no progress lines");
+
+  auto* check = app.add_subcommand("check", "validate a case and print its plan; runs nothing");
+  check->add_option("case", caseFile, "case file (YAML)")->required();
+  check->add_option("--set", overrides, "override a case-file key: key.path=value (repeatable)");
+
+  auto* help = app.add_subcommand("help", "case-file reference");
+  help->add_option("name", helpName, "entry to describe (a module, material model, ...)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? kExitOk : kExitInput;
+  }
+
+  try {
+    if (*help) return printHelp(helpName);
+    const Input root = Input::loadFile(caseFile, overrides);
+    Simulation sim(root);
+    if (*check) {
+      sim.printPlan(std::cout);
+      return kExitOk;
+    }
+    RunOptions options;
+    options.outDir = outDir;
+    options.overwrite = overwrite;
+    options.showProgress = !quiet;
+    const auto summary = sim.run(options);
+    std::cout << "completed: " << summary["steps"] << " steps, " << summary["particles"]
+              << " particles, wall time " << summary["wall_time_s"].get<double>() << " s; outputs in "
+              << outDir << "/\n";
+    return kExitOk;
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitInput;
+  } catch (const SetupError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitSetup;
+  } catch (const InstabilityError& e) {
+    std::cerr << "unstable: " << e.what() << "\n";
+    return kExitUnstable;
+  } catch (const InterruptedError& e) {
+    std::cerr << "interrupted: " << e.what() << "\n";
+    return kExitInterrupted;
+  } catch (const std::exception& e) {
+    std::cerr << "internal error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+}

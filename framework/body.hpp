@@ -63,6 +63,9 @@ class Body {
   static Schema materialSchema();
 
   FieldStore fields;
+  // Initial velocity of every particle (m/s), from the case's body section; read by the module
+  // that owns the velocity field.
+  Vec3 initialVelocity = Vec3::Zero();
 
  private:
   std::string name_;

@@ -24,6 +24,12 @@ class InstabilityError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The run was stopped by SIGINT/SIGTERM after writing a checkpoint and summary.json.
+class InterruptedError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // Exit codes of the command line, one per class of failure.
 enum ExitCode : int {
   kExitOk = 0,

@@ -309,8 +309,7 @@ Input Input::validated(const Schema& schema) const {
       if (!schema.find(k)) {
         std::string known;
         for (const auto& p : schema.params()) known += (known.empty() ? "" : ", ") + p.key;
-        Input at(kv.first, source_, path_);
-        throw InputError(at.where() + ": " + keyPath(k) + ": unknown key '" + k +
+        throw InputError(where(k) + ": " + keyPath(k) + ": unknown key '" + k +
                          "' in a '" + schema.name() + "' section, expected one of: " + known +
                          " (see tlsph help " + schema.name() + ")");
       }
@@ -440,6 +439,8 @@ std::vector<Real> Input::reals(const std::string& key) const {
 
 Input Input::section(const std::string& key) const {
   const ParamSpec& s = spec(key);
+  // An optional section that is absent (or written `key:` with no value) reads as empty.
+  if (!has(key) && !s.defaultText) return Input(YAML::Node(YAML::NodeType::Map), source_, keyPath(key));
   YAML::Node v = has(key) ? node_[key] : valueNode(key);
   if (!v.IsMap()) fail(key, yamlText(v), s.expected());
   return Input(v, source_, keyPath(key));

@@ -18,11 +18,17 @@
 
 namespace tlsph {
 
+// How the coupling manager steps a module: `Stepped` modules advance every (mechanics) step,
+// `Windowed` modules advance once per coupling window of one or more steps (the thermal module,
+// whose integrator takes its own sub-steps inside the window).
+enum class ModuleRole { Stepped, Windowed };
+
 class Module {
  public:
   static constexpr const char* category = "module";
   virtual ~Module() = default;
   virtual std::string name() const = 0;
+  virtual ModuleRole role() const { return ModuleRole::Stepped; }
   virtual void initialize(Scene& scene) {}
   // The largest stable step of this module's own integrator in the current state (s).
   virtual Real stableStep(const Scene& scene) const {

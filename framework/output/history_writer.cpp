@@ -21,6 +21,10 @@ void HistoryWriter::write(Real time, long step, const HistoryRow& row) {
     if (c.name == "time" || c.name == "step")
       throw SetupError(where + "history column '" + c.name +
                        "' is reserved (history.csv always starts with time and step)");
+    if (c.name.find_first_of(",\"\n\r") != std::string::npos ||
+        c.unit.find_first_of(",\"\n\r") != std::string::npos)
+      throw SetupError(where + "history column '" + c.name + "' [" + c.unit +
+                       "]: names and units must not contain commas, quotes or line breaks");
     if (!byName.emplace(c.name, &c).second)
       throw SetupError(where + "history column '" + c.name + "' is recorded twice");
   }
@@ -38,7 +42,8 @@ void HistoryWriter::write(Real time, long step, const HistoryRow& row) {
     if (it->second->unit != c.unit)
       throw SetupError(where + "history column '" + c.name + "' changed unit from '" + c.unit +
                        "' to '" + it->second->unit + "'");
-    line += "," + exactNumber(it->second->value);
+    line += ',';  // (two appends: `"," + string` trips a false -Wrestrict in GCC 12)
+    line += exactNumber(it->second->value);
     byName.erase(it);
   }
   if (!byName.empty()) {

@@ -6,7 +6,16 @@
 //   summary.json                                   at the end: case, modules, particles, steps,
 //                                                  wall_time_s, metrics, ...
 // Every file is written to a temporary name and renamed, so a crash never leaves a truncated
-// file: what is there is always the last complete version.
+// file: what is there is always the last complete version (history.csv is appended one whole
+// line at a time, see HistoryWriter).
+//
+// Use from the simulation loop:
+//   OutputManager out(caseInput.section("output"), outDir);
+//   out.afterStep(scene, modules, /*force=*/true);    // initial state, step 0
+//   loop { ...advance...; ++scene.step; out.afterStep(scene, modules); }
+//   out.afterStep(scene, modules, /*force=*/true);    // final state (not written twice)
+//   out.writeSummary(summary);
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,6 +24,7 @@
 
 #include "framework/history.hpp"
 #include "framework/input.hpp"
+#include "framework/output/checkpoint.hpp"
 #include "framework/scene.hpp"
 
 namespace tlsph {
@@ -23,17 +33,31 @@ class Module;
 
 class OutputManager {
  public:
-  // `section` is the raw `output:` section of the case (validated here with schema()).
+  // `section` is the raw `output:` section of the case (validated here with schema()); an
+  // absent section (default Input) gives the defaults. Creates `outDir` (InputError if it
+  // cannot); frames/ is created at the first frame.
   OutputManager(const Input& section, std::string outDir);
   ~OutputManager();
   static Schema schema();
 
   // Called after every step; writes what is due. `force` writes frame, history and checkpoint.
+  // Each kind is written at most once per step, so a forced call at a step that was already
+  // written does nothing more.
   void afterStep(const Scene& scene, const std::vector<std::unique_ptr<Module>>& modules,
                  bool force = false);
+  // Each output on its own, now (afterStep calls these).
+  void writeFrame(const Scene& scene);
+  void writeHistory(const Scene& scene, const std::vector<std::unique_ptr<Module>>& modules);
   void writeCheckpoint(const Scene& scene);
   void writeSummary(const nlohmann::json& summary);
+
+  // Registers extra state a module saves in every checkpoint under /modules/<module>/<name>
+  // (read back by readCheckpoint). `provider` is called at each checkpoint.
+  void addModuleState(std::string module, std::function<ModuleArrays()> provider);
+
   const std::string& directory() const { return dir_; }
+  std::string checkpointPath() const;
+  long framesWritten() const;
 
  private:
   struct Impl;

@@ -1,0 +1,152 @@
+#include "coupling/coupling_manager.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <ostream>
+
+namespace tlsph {
+
+Schema CouplingManager::schema() {
+  Schema s("coupling",
+           "The coupling manager: which exchanges run and how often the windowed modules "
+           "(thermal) advance relative to the stepped ones (mechanics).");
+  s.sectionList("exchanges",
+                "exchanges between modules, each {type: NAME, ...}: plastic-heating, "
+                "thermal-expansion, temperature-dependent-yield, friction-heating")
+      .defaultValue("[]").documentedBy("plastic-heating");
+  s.integer("thermal_every_steps",
+            "mechanics steps per thermal window (0: automatic, the window follows the thermal "
+            "module's stable step, at most 1000 steps)")
+      .defaultValue(1).nonNegative();
+  s.real("window", "s", "window length when no stepped module runs (pure conduction)")
+      .defaultValue(0.0).nonNegative();
+  return s;
+}
+
+CouplingManager::CouplingManager(const Input& raw, Scene& scene,
+                                 const std::vector<std::unique_ptr<Module>>& modules) {
+  const Input in = raw.validated(schema());
+  for (const auto& m : modules)
+    (m->role() == ModuleRole::Stepped ? stepped_ : windowed_).push_back(m.get());
+  stepsPerWindow_ = in.integer("thermal_every_steps");
+  automaticWindow_ = stepsPerWindow_ == 0;
+  fixedWindow_ = in.real("window");
+  if (stepped_.empty() && !windowed_.empty() && fixedWindow_ <= 0.0)
+    in.fail("window", "nothing",
+            "a window length > 0 (s): no stepped module (mechanics) runs, so the coupling "
+            "window sets the thermal module's step");
+  for (const auto& e : in.sectionList("exchanges"))
+    exchanges_.push_back(ExchangeRegistry::instance().create(e, scene));
+}
+
+CouplingManager::~CouplingManager() = default;
+
+void CouplingManager::initialize(Scene& scene) {
+  // An exchange whose fields are missing on the first body has nothing to exchange: leave it
+  // out and say so in the plan, rather than fail (a scene builds only what it needs).
+  std::vector<std::unique_ptr<Exchange>> kept;
+  for (auto& e : exchanges_) {
+    std::string missing;
+    for (const auto& b : scene.bodies) {
+      for (const auto& f : e->reads())
+        if (!b->fields.has(f)) missing = f;
+      for (const auto& f : e->writes())
+        if (!b->fields.has(f)) missing = f;
+    }
+    if (missing.empty()) {
+      e->initialize(scene);
+      kept.push_back(std::move(e));
+    } else {
+      leftOut_.push_back(e->name() + " (no module provides the field '" + missing + "')");
+    }
+  }
+  exchanges_ = std::move(kept);
+}
+
+Real CouplingManager::proposeStep(const Scene& scene) const {
+  if (stepped_.empty()) return fixedWindow_;
+  Real dt = std::numeric_limits<Real>::infinity();
+  for (const auto* m : stepped_) dt = std::min(dt, m->stableStep(scene));
+  return dt;
+}
+
+void CouplingManager::advance(Scene& scene, Real dt, bool last) {
+  if (stepped_.empty()) {
+    for (auto& e : exchanges_) e->beforeWindow(scene, scene.time, dt);
+    for (auto* m : windowed_) m->advance(scene, scene.time, dt);
+    for (auto& e : exchanges_) e->afterWindow(scene, dt);
+    ++windows_;
+    return;
+  }
+  if (stepInWindow_ == 0) {
+    windowStart_ = scene.time;
+    windowLength_ = 0.0;
+    if (automaticWindow_ && !windowed_.empty()) {
+      Real limit = std::numeric_limits<Real>::infinity();
+      for (const auto* m : windowed_) limit = std::min(limit, m->stableStep(scene));
+      stepsPerWindow_ = std::isfinite(limit)
+                            ? std::clamp(static_cast<long>(limit / dt), 1L, 1000L)
+                            : 1000L;
+    }
+  }
+  for (auto* m : stepped_) m->advance(scene, scene.time, dt);
+  for (auto& e : exchanges_) e->afterStep(scene, dt);
+  ++stepInWindow_;
+  windowLength_ += dt;
+  if (windowed_.empty()) {
+    stepInWindow_ = 0;
+    return;
+  }
+  if (stepInWindow_ >= stepsPerWindow_ || last) {
+    for (auto& e : exchanges_) e->beforeWindow(scene, windowStart_, windowLength_);
+    for (auto* m : windowed_) m->advance(scene, windowStart_, windowLength_);
+    for (auto& e : exchanges_) e->afterWindow(scene, windowLength_);
+    stepInWindow_ = 0;
+    ++windows_;
+  }
+}
+
+void CouplingManager::checkState(const Scene& scene) const {
+  for (const auto* m : stepped_) m->checkState(scene);
+  for (const auto* m : windowed_) m->checkState(scene);
+}
+
+std::vector<std::string> CouplingManager::exchangeNames() const {
+  std::vector<std::string> n;
+  for (const auto& e : exchanges_) n.push_back(e->name());
+  return n;
+}
+
+void CouplingManager::printPlan(std::ostream& os) const {
+  os << "modules:";
+  for (const auto* m : stepped_) os << " " << m->name() << " (every step)";
+  for (const auto* m : windowed_) os << " " << m->name() << " (per coupling window)";
+  if (stepped_.empty() && windowed_.empty()) os << " none";
+  os << "\nexchanges:";
+  if (exchanges_.empty()) os << " none";
+  for (const auto& e : exchanges_) {
+    os << "\n  " << e->name() << ": reads";
+    for (const auto& f : e->reads()) os << " " << f;
+    os << "; writes";
+    for (const auto& f : e->writes()) os << " " << f;
+  }
+  for (const auto& l : leftOut_) os << "\n  left out: " << l;
+  os << "\n";
+  if (!windowed_.empty() && !stepped_.empty())
+    os << "coupling window: "
+       << (automaticWindow_ ? std::string("automatic")
+                            : std::to_string(stepsPerWindow_) + " step(s)")
+       << "\n";
+}
+
+void CouplingManager::recordHistory(const Scene& scene, HistoryRow& row) const {
+  for (const auto& e : exchanges_) e->recordHistory(scene, row);
+}
+
+void CouplingManager::writeSummary(nlohmann::json& summary) const {
+  summary["coupling"]["windows"] = windows_;
+  summary["coupling"]["exchanges"] = exchangeNames();
+  summary["coupling"]["left_out"] = leftOut_;
+}
+
+}  // namespace tlsph

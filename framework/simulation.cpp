@@ -1,0 +1,303 @@
+#include "framework/simulation.hpp"
+
+#include <omp.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "coupling/coupling_manager.hpp"
+#include "framework/case_schema.hpp"
+#include "framework/output/output_manager.hpp"
+
+namespace tlsph {
+
+namespace {
+
+std::atomic<int> interruptSignal{0};
+extern "C" void onInterrupt(int sig) { interruptSignal = sig; }
+
+// Rejects particle files with coincident or overlapping particles: two particles closer than
+// half a spacing would have nearly identical kernel sums and a meaningless volume.
+void checkOverlap(const ParticleCloud& cloud, Real spacing, const Input& where) {
+  const NeighbourGraph g = NeighbourGraph::build(cloud.X, 0.5 * spacing);
+  for (Index i = 0; i < static_cast<Index>(g.numParticles()); ++i)
+    if (g.degree(i) > 0) {
+      const Index j = g.neighbours[g.begin(i)];
+      std::ostringstream os;
+      os << "particles " << i << " and " << j << " at distance " << (cloud.X[i] - cloud.X[j]).norm()
+         << " m (duplicate or overlapping)";
+      where.fail("geometry", os.str(),
+                 "particles at least half a spacing (" + std::to_string(0.5 * spacing) +
+                     " m) apart");
+    }
+}
+
+}  // namespace
+
+Simulation::Simulation(const Input& root) {
+  case_ = root.validated(caseSchema());
+  caseName_ = std::filesystem::path(root.file()).stem().string();
+  buildMaterialsAndBodies(case_);
+
+  // Modules in the order the case lists them; fields are declared in their constructors.
+  const Input mods = case_.section("modules").validated(modulesSchema());
+  for (const auto& kv : mods.node()) {
+    const std::string name = kv.first.as<std::string>();
+    modules_.push_back(ModuleRegistry::instance().create(mods.section(name), scene_, name));
+  }
+  if (modules_.empty())
+    case_.fail("modules", "no module", "at least one module, e.g. mechanics: {} or thermal: {}");
+  coupling_ = std::make_unique<CouplingManager>(case_.section("coupling"), scene_, modules_);
+  for (auto& m : modules_) m->initialize(scene_);
+  coupling_->initialize(scene_);
+
+  for (const auto& m : case_.sectionList("metrics"))
+    metrics_.push_back(MetricRegistry::instance().create(m, scene_));
+
+  const Input time = case_.section("time").validated(timeSchema());
+  startTime_ = time.real("start");
+  endTime_ = time.real("end");
+  if (!(endTime_ > startTime_))
+    time.fail("end", std::to_string(endTime_) + " s",
+              "an end time after the start time (" + std::to_string(startTime_) + " s)");
+  maxSteps_ = time.integer("max_steps");
+  progressInterval_ = time.real("progress_every_seconds");
+  scene_.time = startTime_;
+  // Validate the output section now, so that a bad key stops the run before anything is written.
+  output_ = case_.section("output");
+  output_.validated(OutputManager::schema());
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::buildMaterialsAndBodies(const Input& root) {
+  std::map<std::string, Input> materials;
+  for (const auto& raw : root.sectionList("materials")) {
+    Input m = raw.validated(Body::materialSchema());
+    const std::string name = m.string("name");
+    if (materials.count(name)) m.fail("name", "'" + name + "' again", "a unique material name");
+    materials.emplace(name, m);
+  }
+  for (const auto& raw : root.sectionList("bodies")) {
+    const Input b = raw.validated(bodySchema());
+    const std::string name = b.string("name");
+    for (const auto& other : scene_.bodies)
+      if (other->name() == name) b.fail("name", "'" + name + "' again", "a unique body name");
+    auto mat = materials.find(b.string("material"));
+    if (mat == materials.end()) {
+      std::string known;
+      for (const auto& [k, v] : materials) known += (known.empty() ? "" : ", ") + k;
+      b.fail("material", "'" + b.string("material") + "'", "a material name: one of " + known);
+    }
+    const Real spacing = b.real("spacing");
+    auto geometry = GeometryRegistry::instance().create(b.section("geometry"));
+    ParticleCloud cloud = geometry->fill(spacing);
+    if (cloud.X.empty())
+      b.fail("geometry", "a shape with no particle at spacing " + std::to_string(spacing) + " m",
+             "a shape larger than the spacing");
+    if (b.section("geometry").typeName() == "file") checkOverlap(cloud, spacing, b);
+    auto body = std::make_unique<Body>(name, std::move(cloud), spacing, b.real("smoothing_ratio"),
+                                       kernelTypeFromName(b.string("kernel")), mat->second,
+                                       b.real("initial_temperature"));
+    body->initialVelocity = b.vec3("initial_velocity");
+    for (const auto& rawSet : b.sectionList("sets")) {
+      const Input s = rawSet.validated(particleSetSchema());
+      auto region = GeometryRegistry::instance().create(s.section("region"));
+      std::vector<Index> members;
+      for (Index i = 0; i < static_cast<Index>(body->size()); ++i)
+        if (region->contains(body->X()[i])) members.push_back(i);
+      if (members.empty())
+        s.fail("region", "a region containing no particle of body '" + name + "'",
+               "a region that contains particles");
+      body->addSet(s.string("name"), std::move(members));
+    }
+    try {
+      body->buildReference();
+    } catch (const SetupError& e) {
+      throw InputError(b.where() + ": " + b.path() + ": " + e.what());
+    }
+    scene_.bodies.push_back(std::move(body));
+  }
+  if (scene_.bodies.empty())
+    root.fail("bodies", "an empty list", "at least one body");
+  for (const auto& raw : root.sectionList("tools")) {
+    auto tool = ToolRegistry::instance().create(raw);
+    for (const auto& b : scene_.bodies)
+      for (Index i = 0; i < static_cast<Index>(b->size()); ++i) {
+        Vec3 n;
+        if (tool->signedDistance(b->x()[i], n) < 0.0) {
+          std::ostringstream os;
+          os << "tool '" << tool->name() << "' overlapping particle " << i << " of body '"
+             << b->name() << "' at (" << b->x()[i].transpose() << ") m at the start";
+          raw.fail("", os.str(), "tools outside the bodies at t = 0");
+        }
+      }
+    for (const auto& t : scene_.tools)
+      if (t->name() == tool->name())
+        raw.fail("name", "'" + tool->name() + "' again", "a unique tool name");
+    scene_.tools.push_back(std::move(tool));
+  }
+}
+
+Module* Simulation::module(const std::string& name) const {
+  for (const auto& m : modules_)
+    if (m->name() == name) return m.get();
+  return nullptr;
+}
+
+void Simulation::printPlan(std::ostream& os) const {
+  os << "case: " << caseName_ << "\n";
+  if (!case_.string("title").empty()) os << "title: " << case_.string("title") << "\n";
+  os << "bodies:\n";
+  for (const auto& b : scene_.bodies)
+    os << "  " << b->name() << ": " << b->size() << " particles, spacing " << b->spacing()
+       << " m, h " << b->h() << " m, " << b->graph().numPairs() << " neighbour pairs ("
+       << std::fixed << std::setprecision(1)
+       << static_cast<double>(b->graph().numPairs()) / std::max<std::size_t>(1, b->size())
+       << " per particle)\n"
+       << std::defaultfloat;
+  if (!scene_.tools.empty()) {
+    os << "tools:";
+    for (const auto& t : scene_.tools) os << " " << t->name();
+    os << "\n";
+  }
+  coupling_->printPlan(os);
+  const Real dt = coupling_->proposeStep(scene_);
+  const Real duration = endTime_ - startTime_;
+  os << "time: " << startTime_ << " s to " << endTime_ << " s\n";
+  if (std::isfinite(dt) && dt > 0) {
+    const double steps = std::ceil(duration / dt);
+    os << "estimated step: " << dt << " s, about " << static_cast<long>(steps) << " steps, "
+       << std::setprecision(3) << steps * static_cast<double>(scene_.particleCount())
+       << " particle-steps\n"
+       << std::defaultfloat;
+  }
+}
+
+nlohmann::json Simulation::baseSummary() const {
+  nlohmann::json s;
+  s["case"] = caseName_;
+  s["title"] = case_.string("title");
+  s["units"] = "SI";
+  s["version"] = TLSPH_VERSION;
+  s["threads"] = omp_get_max_threads();
+  std::vector<std::string> names;
+  for (const auto& m : modules_) names.push_back(m->name());
+  s["modules"] = names;
+  s["exchanges"] = coupling_->exchangeNames();
+  s["particles"] = scene_.particleCount();
+  for (const auto& b : scene_.bodies)
+    s["bodies"].push_back({{"name", b->name()}, {"particles", b->size()}});
+  s["metrics"] = nlohmann::json::object();
+  return s;
+}
+
+nlohmann::json Simulation::run(const RunOptions& options) {
+  namespace fs = std::filesystem;
+  const fs::path dir(options.outDir);
+  if (fs::exists(dir) && !fs::is_empty(dir)) {
+    if (!options.overwrite)
+      throw InputError("output folder '" + options.outDir +
+                       "' exists and is not empty: choose another with -o, replace it with "
+                       "--overwrite, or continue it with --restart");
+    fs::remove_all(dir);
+  }
+  fs::create_directories(dir);
+  OutputManager out(output_, options.outDir);
+
+  interruptSignal = 0;
+  auto previousInt = std::signal(SIGINT, onInterrupt);
+  auto previousTerm = std::signal(SIGTERM, onInterrupt);
+  struct RestoreSignals {
+    decltype(previousInt) i, t;
+    ~RestoreSignals() {
+      std::signal(SIGINT, i);
+      std::signal(SIGTERM, t);
+    }
+  } restore{previousInt, previousTerm};
+
+  const auto wallStart = std::chrono::steady_clock::now();
+  auto wall = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+  };
+  nlohmann::json summary = baseSummary();
+  auto finish = [&](const std::string& status) {
+    summary["status"] = status;
+    summary["steps"] = scene_.step;
+    summary["simulated_time_s"] = scene_.time;
+    summary["wall_time_s"] = wall();
+    for (const auto& m : modules_) m->writeSummary(summary);
+    coupling_->writeSummary(summary);
+  };
+
+  const bool progress = options.showProgress && isatty(STDERR_FILENO);
+  double lastProgress = 0.0;
+  const Real duration = endTime_ - startTime_;
+  // A step this small relative to the run means the explicit step has collapsed.
+  const Real minStep = 1e-12 * duration;
+  try {
+    out.afterStep(scene_, modules_, true);
+    while (scene_.time < endTime_ - 1e-12 * duration &&
+           (maxSteps_ == 0 || scene_.step < maxSteps_)) {
+      Real dt = coupling_->proposeStep(scene_);
+      if (!(dt > minStep) || !std::isfinite(dt)) {
+        std::ostringstream os;
+        os << "step " << scene_.step << ", t = " << scene_.time << " s: the time step collapsed to "
+           << dt << " s (hint: a particle is strongly compressed or moving very fast; check "
+              "contact stiffness and mass scaling)";
+        throw InstabilityError(os.str());
+      }
+      const bool last = scene_.time + dt >= endTime_ - 1e-12 * duration;
+      if (last) dt = endTime_ - scene_.time;
+      coupling_->advance(scene_, dt, last);
+      scene_.time += dt;
+      ++scene_.step;
+      coupling_->checkState(scene_);
+      const bool stopping = interruptSignal != 0;
+      out.afterStep(scene_, modules_, stopping);
+      if (progress && (wall() - lastProgress > progressInterval_)) {
+        lastProgress = wall();
+        const double done = (scene_.time - startTime_) / duration;
+        std::fprintf(stderr, "\rstep %ld  t = %.4g s (%.1f %%)  wall %.1f s  left ~%.0f s   ",
+                     scene_.step, scene_.time, 100 * done, lastProgress,
+                     done > 0 ? lastProgress * (1 - done) / done : 0.0);
+      }
+      if (stopping) {
+        finish("interrupted");
+        summary["signal"] = interruptSignal.load();
+        out.writeSummary(summary);
+        throw InterruptedError("interrupted by signal " + std::to_string(interruptSignal.load()) +
+                               " at step " + std::to_string(scene_.step) +
+                               ": checkpoint and summary written");
+      }
+    }
+  } catch (const InstabilityError& e) {
+    if (progress) std::fprintf(stderr, "\n");
+    // The frames and checkpoint on disk are the last good state; the summary says what failed.
+    finish("unstable");
+    summary["diagnosis"] = e.what();
+    out.writeSummary(summary);
+    throw;
+  }
+  if (progress) std::fprintf(stderr, "\n");
+  out.afterStep(scene_, modules_, true);
+  finish("completed");
+  for (const auto& m : metrics_) m->evaluate(scene_, wall(), summary["metrics"]);
+  summary["wall_time_s"] = wall();
+  out.writeSummary(summary);
+  for (const auto& m : metrics_) {
+    const std::string r = m->report(summary["metrics"]);
+    if (!r.empty()) std::cout << r;
+  }
+  return summary;
+}
+
+}  // namespace tlsph

@@ -1,0 +1,62 @@
+#pragma once
+// A configured run: builds the scene, the modules, the coupling manager and the outputs from a
+// validated case, then steps the time loop. Construction validates everything and creates no
+// file; `run` creates the output folder.
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "framework/input.hpp"
+#include "framework/metric.hpp"
+#include "framework/module.hpp"
+#include "framework/scene.hpp"
+
+namespace tlsph {
+
+class CouplingManager;
+class OutputManager;
+
+struct RunOptions {
+  std::string outDir = "out";
+  bool overwrite = false;       // replace an existing output folder
+  bool showProgress = true;     // progress lines (only on a terminal)
+};
+
+class Simulation {
+ public:
+  // `root` is the raw case (Input::loadFile). Throws InputError or SetupError.
+  explicit Simulation(const Input& root);
+  ~Simulation();
+
+  // What `tlsph check` prints: bodies, particle counts, modules, exchanges, estimated step and
+  // cost. Runs nothing.
+  void printPlan(std::ostream& os) const;
+  // Runs to the end time. Returns the summary that was written to <out>/summary.json. Throws
+  // InstabilityError after writing summary.json with status "unstable".
+  nlohmann::json run(const RunOptions& options);
+
+  Scene& scene() { return scene_; }
+  const std::vector<std::unique_ptr<Module>>& modules() const { return modules_; }
+  Module* module(const std::string& name) const;
+  CouplingManager& coupling() { return *coupling_; }
+
+ private:
+  void buildMaterialsAndBodies(const Input& root);
+  nlohmann::json baseSummary() const;
+
+  Input case_;
+  std::string caseName_;
+  Scene scene_;
+  std::vector<std::unique_ptr<Module>> modules_;
+  std::unique_ptr<CouplingManager> coupling_;
+  std::vector<std::unique_ptr<Metric>> metrics_;
+  Input output_;
+  Real startTime_, endTime_;
+  long maxSteps_;
+  Real progressInterval_;
+};
+
+}  // namespace tlsph

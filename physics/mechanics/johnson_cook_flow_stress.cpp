@@ -1,0 +1,67 @@
+// Johnson-Cook flow stress (method.md §2):
+//   sigma_y = (A + B ep^n) (1 + C ln(max(epdot/epdot0, 1))) (1 - Tstar^m),
+//   Tstar = clamp((T - Tref)/(Tmelt - Tref), 0, 1).
+#include <algorithm>
+#include <cmath>
+
+#include "physics/mechanics/flow_stress.hpp"
+
+namespace tlsph {
+namespace {
+
+class JohnsonCookFlowStress : public FlowStress {
+ public:
+  static Schema schema() {
+    Schema s("johnson-cook",
+             "Johnson-Cook flow stress (A + B ep^n)(1 + C ln(max(epdot/epdot0, 1)))(1 - T*^m).");
+    s.real("A", "Pa", "initial yield stress").positive();
+    s.real("B", "Pa", "hardening modulus").nonNegative();
+    s.real("n", "1", "hardening exponent").positive();
+    s.real("C", "1", "strain-rate coefficient").defaultValue(0.0).nonNegative();
+    s.real("reference_strain_rate", "1/s", "reference plastic strain rate epdot0")
+        .defaultValue(1.0).positive();
+    s.real("m", "1", "thermal softening exponent").defaultValue(1.0).positive();
+    s.real("reference_temperature", "K", "temperature below which there is no softening")
+        .defaultValue(293.15).nonNegative();
+    s.real("melt_temperature", "K", "melting temperature (sigma_y = 0 there)").positive();
+    return s;
+  }
+
+  explicit JohnsonCookFlowStress(const Input& in)
+      : A_(in.real("A")), B_(in.real("B")), n_(in.real("n")), C_(in.real("C")),
+        rate0_(in.real("reference_strain_rate")), m_(in.real("m")),
+        Tref_(in.real("reference_temperature")), Tmelt_(in.real("melt_temperature")) {
+    if (!(Tmelt_ > Tref_))
+      in.fail("melt_temperature", std::to_string(Tmelt_),
+              "a melt temperature above reference_temperature (" + std::to_string(Tref_) + " K)");
+  }
+
+  Value evaluate(Real ep, Real epdot, Real T) const override {
+    // Strain term; its derivative B n ep^(n-1) is infinite at ep = 0 for n < 1: capping it at a
+    // tiny strain keeps the Newton iteration of the return finite (it is bracketed anyway).
+    const Real e = std::max(ep, 0.0);
+    const Real epn = e > 0.0 ? std::pow(e, n_) : 0.0;
+    const Real strain = A_ + B_ * epn;
+    const Real dStrain = B_ * n_ * (e > 1e-12 ? epn / e : std::pow(1e-12, n_ - 1.0));
+    // Rate term.
+    Real rate = 1.0, dRate = 0.0;
+    if (C_ > 0.0 && epdot > rate0_) {
+      rate = 1.0 + C_ * std::log(epdot / rate0_);
+      dRate = C_ / epdot;
+    }
+    // Thermal term.
+    Real thermal = 1.0;
+    if (T > Tref_) {
+      const Real Tstar = std::min(1.0, (T - Tref_) / (Tmelt_ - Tref_));
+      thermal = 1.0 - std::pow(Tstar, m_);
+    }
+    return Value{strain * rate * thermal, dStrain * rate * thermal, strain * dRate * thermal};
+  }
+
+ private:
+  Real A_, B_, n_, C_, rate0_, m_, Tref_, Tmelt_;
+};
+
+}  // namespace
+TLSPH_REGISTER(FlowStressRegistry, JohnsonCookFlowStress, "johnson-cook")
+}  // namespace tlsph

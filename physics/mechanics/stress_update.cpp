@@ -1,0 +1,113 @@
+#include "physics/mechanics/stress_update.hpp"
+
+#include <cmath>
+
+namespace tlsph {
+namespace {
+
+Real smallestStretch(const Mat3& F) {
+  Eigen::SelfAdjointEigenSolver<Mat3> es;
+  es.computeDirect(F.transpose() * F, Eigen::EigenvaluesOnly);
+  return std::sqrt(std::max(es.eigenvalues()(0), 0.0));
+}
+
+}  // namespace
+
+Real StressUpdate::returnMapping(Real qTrial, Real ep, Real dt, Real T, Real& flowStress) const {
+  const FlowStress& flow = *m_.flowStress;
+  const Real G = m_.elastic.shearModulus;
+  // The yield test uses the static flow stress: the rate term of Johnson-Cook is >= 1.
+  const FlowStress::Value y0 = flow.evaluate(ep, 0.0, T);
+  if (qTrial <= y0.stress) {
+    flowStress = y0.stress;
+    return 0.0;
+  }
+  Real lo = 0.0, hi = qTrial / (3.0 * G);
+  Real dep = (qTrial - y0.stress) / (3.0 * G + y0.dStrain);  // linear-hardening first guess
+  if (!(dep > lo && dep < hi)) dep = 0.5 * (lo + hi);
+  Real sy = y0.stress;
+  for (int it = 0; it < 50; ++it) {
+    const FlowStress::Value y = flow.evaluate(ep + dep, dep / dt, T);
+    sy = y.stress;
+    const Real g = qTrial - 3.0 * G * dep - y.stress;
+    if (g > 0.0) lo = dep; else hi = dep;
+    const Real dg = -3.0 * G - y.dStrain - y.dRate / dt;
+    Real next = dep - g / dg;
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);  // Newton left the bracket
+    const Real change = std::abs(next - dep);
+    dep = next;
+    if (change <= 1e-12 * dep || hi - lo <= 1e-14 * hi) break;
+  }
+  flowStress = flow.stress(ep + dep, dep / dt, T);
+  (void)sy;
+  return dep;
+}
+
+StressUpdateResult StressUpdate::evaluate(const MaterialPoint& state, const Mat3& F,
+                                          Real T) const {
+  StressUpdateResult r;
+  r.J = F.determinant();
+  r.P = r.J * state.sigma * F.inverse().transpose();
+  r.plasticIncrement = 0.0;
+  r.flowStress = m_.flowStress->stress(state.plasticStrain, 0.0, T);
+  r.plasticWork = 0.0;
+  r.waveModulus =
+      m_.eos->tangentBulkModulus(r.J / state.thermalJacobian, state.energyDensity) +
+      4.0 / 3.0 * m_.elastic.shearModulus;
+  r.minStretch = smallestStretch(F);
+  return r;
+}
+
+StressUpdateResult StressUpdate::advance(MaterialPoint& s, const Mat3& F0, const Mat3& F1,
+                                         const Mat3& Fdot, Real dt, Real T,
+                                         Real thermalRate) const {
+  const Real G = m_.elastic.shearModulus;
+  const Mat3 I = Mat3::Identity();
+  // Velocity gradient at mid-step: l = Fdot F^{-1} with F = (F0 + F1)/2. For a rigid rotation
+  // this makes l exactly skew and the Hughes-Winget Q below exactly the rotation increment.
+  const Mat3 Fmid = 0.5 * (F0 + F1);
+  const Mat3 l = Fdot * Fmid.inverse();
+  Mat3 d = 0.5 * (l + l.transpose());
+  const Mat3 w = 0.5 * (l - l.transpose());
+  d -= thermalRate * I;  // thermal expansion is stress-free
+  s.thermalJacobian *= std::exp(3.0 * thermalRate * dt);
+
+  // Deviatoric stress: rotate with the spin (Hughes-Winget), then the elastic trial increment.
+  const Real p0 = -s.sigma.trace() / 3.0;
+  Mat3 dev = s.sigma + p0 * I;
+  const Mat3 Q = (I - 0.5 * dt * w).inverse() * (I + 0.5 * dt * w);
+  dev = Q * dev * Q.transpose();
+  const Mat3 dDev = d - (d.trace() / 3.0) * I;
+  dev += (2.0 * G * dt) * dDev;
+
+  StressUpdateResult r;
+  r.plasticIncrement = 0.0;
+  r.plasticWork = 0.0;
+  r.J = F1.determinant();
+  if (m_.flowStress->elastic()) {
+    r.flowStress = std::numeric_limits<Real>::infinity();
+  } else {
+    const Real qTrial = std::sqrt(1.5 * dev.squaredNorm());
+    Real sy;
+    const Real dep = returnMapping(qTrial, s.plasticStrain, dt, T, sy);
+    if (dep > 0.0) {
+      dev *= sy / qTrial;  // radial return onto the yield surface
+      s.plasticStrain += dep;
+      r.plasticIncrement = dep;
+      r.plasticWork = sy * dep * r.J;
+    }
+    r.flowStress = sy;
+  }
+
+  // Pressure from the EOS of the mechanical volume ratio; the energy term uses the energy at
+  // the start of the step (explicit in e, as explicit codes do).
+  const Real Jm = r.J / s.thermalJacobian;
+  const Real p = m_.eos->pressure(Jm, s.energyDensity) + s.pressureOffset;
+  s.sigma = dev - p * I;
+  r.P = r.J * s.sigma * F1.inverse().transpose();
+  r.waveModulus = m_.eos->tangentBulkModulus(Jm, s.energyDensity) + 4.0 / 3.0 * G;
+  r.minStretch = smallestStretch(F1);
+  return r;
+}
+
+}  // namespace tlsph

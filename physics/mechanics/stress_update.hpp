@@ -1,0 +1,53 @@
+#pragma once
+// The material point update of one particle over one step (method.md §2, paper eqs. 45-49):
+// hypoelastic Cauchy stress with the Jaumann rate, integrated with the Hughes-Winget rotation
+// (incrementally objective: a rigid rotation rotates the stress exactly), pressure from the
+// equation of state of the (mechanical) volume ratio, J2 radial return against
+// sigma_y(ep, epdot, T), and the first Piola-Kirchhoff stress P = J sigma F^{-T}.
+#include "physics/mechanics/mechanical_material.hpp"
+
+namespace tlsph {
+
+// The state a particle carries from step to step.
+struct MaterialPoint {
+  Mat3 sigma;              // Cauchy stress (Pa)
+  Real plasticStrain;      // ep (1)
+  Real thermalJacobian;    // volume ratio of free thermal expansion, exp(3 int alpha dT) (1)
+  Real energyDensity;      // internal energy per reference volume (J/m^3), for the EOS
+  Real pressureOffset;     // initial pressure not explained by the EOS (prescribed pre-stress)
+};
+
+// What one update produces besides the new state.
+struct StressUpdateResult {
+  Mat3 P;                  // first Piola-Kirchhoff stress (Pa)
+  Real J;                  // det F (1)
+  Real plasticIncrement;   // dep of this step (1)
+  Real flowStress;         // current sigma_y (Pa)
+  Real plasticWork;        // sigma_y dep J: plastic dissipation per reference volume (J/m^3)
+  Real waveModulus;        // tangent dilatational modulus K_t + 4G/3 (Pa), for the time step
+  Real minStretch;         // smallest principal stretch of F (1), for the time step
+};
+
+class StressUpdate {
+ public:
+  explicit StressUpdate(const MechanicalMaterial& material) : m_(material) {}
+
+  // Advances `state` over dt from F0 (start) to F1 (end); Fdot is the rate over the step
+  // (from the mid-step velocities). T is the material temperature (K) and thermalRate the
+  // linear thermal strain rate alpha dT/dt (1/s), subtracted from d.
+  StressUpdateResult advance(MaterialPoint& state, const Mat3& F0, const Mat3& F1,
+                             const Mat3& Fdot, Real dt, Real T, Real thermalRate) const;
+
+  // P and the wave data of a state without advancing it (at t = 0).
+  StressUpdateResult evaluate(const MaterialPoint& state, const Mat3& F, Real T) const;
+
+  // Plastic strain increment of the J2 radial return: solves
+  //   q_trial - 3 G dep = sigma_y(ep + dep, dep / dt, T)
+  // by Newton's method safeguarded by bisection on [0, q_trial / 3G]. Returns 0 if elastic.
+  Real returnMapping(Real qTrial, Real ep, Real dt, Real T, Real& flowStress) const;
+
+ private:
+  const MechanicalMaterial& m_;
+};
+
+}  // namespace tlsph

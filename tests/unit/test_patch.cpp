@@ -1,0 +1,77 @@
+// Patch test of the corrected gradient (method.md §1): for any affine map x = A X + b the
+// corrected deformation gradient is A exactly (to round-off) at every particle, free-surface,
+// edge and corner particles included. This is the consistency the total-Lagrangian scheme
+// relies on; the reference is the exact gradient of the affine map.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "framework/body.hpp"
+#include "framework/geometry.hpp"
+
+using namespace tlsph;
+
+namespace {
+Body makeBody(const std::string& geometryYaml, double spacing, double ratio, KernelType kernel) {
+  auto geo = GeometryRegistry::instance().create(Input::loadString(geometryYaml));
+  Input mat = Input::loadString("name: m\ndensity: 1000\n").validated(Body::materialSchema());
+  Body b("b", geo->fill(spacing), spacing, ratio, kernel, mat, 293.15);
+  b.buildReference();
+  return b;
+}
+
+void checkAffine(Body& b, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  Mat3 A;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) A(r, c) = (r == c ? 1.0 : 0.0) + u(rng);
+  const Vec3 t(u(rng), u(rng), u(rng));
+  for (std::size_t i = 0; i < b.size(); ++i) b.x()[i] = A * b.X()[i] + t;
+  double worst = 0;
+  for (Index i = 0; i < static_cast<Index>(b.size()); ++i) {
+    const Mat3 F = b.gradient().vectorGradient(i, b.x(), b.V(), b.graph());
+    worst = std::max(worst, (F - A).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst, 1e-12) << "worst entry error of F over all particles";
+}
+}  // namespace
+
+TEST(PatchTest, AffineMapGivesExactGradientInBox) {
+  Body b = makeBody("type: box\nmin: [0, 0, 0]\nmax: [4e-3, 3e-3, 2e-3]\n", 0.5e-3, 1.5,
+                    KernelType::WendlandC2);
+  checkAffine(b, 1);
+  checkAffine(b, 2);
+}
+
+TEST(PatchTest, AffineMapGivesExactGradientInCylinderWithCubicSpline) {
+  Body b = makeBody("type: cylinder\nradius: 2e-3\nlength: 5e-3\naxis: [1, 1, 0]\n", 0.4e-3, 1.3,
+                    KernelType::CubicSpline);
+  checkAffine(b, 3);
+}
+
+// The correction matrix of a corner particle is far from the identity (half its neighbourhood
+// is missing) yet the gradient is exact: this is what the correction is for.
+TEST(PatchTest, CornerParticleCorrectionIsNontrivial) {
+  Body b = makeBody("type: box\nmin: [0, 0, 0]\nmax: [2e-3, 2e-3, 2e-3]\n", 0.5e-3, 1.5,
+                    KernelType::WendlandC2);
+  EXPECT_GT((b.gradient().Linv[0] - Mat3::Identity()).norm(), 0.5);
+}
+
+// A body one particle thick has a singular correction matrix: the error names the particle and
+// its neighbour count.
+TEST(PatchTest, SingularCorrectionIsReported) {
+  auto geo = GeometryRegistry::instance().create(
+      Input::loadString("type: box\nmin: [0, 0, 0]\nmax: [4e-3, 4e-3, 0.5e-3]\n"));
+  Input mat = Input::loadString("name: m\ndensity: 1000\n").validated(Body::materialSchema());
+  Body b("plate", geo->fill(0.5e-3), 0.5e-3, 1.5, KernelType::WendlandC2, mat, 293.15);
+  try {
+    b.buildReference();
+    FAIL() << "expected a SetupError";
+  } catch (const SetupError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("particle 0"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("neighbours"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("plate"), std::string::npos) << msg;
+  }
+}

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# One idempotent set-up for a fresh Debian 12 machine (as root): installs the Debian packages
+# tlsph needs if any is missing, configures the Release build once and builds incrementally.
+# When everything is already there it only runs an up-to-date `cmake --build` (a few seconds).
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build="${TLSPH_BUILD_DIR:-$root/build}"
+
+packages=(
+  cmake g++ make pkg-config
+  libsundials-dev libeigen3-dev libhdf5-dev libvtk9-dev
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  python3 python3-numpy python3-matplotlib
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "tlsph setup: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+fi
+cmake --build "$build" -j"$(nproc)" 2>&1 | grep -vE '^\[ *[0-9]+%\]|^Consolidate|^Scanning|^Built target' || true
+# The grep above only quiets progress lines; the build's own status decides.
+cmake --build "$build" -j"$(nproc)" >/dev/null
