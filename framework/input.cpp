@@ -268,13 +268,12 @@ void Input::fail(const std::string& key, const std::string& found,
 }
 
 Real Input::number(const YAML::Node& v, const ParamSpec& s, const std::string& key) const {
-  YAML::Node value = v;
-  std::string unit = s.unit;
   Real factor = 1.0, offset = 0.0;
+  if (v.IsMap() && (!v["value"] || !v["unit"] || v.size() != 2))
+    fail(key, yamlText(v), s.expected() + " or {value: number, unit: \"" + s.unit + "\"}");
+  // Copy-constructed, never assigned: assigning a yaml-cpp node writes through to the tree.
+  const YAML::Node value = v.IsMap() ? v["value"] : v;
   if (v.IsMap()) {  // {value: 25.4, unit: mm}
-    if (!v["value"] || !v["unit"] || v.size() != 2)
-      fail(key, yamlText(v), s.expected() + " or {value: number, unit: \"" + s.unit + "\"}");
-    value = v["value"];
     std::string given = v["unit"].as<std::string>();
     if (given != s.unit) {
       auto it = unitTable().find(given);

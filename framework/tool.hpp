@@ -26,6 +26,7 @@ class Tool {
   Real temperature() const { return temperature_; }     // K
   Real friction() const { return friction_; }           // Coulomb coefficient; < 0 = sticking
   void move(Real dt) { displacement_ += velocity_ * dt; }
+  void setDisplacement(const Vec3& d) { displacement_ = d; }  // restart from a checkpoint
 
   // Reaction force on the tool, summed over the contact forces of the current step (N).
   Vec3 force = Vec3::Zero();

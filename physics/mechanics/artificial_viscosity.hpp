@@ -1,0 +1,43 @@
+#pragma once
+// Monaghan-type artificial bulk viscosity on approaching pairs, in the current configuration
+// (method.md §2). For x_ij = x_i - x_j, v_ij = v_i - v_j with v_ij . x_ij < 0:
+//   mu_ij = h v_ij . x_ij / (|x_ij|^2 + 0.01 h^2),
+//   Pi_ij = (-alpha c_ij mu_ij + beta mu_ij^2) / rho_ij,
+//   f_i   = m_i m_j Pi_ij |dW/dr(|X_ij|)| x_ij / |x_ij|,   f_j = -f_i,
+// with c_ij, rho_ij the pair means of the current sound speed and density (rho0 / J). The kernel
+// slope is the reference one (total Lagrangian). The force is central and antisymmetric, so it
+// conserves linear and angular momentum, and it only dissipates (f . v_ij <= 0).
+//
+// Defaults alpha = 1, beta = 0: the linear term is what smears a shock over a few particles in
+// solids (the values of Ganzenmuller's and LAMMPS smd/tlsph impact examples); the quadratic term
+// matters for strong gas-dynamic shocks, not for metal impact at a few hundred m/s.
+#include <vector>
+
+#include "framework/body.hpp"
+
+namespace tlsph {
+
+class ArtificialViscosity {
+ public:
+  ArtificialViscosity() = default;
+  ArtificialViscosity(const Body& body, Real alpha, Real beta);
+
+  bool active() const { return !slope_.empty(); }
+
+  // Force on i from its k-th pair: xij = x_i - x_j, vij = v_i - v_j; c, rho pair means.
+  Vec3 pairForce(Offset k, Real mi, Real mj, const Vec3& xij, const Vec3& vij, Real c,
+                 Real rho) const {
+    const Real dot = vij.dot(xij);
+    if (dot >= 0.0) return Vec3::Zero();
+    const Real r2 = xij.squaredNorm();
+    const Real mu = h_ * dot / (r2 + 0.01 * h_ * h_);
+    const Real Pi = (-alpha_ * c * mu + beta_ * mu * mu) / rho;
+    return (mi * mj * Pi * slope_[k] / std::sqrt(r2)) * xij;
+  }
+
+ private:
+  Real alpha_ = 0.0, beta_ = 0.0, h_ = 0.0;
+  std::vector<Real> slope_;  // |dW/dr| at |X_ij| per directed pair (1/m^4)
+};
+
+}  // namespace tlsph

@@ -1,0 +1,38 @@
+#pragma once
+// The mechanical energy balance of a run (all in J, summed over the bodies):
+//   E_kin + E_int + E_hg + E_visc + E_contact = E_kin0 + W_tools + W_bc
+// E_int is integrated on the material side, sum V (P^n + P^{n+1})/2 : Fdot dt, and splits into
+// the plastic dissipation sum sigma_y dep J V and the stored (elastic) part. The other terms are
+// the work absorbed by the hourglass, viscous and contact forces (the trapezoidal work
+// dt v^{n+1/2} . (f^n + f^{n+1})/2, the one that matches the kick-drift-kick update), the work
+// of the tools (contact force times tool velocity) and of the velocity constraints.
+// The balance error is |E_kin + E_int + E_hg + E_visc + E_contact - E_kin0 - W_tools - W_bc|
+// divided by the largest energy put in so far, max(E_kin0 + W_tools + W_bc).
+// Kinetic energy uses the inertial (mass-scaled) masses: with mass scaling the run conserves
+// that energy, and kinetic_internal_ratio shows whether it stays small in quasi-static runs.
+#include <nlohmann/json.hpp>
+
+#include "framework/history.hpp"
+
+namespace tlsph {
+
+struct EnergyAccount {
+  Real kinetic = 0.0, initialKinetic = 0.0;
+  Real internal = 0.0, plastic = 0.0;
+  Real hourglass = 0.0, viscous = 0.0, contact = 0.0;
+  Real toolWork = 0.0, bcWork = 0.0;
+  Real maxInput = 0.0;
+
+  Real elastic() const { return internal - plastic; }
+  Real input() const { return initialKinetic + toolWork + bcWork; }
+  Real imbalance() const {
+    return kinetic + internal + hourglass + viscous + contact - input();
+  }
+  Real balanceError() const;
+  void updateMaxInput() { maxInput = std::max(maxInput, std::abs(input())); }
+
+  void record(HistoryRow& row) const;
+  nlohmann::json summary() const;
+};
+
+}  // namespace tlsph

@@ -1,0 +1,47 @@
+#pragma once
+// Hourglass (zero-energy mode) control of Ganzenmuller (2015, "An hourglass control algorithm
+// for Lagrangian Smooth Particle Hydrodynamics", CMAME 286). The corrected TL gradient does not
+// see modes with F = I at every particle (a checkerboard on a lattice is one). Per pair, the
+// separation predicted by the deformation gradients, (F_i + F_j)/2 X_ij, is compared with the
+// actual one x_ij; the error projected on the pair direction drives a penalty force along the
+// pair:
+//   delta_ij = ((F_i + F_j) X_ij - 2 x_ij) . x_ij / |x_ij|     (= delta_i + delta_j of the paper)
+//   f_i     = -(alpha/2) E V_i V_j W(|X_ij|) / |X_ij|^2 * delta_ij * x_ij / |x_ij|,   f_j = -f_i
+// with X_ij = X_j - X_i, x_ij = x_j - x_i. The force is along the pair and antisymmetric, so
+// linear and angular momentum are conserved; it vanishes for any affine motion.
+//
+// alpha is dimensionless. Default 10: in our scaling the summed hourglass stiffness of a
+// particle is about alpha/10 * E * dr (it is the E * spacing stiffness of a lattice spring times
+// alpha / 10 for h = 1.2 dr), so alpha = 10 gives a restoring frequency of the spurious mode
+// comparable to the highest physical one (the mode is suppressed within a few wave transits)
+// while staying inside the explicit stability limit at cfl 0.3; Ganzenmuller reports good
+// results for alpha between 1 and 50 (LAMMPS smd/tlsph examples use 10).
+#include <vector>
+
+#include "framework/body.hpp"
+
+namespace tlsph {
+
+class HourglassControl {
+ public:
+  HourglassControl() = default;
+  // alpha: dimensionless coefficient; E: Young's modulus of the body (Pa).
+  HourglassControl(const Body& body, Real alpha, Real youngsModulus);
+
+  bool active() const { return !coef_.empty(); }
+
+  // Force on i from its k-th pair (i, j): Fi, Fj deformation gradients, Xij = X_j - X_i,
+  // xij = x_j - x_i.
+  Vec3 pairForce(Offset k, const Mat3& Fi, const Mat3& Fj, const Vec3& Xij,
+                 const Vec3& xij) const {
+    const Real r2 = xij.squaredNorm();
+    if (!(r2 > 0.0)) return Vec3::Zero();
+    const Real delta_r = ((Fi + Fj) * Xij - 2.0 * xij).dot(xij);  // delta_ij * |x_ij|
+    return (-coef_[k] * delta_r / r2) * xij;
+  }
+
+ private:
+  std::vector<Real> coef_;  // (alpha/2) E V_i V_j W(|X_ij|) / |X_ij|^2 per directed pair (N/m)
+};
+
+}  // namespace tlsph

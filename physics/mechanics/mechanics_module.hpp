@@ -1,0 +1,83 @@
+#pragma once
+// The mechanics module: corrected total-Lagrangian SPH for elastic-plastic solids (method.md
+// §2), explicit kick-drift-kick (velocity Verlet) time integration, rigid-tool contact,
+// velocity boundary conditions and an energy balance.
+//
+// One step (advance), for every body it acts on:
+//   1. kick   v^{n+1/2} = v^n + dt/2 f^n / m, then the prescribed velocity components;
+//   2. drift  x^{n+1} = x^n + dt v^{n+1/2}; the tools move to t + dt;
+//   3. F^{n+1}, Fdot^{n+1/2} (corrected gradient), stress update (Jaumann, EOS, radial return),
+//      P = J sigma F^{-T};
+//   4. forces f^{n+1}: stress + hourglass + viscosity, then contact with the tools;
+//   5. kick   v^{n+1} = v^{n+1/2} + dt/2 f^{n+1} / m, then the prescribed components;
+//   6. energy account.
+//
+// Fields declared on each body (the contract with the coupling layer):
+//   velocity (m/s), deformation_gradient (1), cauchy_stress (Pa), plastic_strain (1),
+//   plastic_strain_increment (1, dep of the last step), plastic_strain_rate (1/s),
+//   flow_stress (Pa), material_temperature (K, read by the flow stress; initial = the body's
+//   initial temperature; the coupling layer writes it), thermal_strain_rate (1/s, alpha dT/dt,
+//   written by the coupling layer, default 0), jacobian (1).
+// Initial velocity: the module's `initial_velocity` list, or write the velocity field after
+// construction and before initialize() (the cauchy_stress field likewise for a pre-stress).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "framework/module.hpp"
+#include "physics/mechanics/deformation_gradient.hpp"
+#include "physics/mechanics/energy_accounting.hpp"
+#include "physics/mechanics/internal_force.hpp"
+#include "physics/mechanics/mechanical_material.hpp"
+#include "physics/mechanics/stress_update.hpp"
+#include "physics/mechanics/tool_contact.hpp"
+#include "physics/mechanics/velocity_bc.hpp"
+
+namespace tlsph {
+
+namespace field {
+inline constexpr const char* kVelocity = "velocity";
+inline constexpr const char* kDeformationGradient = "deformation_gradient";
+inline constexpr const char* kCauchyStress = "cauchy_stress";
+inline constexpr const char* kPlasticStrain = "plastic_strain";
+inline constexpr const char* kPlasticStrainIncrement = "plastic_strain_increment";
+inline constexpr const char* kPlasticStrainRate = "plastic_strain_rate";
+inline constexpr const char* kFlowStress = "flow_stress";
+inline constexpr const char* kMaterialTemperature = "material_temperature";
+inline constexpr const char* kThermalStrainRate = "thermal_strain_rate";
+inline constexpr const char* kJacobian = "jacobian";
+}  // namespace field
+
+class MechanicsModule : public Module {
+ public:
+  MechanicsModule(const Input& validated, Scene& scene);
+  ~MechanicsModule() override;
+  static Schema schema();
+
+  std::string name() const override { return "mechanics"; }
+  void initialize(Scene& scene) override;
+  Real stableStep(const Scene& scene) const override;
+  void advance(Scene& scene, Real t, Real dt) override;
+  void checkState(const Scene& scene) const override;
+  void recordHistory(const Scene& scene, HistoryRow& row) const override;
+  void writeSummary(nlohmann::json& summary) const override;
+
+  const EnergyAccount& energy() const { return energy_; }
+  long steps() const { return steps_; }
+
+ private:
+  struct BodyState;
+  void computeForces(BodyState& b, const Scene& scene, Real dt);
+  void kick(BodyState& b, Real halfDt);
+
+  Real cfl_, hourglassAlpha_, viscosityAlpha_, viscosityBeta_, massScaling_;
+  ContactParameters contact_;
+  std::vector<std::unique_ptr<BodyState>> bodies_;
+  EnergyAccount energy_;
+  std::vector<Vec3> toolSumPrev_;  // per tool: contact force on the bodies at the last step
+  long steps_ = 0;
+  Real lastDt_ = 0.0;
+  bool initialized_ = false;
+};
+
+}  // namespace tlsph

@@ -1,0 +1,48 @@
+#pragma once
+// Penalty contact between the particles of a body and the rigid tools (method.md §2).
+// A particle is a sphere of radius gap * spacing around its centre; with d the signed distance
+// of the centre to the tool surface and n the tool's outward normal, the penetration is
+// delta = gap * spacing - d > 0 and the normal force on the particle is
+//   f_n = k delta (+ damping 2 zeta sqrt(k m) times the approach speed),  k = penalty E spacing.
+// Stability: the contact spring of one particle has frequency sqrt(k/m) = sqrt(penalty E/rho)
+// / spacing; with dt = cfl h / c_d this is omega dt ~ cfl (h/dr) sqrt(penalty) << 2 for
+// penalty ~ 1, so the penalty is stable at the explicit step. Under a contact pressure p the
+// penetration is p/(penalty E) spacing, below 1 % of the spacing for metals up to ~2 GPa.
+// Tangential: Coulomb friction on the tangential velocity relative to the tool, capped by the
+// force that stops the sliding within one step; sticking (friction -1) applies that force
+// always, holding the tangential velocity at the tool's.
+#include <memory>
+#include <vector>
+
+#include "framework/tool.hpp"
+
+namespace tlsph {
+
+struct ContactParameters {
+  Real penalty = 1.0;   // k = penalty * E * spacing (1)
+  Real gap = 0.5;       // contact radius of a particle, in spacings (1)
+  Real damping = 0.0;   // normal damping, fraction of critical (1)
+};
+
+class ToolContact {
+ public:
+  ToolContact() = default;
+  ToolContact(ContactParameters p, Real youngsModulus, Real spacing)
+      : p_(p), k_(p.penalty * youngsModulus * spacing), radius_(p.gap * spacing) {}
+
+  // Contact forces on the particles against all tools into fContact (overwritten); toolSum
+  // (3 per tool) receives the sum of the forces each tool exerts on the particles. Returns the
+  // number of particles in contact.
+  long compute(const std::vector<std::unique_ptr<Tool>>& tools, const std::vector<Vec3>& x,
+               const std::vector<Vec3>& v, const std::vector<Real>& mass, Real dt,
+               std::vector<Vec3>& fContact, Real* toolSum) const;
+
+  Real stiffness() const { return k_; }
+  Real radius() const { return radius_; }
+
+ private:
+  ContactParameters p_;
+  Real k_ = 0.0, radius_ = 0.0;
+};
+
+}  // namespace tlsph

@@ -1,0 +1,79 @@
+#include "physics/mechanics/velocity_bc.hpp"
+
+#include <algorithm>
+
+namespace tlsph {
+
+Schema VelocityConstraints::schema() {
+  Schema s("velocity-bc",
+           "Prescribed velocity of a particle set: some components (vx, vy, vz), the whole "
+           "vector (velocity), or fixed (all zero).");
+  s.string("body", "name of the body");
+  s.string("set", "particle set of the body (see the body's sets; 'all' is every particle)")
+      .defaultValue("all");
+  s.real("vx", "m/s", "prescribed x velocity").optional();
+  s.real("vy", "m/s", "prescribed y velocity").optional();
+  s.real("vz", "m/s", "prescribed z velocity").optional();
+  s.vec3("velocity", "m/s", "prescribed velocity vector (all three components)").optional();
+  s.boolean("fixed", "hold the set at rest (all components zero)").defaultValue("false");
+  return s;
+}
+
+void VelocityConstraints::add(const Body& body, const Input& e) {
+  std::uint8_t mask = 0;
+  Vec3 value = Vec3::Zero();
+  const char* keys[3] = {"vx", "vy", "vz"};
+  int forms = 0;
+  for (int c = 0; c < 3; ++c)
+    if (e.has(keys[c])) {
+      mask |= 1u << c;
+      value[c] = e.real(keys[c]);
+    }
+  if (mask) ++forms;
+  if (e.has("velocity")) {
+    ++forms;
+    mask = 7;
+    value = e.vec3("velocity");
+  }
+  if (e.boolean("fixed")) {
+    ++forms;
+    mask = 7;
+    value.setZero();
+  }
+  if (forms != 1)
+    e.fail("", forms == 0 ? "no prescribed component" : "more than one of vx/vy/vz, velocity, fixed",
+           "exactly one of: some of vx, vy, vz; velocity: [x, y, z]; fixed: true");
+  for (Index i : body.set(e.string("set"), e, "set")) {
+    if (!mask_[i]) constrained_.push_back(i);
+    mask_[i] |= mask;
+    for (int c = 0; c < 3; ++c)
+      if (mask & (1u << c)) value_[i][c] = value[c];
+  }
+  std::sort(constrained_.begin(), constrained_.end());
+  count_ = constrained_.size();
+}
+
+void VelocityConstraints::apply(std::vector<Vec3>& v) const {
+  const std::size_t n = constrained_.size();
+#pragma omp parallel for schedule(static) if (n > 4096)
+  for (std::size_t a = 0; a < n; ++a) {
+    const Index i = constrained_[a];
+    for (int c = 0; c < 3; ++c)
+      if (mask_[i] & (1u << c)) v[i][c] = value_[i][c];
+  }
+}
+
+Real VelocityConstraints::reactionPower(const std::vector<Vec3>& v,
+                                        const std::vector<Vec3>& force) const {
+  Real p = 0.0;
+  const std::size_t n = constrained_.size();
+#pragma omp parallel for schedule(static) reduction(+ : p) if (n > 4096)
+  for (std::size_t a = 0; a < n; ++a) {
+    const Index i = constrained_[a];
+    for (int c = 0; c < 3; ++c)
+      if (mask_[i] & (1u << c)) p -= v[i][c] * force[i][c];
+  }
+  return p;
+}
+
+}  // namespace tlsph

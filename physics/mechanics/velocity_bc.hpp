@@ -1,0 +1,42 @@
+#pragma once
+// Prescribed-velocity boundary conditions on particle sets: each entry of the module's
+// `boundary_conditions` list names a body and a particle set and prescribes some velocity
+// components (vx, vy, vz), the whole vector (velocity) or all zero (fixed: true). The
+// constrained components are set after every kick, so the particles move exactly with the
+// prescribed velocity; the reaction force of the constraint is minus the other forces on those
+// components, and its work is the BC work of the energy balance.
+#include <cstdint>
+#include <vector>
+
+#include "framework/body.hpp"
+
+namespace tlsph {
+
+class VelocityConstraints {
+ public:
+  VelocityConstraints() = default;
+  explicit VelocityConstraints(std::size_t n) : mask_(n, 0), value_(n, Vec3::Zero()) {}
+
+  // Schema of one entry of `boundary_conditions`.
+  static Schema schema();
+  // Adds a validated entry whose body is `body` (the caller matched the body name).
+  void add(const Body& body, const Input& entry);
+
+  bool empty() const { return count_ == 0; }
+  // Bit c of mask(i) is set when component c of particle i is prescribed.
+  std::uint8_t mask(Index i) const { return mask_[i]; }
+  const Vec3& value(Index i) const { return value_[i]; }
+
+  // Imposes the prescribed components on v.
+  void apply(std::vector<Vec3>& v) const;
+  // Power of the constraint reaction: sum over constrained components of v_c * (-f_c) (W).
+  Real reactionPower(const std::vector<Vec3>& v, const std::vector<Vec3>& force) const;
+
+ private:
+  std::vector<std::uint8_t> mask_;
+  std::vector<Vec3> value_;
+  std::vector<Index> constrained_;  // particles with any prescribed component
+  std::size_t count_ = 0;
+};
+
+}  // namespace tlsph

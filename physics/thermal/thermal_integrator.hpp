@@ -1,0 +1,72 @@
+#pragma once
+// Time integrators of the temperature ODE dT/dt = g(t, T) (method.md §3), swappable by name
+// from one line of the case file, e.g. `integrator: {type: arkode-dirk, rtol: 1e-6}`.
+// Only the arkode_*.cpp files include SUNDIALS: the rest of tlsph sees this interface.
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "framework/registry.hpp"
+
+namespace tlsph {
+
+// The right-hand side of the temperature ODE, as the thermal module provides it. The ODE has
+// the structure C dT/dt = -A T + b(t, T) with C the lumped heat capacity (diagonal, > 0), A the
+// symmetric positive semi-definite conduction (+ linear surface exchange) operator and b the
+// sources. Rows of prescribed-temperature particles are dT/dt = 0: their Jacobian rows AND
+// columns are dropped so that the Jacobian stays symmetric in the C inner product.
+class ThermalRhs {
+ public:
+  virtual ~ThermalRhs() = default;
+  virtual std::size_t size() const = 0;
+  // Full right-hand side g = gImplicit + gExplicit.
+  virtual void rhs(Real t, const Real* T, Real* dTdt) = 0;
+  // The stiff part (conduction, convection, contact: linear in T) and the rest (sources,
+  // prescribed fluxes), for IMEX splitting.
+  virtual void rhsImplicit(Real t, const Real* T, Real* dTdt) = 0;
+  virtual void rhsExplicit(Real t, const Real* T, Real* dTdt) = 0;
+  // J v with J = d gImplicit / dT at T (properties frozen at T: exact when they are constant).
+  virtual void jacobianTimes(Real t, const Real* T, const Real* v, Real* Jv) = 0;
+  // The diagonal of J (<= 0), for the Jacobi preconditioner.
+  virtual void jacobianDiagonal(Real t, const Real* T, Real* diag) = 0;
+  // The lumped heat capacity C_i = m_i c(T_i) (J/K): J = -C^-1 A is symmetric in the inner
+  // product weighted by C, which the implicit integrators use to keep PCG applicable.
+  virtual void capacity(const Real* T, Real* C) = 0;
+  // A sufficient forward-Euler stability limit at T (s): 1 / max_i(|J_ii| + sum_j |J_ij|) by
+  // Gershgorin's theorem, since every eigenvalue of J lies in [-2 max_i |J_ii|, 0].
+  virtual Real explicitStableStep(const Real* T) = 0;
+  // True when g is linear in T (constant properties): implicit solvers need one Newton step.
+  virtual bool linear() const = 0;
+  // For error messages: which body, particle and position entry i of T is.
+  virtual std::string describe(std::size_t i) const = 0;
+};
+
+struct IntegratorStats {
+  long steps = 0;
+  long rhsEvaluations = 0;
+  long linearIterations = 0;
+  long nonlinearIterations = 0;
+  long failedSteps = 0;  // error-test and convergence failures
+  long resets = 0;
+  nlohmann::json toJson() const;
+};
+
+class ThermalIntegrator {
+ public:
+  static constexpr const char* category = "thermal-integrator";
+  virtual ~ThermalIntegrator() = default;
+  virtual std::string name() const = 0;
+  // Advances T from t to t + dt. T may have been changed outside (e.g. adiabatic heating)
+  // since the last call: integrators with history detect that and restart from T.
+  virtual void advance(ThermalRhs& rhs, Real t, Real dt, std::vector<Real>& T) = 0;
+  // Tells the integrator that the problem itself changed (e.g. the deformation changed the
+  // conduction operator): restarting is optional for one-step methods, so this is a hint.
+  virtual void problemChanged() {}
+  virtual IntegratorStats stats() const = 0;
+  virtual nlohmann::json summary() const;
+};
+
+using ThermalIntegratorRegistry = Registry<ThermalIntegrator>;
+
+}  // namespace tlsph
