@@ -1,5 +1,7 @@
 #include "coupling/coupling_manager.hpp"
 
+#include "coupling/exchange_order.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <ostream>
@@ -61,6 +63,7 @@ void CouplingManager::initialize(Scene& scene) {
     }
   }
   exchanges_ = std::move(kept);
+  orderByDataFlow(exchanges_);
 }
 
 Real CouplingManager::proposeStep(const Scene& scene) const {

@@ -1,0 +1,455 @@
+#include "physics/mechanics/mechanics_module.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "framework/errors.hpp"
+
+namespace tlsph {
+
+TLSPH_REGISTER(ModuleRegistry, MechanicsModule, "mechanics")
+
+struct MechanicsModule::BodyState {
+  Body* body = nullptr;
+  MechanicalMaterial material;
+  DeformationGradient kinematics;
+  InternalForce internal;
+  ToolContact contact;
+  VelocityConstraints constraints;
+
+  // Fields of the body (declared by this module).
+  std::vector<Vec3>* v;
+  std::vector<Mat3>* F;
+  std::vector<Mat3>* sigma;
+  std::vector<Real>* ep;
+  std::vector<Real>* dep;
+  std::vector<Real>* epRate;
+  std::vector<Real>* sigmaY;
+  std::vector<Real>* T;
+  std::vector<Real>* thermalRate;
+  std::vector<Real>* J;
+
+  // Private per-particle state.
+  std::vector<Mat3> P, B;                 // first Piola-Kirchhoff stress, V P L^{-1}
+  std::vector<Real> mass;                 // inertial mass (mass scaling applied)
+  std::vector<Real> c, rho, minStretch;   // sound speed, current density, smallest stretch
+  std::vector<Real> thermalJ, energyDensity, pressureOffset;
+  ParticleForces forces;                  // f^{n+1} (stress + hourglass + viscosity)
+  std::vector<Vec3> contactForce;         // contact part
+  std::vector<Vec3> total;                // all forces
+  std::vector<Real> toolSum;              // 3 per tool, this body's contact force sums
+};
+
+namespace {
+
+std::vector<std::string> splitNames(const std::string& s) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char ch : s + ",") {
+    if (ch == ',' || ch == ' ') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += ch;
+    }
+  }
+  return out;
+}
+
+Schema initialVelocitySchema() {
+  Schema s("initial-velocity", "Initial velocity of a particle set of a body.");
+  s.string("body", "name of the body");
+  s.string("set", "particle set of the body").defaultValue("all");
+  s.vec3("velocity", "m/s", "initial velocity");
+  return s;
+}
+
+}  // namespace
+
+Schema MechanicsModule::schema() {
+  Schema s("mechanics",
+           "Corrected total-Lagrangian SPH solid mechanics: hypoelastic-plastic stress (Jaumann "
+           "rate, J2 radial return), hourglass control, artificial viscosity, explicit "
+           "kick-drift-kick time integration, penalty contact with rigid tools.");
+  s.string("bodies", "bodies this module moves: 'all', or names separated by commas")
+      .defaultValue("all");
+  s.real("cfl", "1", "Courant number C of the stable step dt = C min(h_i / (c_i + |v_i|))")
+      .defaultValue(0.3).positive().atMost(1.0);
+  s.real("hourglass_coefficient", "1",
+         "Ganzenmuller hourglass control coefficient alpha (0 switches it off)")
+      .defaultValue(10.0).nonNegative();
+  s.real("viscosity_alpha", "1", "linear Monaghan artificial viscosity coefficient")
+      .defaultValue(1.0).nonNegative();
+  s.real("viscosity_beta", "1", "quadratic Monaghan artificial viscosity coefficient")
+      .defaultValue(0.0).nonNegative();
+  s.real("mass_scaling", "1",
+         "factor on the inertial masses (quasi-static runs; the step grows with its square "
+         "root). Watch kinetic_internal_ratio in history.csv")
+      .defaultValue(1.0).atLeast(1.0);
+  s.real("contact_penalty", "1",
+         "contact stiffness k = contact_penalty * E * spacing of the body").defaultValue(1.0)
+      .positive();
+  s.real("contact_gap", "1", "contact radius of a particle, in particle spacings")
+      .defaultValue(0.5).nonNegative();
+  s.real("contact_damping", "1", "normal contact damping, as a fraction of critical")
+      .defaultValue(0.0).nonNegative().atMost(1.0);
+  s.sectionList("boundary_conditions",
+                "prescribed velocities of particle sets (body, set, vx/vy/vz, velocity or fixed)")
+      .defaultValue("[]").documentedBy("velocity-bc");
+  s.sectionList("initial_velocity", "initial velocities of particle sets (body, set, velocity)")
+      .defaultValue("[]").documentedBy("initial-velocity");
+  return s;
+}
+
+MechanicsModule::~MechanicsModule() = default;
+
+MechanicsModule::MechanicsModule(const Input& in, Scene& scene)
+    : cfl_(in.real("cfl")),
+      hourglassAlpha_(in.real("hourglass_coefficient")),
+      viscosityAlpha_(in.real("viscosity_alpha")),
+      viscosityBeta_(in.real("viscosity_beta")),
+      massScaling_(in.real("mass_scaling")) {
+  contact_.penalty = in.real("contact_penalty");
+  contact_.gap = in.real("contact_gap");
+  contact_.damping = in.real("contact_damping");
+
+  std::vector<Body*> selected;
+  const std::string names = in.string("bodies");
+  if (names == "all") {
+    for (auto& b : scene.bodies) selected.push_back(b.get());
+  } else {
+    for (const auto& n : splitNames(names)) selected.push_back(&scene.body(n, in, "bodies"));
+  }
+
+  const std::string owner = "mechanics";
+  for (Body* body : selected) {
+    auto b = std::make_unique<BodyState>();
+    b->body = body;
+    b->material = MechanicalMaterial::fromBody(*body);
+    if (body->graph().numParticles() != body->size()) body->buildReference();
+    const std::size_t n = body->size();
+    FieldStore& f = body->fields;
+    b->v = &f.declare<Vec3>(field::kVelocity, owner, "m/s", Vec3::Zero());
+    b->F = &f.declare<Mat3>(field::kDeformationGradient, owner, "1", Mat3::Identity());
+    b->sigma = &f.declare<Mat3>(field::kCauchyStress, owner, "Pa", Mat3::Zero());
+    b->ep = &f.declare<Real>(field::kPlasticStrain, owner, "1", 0.0);
+    b->dep = &f.declare<Real>(field::kPlasticStrainIncrement, owner, "1", 0.0, false);
+    b->epRate = &f.declare<Real>(field::kPlasticStrainRate, owner, "1/s", 0.0);
+    b->sigmaY = &f.declare<Real>(field::kFlowStress, owner, "Pa", 0.0);
+    b->T = &f.declare<Real>(field::kMaterialTemperature, owner, "K", body->initialTemperature(),
+                            false);
+    b->thermalRate = &f.declare<Real>(field::kThermalStrainRate, owner, "1/s", 0.0, false);
+    b->J = &f.declare<Real>(field::kJacobian, owner, "1", 1.0);
+
+    const ElasticConstants& el = b->material.elastic;
+    b->kinematics = DeformationGradient(*body);
+    b->internal = InternalForce(*body, HourglassControl(*body, hourglassAlpha_, el.youngsModulus),
+                                ArtificialViscosity(*body, viscosityAlpha_, viscosityBeta_));
+    b->contact = ToolContact(contact_, el.youngsModulus, body->spacing());
+    b->constraints = VelocityConstraints(n);
+
+    b->P.assign(n, Mat3::Zero());
+    b->B.assign(n, Mat3::Zero());
+    b->mass.resize(n);
+    for (std::size_t i = 0; i < n; ++i) b->mass[i] = massScaling_ * body->m()[i];
+    b->c.assign(n, 0.0);
+    b->rho.assign(n, body->density() * massScaling_);
+    b->minStretch.assign(n, 1.0);
+    b->thermalJ.assign(n, 1.0);
+    b->energyDensity.assign(n, 0.0);
+    b->pressureOffset.assign(n, 0.0);
+    b->forces.resize(n);
+    b->contactForce.assign(n, Vec3::Zero());
+    b->total.assign(n, Vec3::Zero());
+    b->toolSum.assign(3 * scene.tools.size(), 0.0);
+    bodies_.push_back(std::move(b));
+  }
+
+  auto stateOf = [&](const std::string& name, const Input& where) -> BodyState& {
+    Body& body = scene.body(name, where, "body");
+    for (auto& b : bodies_)
+      if (b->body == &body) return *b;
+    where.fail("body", "'" + name + "'", "a body the mechanics module acts on (see 'bodies')");
+  };
+  for (const Input& raw : in.sectionList("initial_velocity")) {
+    const Input e = raw.validated(initialVelocitySchema());
+    BodyState& b = stateOf(e.string("body"), e);
+    const Vec3 v0 = e.vec3("velocity");
+    for (Index i : b.body->set(e.string("set"), e, "set")) (*b.v)[i] = v0;
+  }
+  for (const Input& raw : in.sectionList("boundary_conditions")) {
+    const Input e = raw.validated(VelocityConstraints::schema());
+    BodyState& b = stateOf(e.string("body"), e);
+    b.constraints.add(*b.body, e);
+  }
+  toolSumPrev_.assign(scene.tools.size(), Vec3::Zero());
+  toolSumNow_.assign(scene.tools.size(), Vec3::Zero());
+}
+
+void MechanicsModule::initialize(Scene& scene) {
+  for (auto& bp : bodies_) {
+    BodyState& b = *bp;
+    const Body& body = *b.body;
+    const Index n = static_cast<Index>(body.size());
+    const StressUpdate update(b.material);
+    b.constraints.apply(*b.v);
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i) {
+      Mat3 F, Fdot;
+      b.kinematics.evaluate(body.graph(), i, body.x(), *b.v, F, Fdot);
+      (*b.F)[i] = F;
+      MaterialPoint mp{(*b.sigma)[i], (*b.ep)[i], 1.0, 0.0, 0.0};
+      const Real J = F.determinant();
+      // A prescribed initial stress keeps its pressure: the EOS gives the change from it.
+      mp.pressureOffset = -(*b.sigma)[i].trace() / 3.0 - b.material.eos->pressure(J, 0.0);
+      b.pressureOffset[i] = mp.pressureOffset;
+      const StressUpdateResult r = update.evaluate(mp, F, (*b.T)[i]);
+      b.P[i] = r.P;
+      b.B[i] = body.V()[i] * r.P * body.gradient().Linv[i];
+      (*b.J)[i] = r.J;
+      (*b.sigmaY)[i] = r.flowStress;
+      b.rho[i] = massScaling_ * body.density() / r.J;
+      b.c[i] = std::sqrt(r.waveModulus / b.rho[i] * r.J);
+      b.minStretch[i] = r.minStretch;
+    }
+  }
+  initialized_ = true;
+  const Real dt0 = stableStep(scene);
+  energy_ = EnergyAccount{};
+  for (auto& bp : bodies_) {
+    computeForces(*bp, scene, dt0);
+    Real ke = 0.0;
+    const std::vector<Vec3>& v = *bp->v;
+#pragma omp parallel for reduction(+ : ke)
+    for (std::size_t i = 0; i < v.size(); ++i) ke += 0.5 * bp->mass[i] * v[i].squaredNorm();
+    energy_.kinetic += ke;
+  }
+  for (std::size_t t = 0; t < scene.tools.size(); ++t) {
+    Vec3 s = Vec3::Zero();
+    for (auto& bp : bodies_) s += Vec3(bp->toolSum[3 * t], bp->toolSum[3 * t + 1], bp->toolSum[3 * t + 2]);
+    toolSumPrev_[t] = s;
+    scene.tools[t]->force = -s;
+  }
+  energy_.initialKinetic = energy_.kinetic;
+  energy_.updateMaxInput();
+}
+
+void MechanicsModule::computeForces(BodyState& b, const Scene& scene, Real dt) {
+  const Body& body = *b.body;
+  b.internal.compute(body, ForceState{body.x(), *b.v, *b.F, b.B, b.mass, b.c, b.rho}, b.forces);
+  b.contact.compute(scene.tools, body.x(), *b.v, b.mass, dt, b.contactForce, b.toolSum.data());
+  const std::size_t n = body.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) b.total[i] = b.forces.total[i] + b.contactForce[i];
+}
+
+void MechanicsModule::kick(BodyState& b, Real halfDt) {
+  std::vector<Vec3>& v = *b.v;
+  const std::size_t n = v.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) v[i] += (halfDt / b.mass[i]) * b.total[i];
+  b.constraints.apply(v);
+}
+
+Real MechanicsModule::stableStep(const Scene&) const {
+  Real dt = std::numeric_limits<Real>::infinity();
+  for (const auto& bp : bodies_) {
+    const BodyState& b = *bp;
+    const std::vector<Vec3>& v = *b.v;
+    const Real h = b.body->h();
+    const std::size_t n = v.size();
+    Real local = std::numeric_limits<Real>::infinity();
+#pragma omp parallel for schedule(static) reduction(min : local)
+    for (std::size_t i = 0; i < n; ++i) {
+      // A compressed neighbourhood is a shorter one: h scales with the smallest stretch.
+      const Real c = initialized_ ? b.c[i]
+                                  : std::sqrt(b.material.elastic.dilatationalModulus() /
+                                              (massScaling_ * b.body->density()));
+      local = std::min(local, h * b.minStretch[i] / (c + v[i].norm()));
+    }
+    dt = std::min(dt, cfl_ * local);
+  }
+  return dt;
+}
+
+void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
+  if (!initialized_) initialize(scene);
+  const Real half = 0.5 * dt;
+  // Half of the trapezoidal work of the forces f^n over this step, with v^{n+1/2}.
+  auto powers = [](const BodyState& b, Real& hg, Real& av, Real& con) {
+    const std::vector<Vec3>& v = *b.v;
+    const std::size_t n = v.size();
+    Real a = 0.0, c = 0.0, d = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : a, c, d)
+    for (std::size_t i = 0; i < n; ++i) {
+      a += v[i].dot(b.forces.hourglass[i]);
+      c += v[i].dot(b.forces.viscous[i]);
+      d += v[i].dot(b.contactForce[i]);
+    }
+    hg = a;
+    av = c;
+    con = d;
+  };
+  auto account = [&](const BodyState& b) {
+    Real hg, av, con;
+    powers(b, hg, av, con);
+    energy_.hourglass -= half * hg;
+    energy_.viscous -= half * av;
+    energy_.contact -= half * con;
+    energy_.bcWork += half * b.constraints.reactionPower(*b.v, b.total);
+  };
+
+  // 1-2. kick, drift.
+  for (auto& bp : bodies_) {
+    BodyState& b = *bp;
+    kick(b, half);
+    account(b);
+    std::vector<Vec3>& x = b.body->x();
+    const std::vector<Vec3>& v = *b.v;
+    const std::size_t n = x.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) x[i] += dt * v[i];
+  }
+  for (auto& tool : scene.tools) tool->move(dt);
+
+  // 3. kinematics and stress.
+  for (auto& bp : bodies_) {
+    BodyState& b = *bp;
+    const Body& body = *b.body;
+    const Index n = static_cast<Index>(body.size());
+    const StressUpdate update(b.material);
+    const std::vector<Real>& V = body.V();
+    Real internal = 0.0, plastic = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : internal, plastic)
+    for (Index i = 0; i < n; ++i) {
+      Mat3 F1, Fdot;
+      b.kinematics.evaluate(body.graph(), i, body.x(), *b.v, F1, Fdot);
+      MaterialPoint mp{(*b.sigma)[i], (*b.ep)[i], b.thermalJ[i], b.energyDensity[i],
+                       b.pressureOffset[i]};
+      const StressUpdateResult r =
+          update.advance(mp, (*b.F)[i], F1, Fdot, dt, (*b.T)[i], (*b.thermalRate)[i]);
+      // Material-side work: (P^n + P^{n+1})/2 : Fdot per reference volume.
+      const Real de = 0.5 * dt * (b.P[i] + r.P).cwiseProduct(Fdot).sum();
+      b.energyDensity[i] = mp.energyDensity + de;
+      internal += V[i] * de;
+      plastic += V[i] * r.plasticWork;
+      (*b.F)[i] = F1;
+      (*b.sigma)[i] = mp.sigma;
+      (*b.ep)[i] = mp.plasticStrain;
+      b.thermalJ[i] = mp.thermalJacobian;
+      (*b.dep)[i] = r.plasticIncrement;
+      (*b.epRate)[i] = r.plasticIncrement / dt;
+      (*b.sigmaY)[i] = r.flowStress;
+      (*b.J)[i] = r.J;
+      b.P[i] = r.P;
+      b.B[i] = V[i] * r.P * body.gradient().Linv[i];
+      b.rho[i] = massScaling_ * body.density() / r.J;
+      b.c[i] = std::sqrt(std::max(r.waveModulus, 0.0) / b.rho[i] * std::max(r.J, 0.0));
+      b.minStretch[i] = r.minStretch;
+    }
+    energy_.internal += internal;
+    energy_.plastic += plastic;
+  }
+
+  // 4-5. forces at t + dt, work, kick.
+  for (auto& tool : scene.tools) tool->force.setZero();
+  std::vector<Vec3>& toolNow = toolSumNow_;
+  for (auto& s : toolNow) s.setZero();
+  for (auto& bp : bodies_) {
+    BodyState& b = *bp;
+    computeForces(b, scene, dt);
+    account(b);
+    for (std::size_t t = 0; t < scene.tools.size(); ++t)
+      toolNow[t] += Vec3(b.toolSum[3 * t], b.toolSum[3 * t + 1], b.toolSum[3 * t + 2]);
+    kick(b, half);
+  }
+  for (std::size_t t = 0; t < scene.tools.size(); ++t) {
+    Tool& tool = *scene.tools[t];
+    const Real w = half * (toolSumPrev_[t] + toolNow[t]).dot(tool.velocity());
+    tool.work += w;
+    energy_.toolWork += w;
+    energy_.contact += w;  // what the tools put in goes through the contact forces
+    tool.force = -toolNow[t];
+    toolSumPrev_[t] = toolNow[t];
+  }
+
+  // 6. kinetic energy.
+  Real ke = 0.0;
+  for (auto& bp : bodies_) {
+    const std::vector<Vec3>& v = *bp->v;
+    const std::vector<Real>& m = bp->mass;
+    Real k = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : k)
+    for (std::size_t i = 0; i < v.size(); ++i) k += 0.5 * m[i] * v[i].squaredNorm();
+    ke += k;
+  }
+  energy_.kinetic = ke;
+  energy_.updateMaxInput();
+  lastDt_ = dt;
+  ++steps_;
+  (void)t;
+}
+
+void MechanicsModule::checkState(const Scene& scene) const {
+  for (const auto& bp : bodies_) {
+    const BodyState& b = *bp;
+    const Body& body = *b.body;
+    const Index n = static_cast<Index>(body.size());
+    Index bad = n;
+#pragma omp parallel for schedule(static) reduction(min : bad)
+    for (Index i = 0; i < n; ++i) {
+      const bool ok = body.x()[i].allFinite() && (*b.v)[i].allFinite() &&
+                      (*b.sigma)[i].allFinite() && (*b.J)[i] > 0.0;
+      if (!ok) bad = std::min(bad, i);
+    }
+    if (bad == n) continue;
+    const Index i = bad;
+    std::ostringstream os;
+    os << "step " << scene.step << " (t = " << scene.time << " s): body '" << body.name()
+       << "', particle " << i << " at X = (" << body.X()[i].transpose() << ") m: ";
+    if (!body.x()[i].allFinite())
+      os << "position is not finite";
+    else if (!(*b.v)[i].allFinite())
+      os << "velocity is not finite";
+    else if (!(*b.sigma)[i].allFinite())
+      os << "Cauchy stress is not finite";
+    else
+      os << "the particle is inverted (jacobian J = " << (*b.J)[i] << " <= 0)";
+    os << ". Hint: the explicit step is probably too large (reduce cfl, now " << cfl_
+       << "), or the hourglass/contact penalty too stiff (hourglass_coefficient "
+       << hourglassAlpha_ << ", contact_penalty " << contact_.penalty
+       << "); a very distorted region may need a finer resolution or more artificial "
+          "viscosity.";
+    throw InstabilityError(os.str());
+  }
+}
+
+void MechanicsModule::recordHistory(const Scene& scene, HistoryRow& row) const {
+  energy_.record(row);
+  row.set("mechanics_time_step", "s", lastDt_);
+  for (const auto& tool : scene.tools) {
+    row.set(tool->name() + "_force_x", "N", tool->force.x());
+    row.set(tool->name() + "_force_y", "N", tool->force.y());
+    row.set(tool->name() + "_force_z", "N", tool->force.z());
+  }
+}
+
+void MechanicsModule::writeSummary(nlohmann::json& summary) const {
+  nlohmann::json& s = summary["mechanics"];
+  s["steps"] = steps_;
+  s["last_time_step_s"] = lastDt_;
+  s["energy"] = energy_.summary();
+  s["energy_balance_error"] = energy_.balanceError();
+  for (const auto& bp : bodies_) {
+    const BodyState& b = *bp;
+    Real epMax = 0.0, Jmin = std::numeric_limits<Real>::infinity();
+    for (std::size_t i = 0; i < b.body->size(); ++i) {
+      epMax = std::max(epMax, (*b.ep)[i]);
+      Jmin = std::min(Jmin, (*b.J)[i]);
+    }
+    s["bodies"][b.body->name()] = {{"max_plastic_strain", epMax}, {"min_jacobian", Jmin}};
+  }
+}
+
+}  // namespace tlsph

@@ -1,0 +1,438 @@
+// The SUNDIALS ARKODE integrators of the temperature ODE. This is the only file of tlsph that
+// includes SUNDIALS headers, so the API churn of SUNDIALS 7 (ARKStep*/ERKStep* -> ARKode*,
+// SUNContext_Create(SUN_COMM_NULL, ...), sunrealtype) stays here. Written against 6.4.
+//
+//  arkode-erk   ERKStep, adaptive, Butcher table by name.
+//  arkode-dirk  ARKStep fully implicit: matrix-free Newton-Krylov, analytic J*v, Jacobi
+//               preconditioner, PCG (default) or SPGMR.
+//  arkode-imex  ARKStep with conduction and the linear surface exchange implicit, the sources
+//               (heat_source, prescribed flux) explicit.
+//
+// PCG needs a symmetric positive definite Newton matrix. The ODE is C dT/dt = -A T + b with A
+// symmetric, so J = -C^-1 A and I - gamma J are symmetric only in the C-weighted inner product.
+// The implicit integrators therefore integrate the scaled state u = S T with S = diag(sqrt(C)):
+// du/dt = S g(S^-1 u), whose Jacobian S J S^-1 = -C^-1/2 A C^-1/2 is symmetric, so
+// I - gamma S J S^-1 is SPD for every gamma > 0. The Jacobi preconditioner is unchanged by the
+// similarity (same diagonal). The absolute tolerance is scaled by S too, so the error test is
+// exactly the one on T. With temperature-dependent c, S is refreshed (with a restart) when C
+// has drifted by more than 1 %.
+#include <arkode/arkode_arkstep.h>
+#include <arkode/arkode_butcher_dirk.h>
+#include <arkode/arkode_butcher_erk.h>
+#include <arkode/arkode_erkstep.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_pcg.h>
+#include <sunlinsol/sunlinsol_spgmr.h>
+
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <vector>
+
+#include "framework/errors.hpp"
+#include "physics/thermal/thermal_integrator.hpp"
+
+namespace tlsph {
+namespace {
+
+void addToleranceKeys(Schema& s) {
+  s.real("rtol", "1", "relative tolerance of the local error test").defaultValue(1e-6)
+      .positive();
+  s.real("atol", "K", "absolute tolerance of the local error test").defaultValue(1e-8)
+      .positive();
+  s.integer("max_steps", "maximum internal steps per window").defaultValue(500000).atLeast(1);
+}
+
+// Owns the SUNContext and one serial N_Vector; frees them in the right order.
+class SundialsState {
+ public:
+  SundialsState() = default;
+  SundialsState(const SundialsState&) = delete;
+  SundialsState& operator=(const SundialsState&) = delete;
+  ~SundialsState() { release(); }
+  void create(std::size_t n) {
+    release();
+    if (SUNContext_Create(nullptr, &ctx) != 0) throw SetupError("SUNContext_Create failed");
+    y = N_VNew_Serial(static_cast<sunindextype>(n), ctx);
+    atol = N_VNew_Serial(static_cast<sunindextype>(n), ctx);
+  }
+  void release() {
+    if (ls) SUNLinSolFree(ls);
+    if (y) N_VDestroy(y);
+    if (atol) N_VDestroy(atol);
+    if (ctx) SUNContext_Free(&ctx);
+    ls = nullptr;
+    y = atol = nullptr;
+    ctx = nullptr;
+  }
+  SUNContext ctx = nullptr;
+  N_Vector y = nullptr, atol = nullptr;
+  SUNLinearSolver ls = nullptr;
+};
+
+// Routes ARKODE's own error text into the exception instead of stderr.
+void captureError(int, const char* module, const char* function, char* msg, void* data) {
+  *static_cast<std::string*>(data) = std::string(module) + "::" + function + ": " + msg;
+}
+
+// Common part: restart detection, stop time, error reporting.
+class ArkodeIntegratorBase : public ThermalIntegrator {
+ protected:
+  explicit ArkodeIntegratorBase(const Input& in)
+      : rtol_(in.real("rtol")), atol_(in.real("atol")), maxSteps_(in.integer("max_steps")) {}
+
+  // Whether the integrator must restart at (t, T): first call, or the state/time was changed
+  // outside since the last window ended.
+  bool mustRestart(Real t, const std::vector<Real>& T) const {
+    return !started_ || t != lastTime_ || T.size() != lastT_.size() ||
+           std::memcmp(T.data(), lastT_.data(), T.size() * sizeof(Real)) != 0;
+  }
+  void remember(Real t, const std::vector<Real>& T) {
+    started_ = true;
+    lastTime_ = t;
+    lastT_ = T;
+  }
+  [[noreturn]] void fail(const char* what, int flag, Real t, Real dt) const {
+    std::ostringstream os;
+    char* flagName = ARKStepGetReturnFlagName(flag);
+    os << name() << ": " << what << " failed with " << (flagName ? flagName : "?") << " ("
+       << flag << ") in the window [" << t << ", " << t + dt << "] s";
+    if (flagName) free(flagName);
+    if (!message_.empty()) os << ": " << message_;
+    os << ". Loosen rtol/atol, raise max_steps, or check the boundary conditions and "
+          "material data for unphysical values.";
+    throw InstabilityError(os.str());
+  }
+
+  Real rtol_, atol_;
+  long maxSteps_;
+  std::string message_;
+  IntegratorStats stats_;
+  bool started_ = false;
+  Real lastTime_ = 0.0;
+  std::vector<Real> lastT_;
+};
+
+// ---- arkode-erk ------------------------------------------------------------------------------
+
+class ArkodeErkIntegrator : public ArkodeIntegratorBase {
+ public:
+  static Schema schema() {
+    Schema s("arkode-erk",
+             "SUNDIALS ARKODE ERKStep: adaptive explicit Runge-Kutta with an embedded error "
+             "estimate. Its step is bounded by stability (~ the explicit limit) on stiff "
+             "conduction problems: use it for non-stiff or source-dominated cases.");
+    addToleranceKeys(s);
+    s.string("table", "Butcher table name (ARKODE ERK names, e.g. ARKODE_HEUN_EULER_2_1_2, "
+                      "ARKODE_BOGACKI_SHAMPINE_4_2_3, ARKODE_DORMAND_PRINCE_7_4_5)")
+        .defaultValue("ARKODE_BOGACKI_SHAMPINE_4_2_3");
+    return s;
+  }
+  explicit ArkodeErkIntegrator(const Input& in)
+      : ArkodeIntegratorBase(in), table_(in.string("table")) {
+    ARKodeButcherTable b = ARKodeButcherTable_LoadERKByName(table_.c_str());
+    if (!b)
+      in.fail("table", "'" + table_ + "'",
+              "the name of an ARKODE explicit Butcher table, e.g. "
+              "ARKODE_BOGACKI_SHAMPINE_4_2_3 or ARKODE_DORMAND_PRINCE_7_4_5");
+    ARKodeButcherTable_Free(b);
+  }
+  ~ArkodeErkIntegrator() override {
+    if (mem_) ERKStepFree(&mem_);
+  }
+  std::string name() const override { return "arkode-erk"; }
+
+  void advance(ThermalRhs& rhs, Real t, Real dt, std::vector<Real>& T) override {
+    rhs_ = &rhs;
+    if (!mem_ || T.size() != lastT_.size()) create(rhs, t, T);
+    else if (mustRestart(t, T)) {
+      std::copy(T.begin(), T.end(), N_VGetArrayPointer(sun_.y));
+      ERKStepReset(mem_, t, sun_.y);
+      ++stats_.resets;
+    }
+    long st0, nf0, ef0;
+    ERKStepGetNumSteps(mem_, &st0);
+    ERKStepGetNumRhsEvals(mem_, &nf0);
+    ERKStepGetNumErrTestFails(mem_, &ef0);
+    // ARKODE 6.4 clears the stop time once it has been reached: set it for every window.
+    ERKStepSetStopTime(mem_, t + dt);
+    Real tret = t;
+    const int flag = ERKStepEvolve(mem_, t + dt, sun_.y, &tret, ARK_NORMAL);
+    if (flag < 0) fail("ERKStepEvolve", flag, t, dt);
+    const Real* y = N_VGetArrayPointer(sun_.y);
+    std::copy(y, y + T.size(), T.begin());
+    long st1, nf1, ef1;
+    ERKStepGetNumSteps(mem_, &st1);
+    ERKStepGetNumRhsEvals(mem_, &nf1);
+    ERKStepGetNumErrTestFails(mem_, &ef1);
+    stats_.steps += st1 - st0;
+    stats_.rhsEvaluations += nf1 - nf0;
+    stats_.failedSteps += ef1 - ef0;
+    remember(t + dt, T);
+  }
+  IntegratorStats stats() const override { return stats_; }
+  nlohmann::json summary() const override {
+    nlohmann::json j = ThermalIntegrator::summary();
+    j["table"] = table_;
+    j["rtol"] = rtol_;
+    j["atol"] = atol_;
+    return j;
+  }
+
+ private:
+  static int f(Real t, N_Vector y, N_Vector ydot, void* data) {
+    auto* self = static_cast<ArkodeErkIntegrator*>(data);
+    self->rhs_->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+    return 0;
+  }
+  void create(ThermalRhs& rhs, Real t, const std::vector<Real>& T) {
+    if (mem_) ERKStepFree(&mem_);
+    sun_.create(T.size());
+    std::copy(T.begin(), T.end(), N_VGetArrayPointer(sun_.y));
+    mem_ = ERKStepCreate(&ArkodeErkIntegrator::f, t, sun_.y, sun_.ctx);
+    if (!mem_) throw SetupError("ERKStepCreate failed");
+    ERKStepSetUserData(mem_, this);
+    ERKStepSetErrHandlerFn(mem_, &captureError, &message_);
+    ERKStepSStolerances(mem_, rtol_, atol_);
+    ERKStepSetMaxNumSteps(mem_, maxSteps_);
+    if (ERKStepSetTableName(mem_, table_.c_str()) != ARK_SUCCESS)
+      throw SetupError("arkode-erk: ERKStepSetTableName(" + table_ + ") failed");
+  }
+
+  std::string table_;
+  void* mem_ = nullptr;
+  ThermalRhs* rhs_ = nullptr;
+  SundialsState sun_;
+};
+
+// ---- arkode-dirk and arkode-imex -------------------------------------------------------------
+
+class ArkStepIntegrator : public ArkodeIntegratorBase {
+ public:
+  static void addKeys(Schema& s) {
+    addToleranceKeys(s);
+    s.integer("order", "order of the Runge-Kutta method (ARKODE default tables)")
+        .defaultValue(4).atLeast(2).atMost(5);
+    s.string("linear_solver", "Krylov solver of the Newton systems: pcg (the symmetric "
+                              "scaled system, see the file comment) or spgmr (the fallback)")
+        .defaultValue("pcg").oneOf({"pcg", "spgmr"});
+    s.integer("krylov_max_iterations", "maximum Krylov iterations per linear solve")
+        .defaultValue(200).atLeast(1);
+    s.boolean("preconditioner", "Jacobi (diagonal) preconditioning of the Newton systems")
+        .defaultValue("true");
+  }
+  ArkStepIntegrator(const Input& in, bool imex)
+      : ArkodeIntegratorBase(in),
+        imex_(imex),
+        order_(static_cast<int>(in.integer("order"))),
+        usePcg_(in.string("linear_solver") == "pcg"),
+        maxl_(static_cast<int>(in.integer("krylov_max_iterations"))),
+        precondition_(in.boolean("preconditioner")) {}
+  ~ArkStepIntegrator() override {
+    if (mem_) ARKStepFree(&mem_);
+  }
+
+  void advance(ThermalRhs& rhs, Real t, Real dt, std::vector<Real>& T) override {
+    rhs_ = &rhs;
+    const std::size_t n = T.size();
+    if (!mem_ || n != lastT_.size()) {
+      create(rhs, t, T);
+    } else {
+      bool restart = mustRestart(t, T);
+      if (!rhs.linear()) {  // temperature-dependent capacity: keep S^2 close to C
+        rhs.capacity(T.data(), work_.data());
+        for (std::size_t i = 0; i < n && !restart; ++i)
+          restart = std::abs(work_[i] - scale_[i] * scale_[i]) > 0.01 * scale_[i] * scale_[i];
+      }
+      if (restart) {
+        setScaling(rhs, T);
+        toScaled(T, N_VGetArrayPointer(sun_.y));
+        ARKStepReset(mem_, t, sun_.y);
+        ++stats_.resets;
+      }
+    }
+    long st0, nfe0, nfi0, li0, ni0, ef0, cf0;
+    counters(st0, nfe0, nfi0, li0, ni0, ef0, cf0);
+    // ARKODE 6.4 clears the stop time once it has been reached: set it for every window.
+    ARKStepSetStopTime(mem_, t + dt);
+    Real tret = t;
+    const int flag = ARKStepEvolve(mem_, t + dt, sun_.y, &tret, ARK_NORMAL);
+    if (flag < 0) fail("ARKStepEvolve", flag, t, dt);
+    fromScaled(N_VGetArrayPointer(sun_.y), T);
+    long st1, nfe1, nfi1, li1, ni1, ef1, cf1;
+    counters(st1, nfe1, nfi1, li1, ni1, ef1, cf1);
+    stats_.steps += st1 - st0;
+    stats_.rhsEvaluations += (nfe1 - nfe0) + (nfi1 - nfi0);
+    stats_.linearIterations += li1 - li0;
+    stats_.nonlinearIterations += ni1 - ni0;
+    stats_.failedSteps += (ef1 - ef0) + (cf1 - cf0);
+    remember(t + dt, T);
+  }
+  IntegratorStats stats() const override { return stats_; }
+  nlohmann::json summary() const override {
+    nlohmann::json j = ThermalIntegrator::summary();
+    j["linear_solver"] = usePcg_ ? "pcg" : "spgmr";
+    j["order"] = order_;
+    j["rtol"] = rtol_;
+    j["atol"] = atol_;
+    return j;
+  }
+
+ private:
+  void counters(long& st, long& nfe, long& nfi, long& li, long& ni, long& ef, long& cf) const {
+    ARKStepGetNumSteps(mem_, &st);
+    ARKStepGetNumRhsEvals(mem_, &nfe, &nfi);
+    ARKStepGetNumLinIters(mem_, &li);
+    ARKStepGetNumNonlinSolvIters(mem_, &ni);
+    ARKStepGetNumErrTestFails(mem_, &ef);
+    ARKStepGetNumNonlinSolvConvFails(mem_, &cf);
+  }
+  void setScaling(ThermalRhs& rhs, const std::vector<Real>& T) {
+    const std::size_t n = T.size();
+    scale_.resize(n);
+    rhs.capacity(T.data(), scale_.data());
+    Real* atol = N_VGetArrayPointer(sun_.atol);
+    for (std::size_t i = 0; i < n; ++i) {
+      scale_[i] = std::sqrt(scale_[i]);
+      atol[i] = atol_ * scale_[i];
+    }
+    if (mem_) ARKStepSVtolerances(mem_, rtol_, sun_.atol);
+  }
+  void toScaled(const std::vector<Real>& T, Real* u) const {
+    for (std::size_t i = 0; i < T.size(); ++i) u[i] = scale_[i] * T[i];
+  }
+  void fromScaled(const Real* u, std::vector<Real>& T) const {
+    for (std::size_t i = 0; i < T.size(); ++i) T[i] = u[i] / scale_[i];
+  }
+  // g evaluated on the scaled state: du/dt = S g(S^-1 u).
+  template <void (ThermalRhs::*part)(Real, const Real*, Real*)>
+  static int scaledRhs(Real t, N_Vector y, N_Vector ydot, void* data) {
+    auto* self = static_cast<ArkStepIntegrator*>(data);
+    const Real* u = N_VGetArrayPointer(y);
+    Real* du = N_VGetArrayPointer(ydot);
+    const std::size_t n = self->scale_.size();
+    for (std::size_t i = 0; i < n; ++i) self->T_[i] = u[i] / self->scale_[i];
+    (self->rhs_->*part)(t, self->T_.data(), du);
+    for (std::size_t i = 0; i < n; ++i) du[i] *= self->scale_[i];
+    return 0;
+  }
+  static int jacTimes(N_Vector v, N_Vector Jv, Real t, N_Vector y, N_Vector, void* data,
+                      N_Vector) {
+    auto* self = static_cast<ArkStepIntegrator*>(data);
+    const Real* u = N_VGetArrayPointer(y);
+    const Real* vs = N_VGetArrayPointer(v);
+    Real* out = N_VGetArrayPointer(Jv);
+    const std::size_t n = self->scale_.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      self->T_[i] = u[i] / self->scale_[i];
+      self->work_[i] = vs[i] / self->scale_[i];
+    }
+    self->rhs_->jacobianTimes(t, self->T_.data(), self->work_.data(), out);
+    for (std::size_t i = 0; i < n; ++i) out[i] *= self->scale_[i];
+    return 0;
+  }
+  static int precSetup(Real t, N_Vector y, N_Vector, booleantype jok, booleantype* jcur,
+                       Real, void* data) {
+    auto* self = static_cast<ArkStepIntegrator*>(data);
+    if (!jok || self->diag_.empty()) {
+      const Real* u = N_VGetArrayPointer(y);
+      const std::size_t n = self->scale_.size();
+      for (std::size_t i = 0; i < n; ++i) self->T_[i] = u[i] / self->scale_[i];
+      self->diag_.resize(n);
+      self->rhs_->jacobianDiagonal(t, self->T_.data(), self->diag_.data());
+      *jcur = SUNTRUE;
+    } else {
+      *jcur = SUNFALSE;
+    }
+    return 0;
+  }
+  static int precSolve(Real, N_Vector, N_Vector, N_Vector r, N_Vector z, Real gamma, Real,
+                       int, void* data) {
+    auto* self = static_cast<ArkStepIntegrator*>(data);
+    const Real* rr = N_VGetArrayPointer(r);
+    Real* zz = N_VGetArrayPointer(z);
+    for (std::size_t i = 0; i < self->diag_.size(); ++i)
+      zz[i] = rr[i] / (1.0 - gamma * self->diag_[i]);  // diag <= 0: always > 0
+    return 0;
+  }
+
+  void create(ThermalRhs& rhs, Real t, const std::vector<Real>& T) {
+    if (mem_) ARKStepFree(&mem_);
+    const std::size_t n = T.size();
+    sun_.create(n);
+    T_.resize(n);
+    work_.resize(n);
+    diag_.clear();
+    setScaling(rhs, T);
+    toScaled(T, N_VGetArrayPointer(sun_.y));
+    ARKRhsFn fe = imex_ ? &scaledRhs<&ThermalRhs::rhsExplicit> : nullptr;
+    ARKRhsFn fi = imex_ ? &scaledRhs<&ThermalRhs::rhsImplicit> : &scaledRhs<&ThermalRhs::rhs>;
+    mem_ = ARKStepCreate(fe, fi, t, sun_.y, sun_.ctx);
+    if (!mem_) throw SetupError("ARKStepCreate failed");
+    ARKStepSetUserData(mem_, this);
+    ARKStepSetErrHandlerFn(mem_, &captureError, &message_);
+    ARKStepSVtolerances(mem_, rtol_, sun_.atol);
+    ARKStepSetMaxNumSteps(mem_, maxSteps_);
+    ARKStepSetOrder(mem_, order_);
+    const int prec = precondition_ ? SUN_PREC_LEFT : SUN_PREC_NONE;
+    sun_.ls = usePcg_ ? SUNLinSol_PCG(sun_.y, prec, maxl_, sun_.ctx)
+                      : SUNLinSol_SPGMR(sun_.y, prec, maxl_, sun_.ctx);
+    if (!sun_.ls) throw SetupError("SUNLinSol creation failed");
+    if (ARKStepSetLinearSolver(mem_, sun_.ls, nullptr) != ARKLS_SUCCESS)
+      throw SetupError("ARKStepSetLinearSolver failed");
+    ARKStepSetJacTimes(mem_, nullptr, &ArkStepIntegrator::jacTimes);
+    if (precondition_)
+      ARKStepSetPreconditioner(mem_, &ArkStepIntegrator::precSetup,
+                               &ArkStepIntegrator::precSolve);
+    // With constant properties g is linear in T: one Newton iteration solves each stage.
+    // (The full g in the fully implicit mode is affine in T too: the sources do not depend
+    // on T.) Jacobian "time dependent": boundary terms may change between windows.
+    if (rhs.linear()) ARKStepSetLinear(mem_, 1);
+  }
+
+  bool imex_;
+  int order_;
+  bool usePcg_;
+  int maxl_;
+  bool precondition_;
+  void* mem_ = nullptr;
+  ThermalRhs* rhs_ = nullptr;
+  SundialsState sun_;
+  std::vector<Real> scale_, T_, work_, diag_;
+};
+
+class ArkodeDirkIntegrator : public ArkStepIntegrator {
+ public:
+  static Schema schema() {
+    Schema s("arkode-dirk",
+             "SUNDIALS ARKODE ARKStep, fully implicit (L-stable SDIRK tables): matrix-free "
+             "Newton-Krylov with the analytic Jacobian-vector product and a Jacobi "
+             "preconditioner. Stable at any step: the integrator for stiff (fine or highly "
+             "conductive) cases where the window is many explicit limits long.");
+    addKeys(s);
+    return s;
+  }
+  explicit ArkodeDirkIntegrator(const Input& in) : ArkStepIntegrator(in, false) {}
+  std::string name() const override { return "arkode-dirk"; }
+};
+
+class ArkodeImexIntegrator : public ArkStepIntegrator {
+ public:
+  static Schema schema() {
+    Schema s("arkode-imex",
+             "SUNDIALS ARKODE ARKStep, additive Runge-Kutta: conduction, convection and "
+             "contact conductance implicit (as arkode-dirk), volumetric sources and prescribed "
+             "fluxes explicit.");
+    addKeys(s);
+    return s;
+  }
+  explicit ArkodeImexIntegrator(const Input& in) : ArkStepIntegrator(in, true) {}
+  std::string name() const override { return "arkode-imex"; }
+};
+
+}  // namespace
+TLSPH_REGISTER(ThermalIntegratorRegistry, ArkodeErkIntegrator, "arkode-erk")
+TLSPH_REGISTER(ThermalIntegratorRegistry, ArkodeDirkIntegrator, "arkode-dirk")
+TLSPH_REGISTER(ThermalIntegratorRegistry, ArkodeImexIntegrator, "arkode-imex")
+}  // namespace tlsph

@@ -1,0 +1,64 @@
+#include "physics/thermal/thermal_boundary.hpp"
+
+#include "framework/registry.hpp"
+
+namespace tlsph {
+
+Schema ThermalBoundaryCondition::schema(const std::string& type) {
+  Schema s("thermal-bc-" + type, "");
+  if (type == "temperature") {
+    s = Schema("thermal-bc-temperature",
+               "Prescribed temperature at the particles of a set (their centres: put the set "
+               "on the face itself).");
+    s.string("type", "kind of boundary condition").oneOf(types());
+    s.string("body", "the body it acts on (may be left out when the scene has one body)")
+        .optional();
+    s.string("set", "particle set whose temperature is prescribed");
+    s.real("value", "K", "the prescribed temperature").positive();
+  } else if (type == "flux") {
+    s = Schema("thermal-bc-flux", "Prescribed heat flux through the surface particles of a set.");
+    s.string("type", "kind of boundary condition").oneOf(types());
+    s.string("body", "the body it acts on (may be left out when the scene has one body)")
+        .optional();
+    s.string("set", "particle set; only its surface particles take the flux")
+        .defaultValue("surface");
+    s.real("value", "W/m^2", "heat flux density, positive into the body");
+  } else if (type == "convection") {
+    s = Schema("thermal-bc-convection",
+               "Convective exchange h (ambient - T) through the surface particles of a set.");
+    s.string("type", "kind of boundary condition").oneOf(types());
+    s.string("body", "the body it acts on (may be left out when the scene has one body)")
+        .optional();
+    s.string("set", "particle set; only its surface particles exchange heat")
+        .defaultValue("surface");
+    s.real("h", "W/(m^2 K)", "heat transfer coefficient").nonNegative();
+    s.real("ambient", "K", "ambient (fluid) temperature").positive();
+  } else {
+    s = Schema("thermal-bc-contact",
+               "Contact conductance to a rigid tool: h (T_tool - T) through the surface "
+               "particles of a set that are within `gap` of the tool surface.");
+    s.string("type", "kind of boundary condition").oneOf(types());
+    s.string("body", "the body it acts on (may be left out when the scene has one body)")
+        .optional();
+    s.string("set", "particle set; only its surface particles exchange heat")
+        .defaultValue("surface");
+    s.string("tool", "name of the tool (its temperature is the tool's `temperature`)");
+    s.real("conductance", "W/(m^2 K)", "contact (gap) conductance").nonNegative();
+    s.real("gap", "m",
+           "largest signed distance from a particle centre to the tool surface at which the "
+           "contact conducts; about half a particle spacing for touching surfaces")
+        .nonNegative();
+  }
+  return s;
+}
+
+namespace {
+[[maybe_unused]] const bool registeredHelp = [] {
+  for (const auto& t : ThermalBoundaryCondition::types())
+    HelpIndex::instance().add(HelpEntry{"thermal-boundary-condition", "thermal-bc-" + t,
+                                        [t] { return ThermalBoundaryCondition::schema(t); }});
+  return true;
+}();
+}  // namespace
+
+}  // namespace tlsph

@@ -1,0 +1,37 @@
+#pragma once
+// Thermal boundary conditions, one entry of the thermal module's `boundary_conditions` list
+// each, acting on a particle set of a body (schemas thermal-bc-temperature, thermal-bc-flux,
+// thermal-bc-convection, thermal-bc-contact). Free surfaces are adiabatic unless told otherwise.
+//  temperature  T = value at the particles of the set (at their centres);
+//  flux         q = value (W/m^2, > 0 into the body) through the surface particles of the set;
+//  convection   q = h (ambient - T) through the surface particles of the set;
+//  contact      q = conductance (T_tool - T) through the surface particles of the set that are
+//               within `gap` of the tool's surface (signed distance, current configuration).
+// The set "surface" (the default of the surface conditions) is the body's automatically
+// detected surface (framework/surface.hpp) unless the case defines a set of that name.
+#include <string>
+#include <vector>
+
+#include "framework/scene.hpp"
+
+namespace tlsph {
+
+struct ThermalBoundaryCondition {
+  enum class Kind { Temperature, Flux, Convection, Contact };
+  Kind kind = Kind::Temperature;
+  std::string type;            // as written in the case file
+  std::size_t body = 0;        // index into the thermal module's bodies
+  std::vector<Index> particles;
+  Real value = 0.0;            // K (temperature), W/m^2 (flux)
+  Real h = 0.0;                // W/(m^2 K) (convection, contact)
+  Real ambient = 0.0;          // K (convection)
+  Real gap = 0.0;              // m (contact)
+  const Tool* tool = nullptr;  // (contact)
+
+  static Schema schema(const std::string& type);
+  static std::vector<std::string> types() {
+    return {"temperature", "flux", "convection", "contact"};
+  }
+};
+
+}  // namespace tlsph

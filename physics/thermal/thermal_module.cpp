@@ -1,0 +1,431 @@
+#include "physics/thermal/thermal_module.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "framework/errors.hpp"
+
+namespace tlsph {
+
+TLSPH_REGISTER(ModuleRegistry, ThermalModule, "thermal")
+
+Schema ThermalModule::schema() {
+  Schema s("thermal",
+           "Heat conduction in every body whose material has a `thermal:` section "
+           "(method.md §3): conduction in the reference configuration with the pulled-back "
+           "conductivity J k F^-1 F^-T, volumetric sources from the heat_source field, and "
+           "surface boundary conditions. Free surfaces are adiabatic unless a boundary "
+           "condition says otherwise.");
+  s.section("integrator",
+            "time integrator of the temperature ODE, e.g. {type: arkode-dirk, rtol: 1e-6, "
+            "atol: 1e-8}; one of arkode-dirk, arkode-imex, arkode-erk, forward-euler")
+      .defaultValue("{type: arkode-dirk}").documentedBy("thermal-integrator");
+  s.sectionList("boundary_conditions",
+                "list of {type: temperature | flux | convection | contact, body, set, ...}")
+      .defaultValue("[]").documentedBy("thermal-bc-temperature");
+  s.real("window", "s",
+         "coupling window when the thermal module runs alone (no mechanics); the integrator "
+         "sub-steps inside it")
+      .optional().positive();
+  return s;
+}
+
+ThermalModule::ThermalModule(const Input& in, Scene& scene) {
+  if (in.has("window")) window_ = in.real("window");
+  integrator_ = ThermalIntegratorRegistry::instance().create(in.section("integrator"));
+  for (auto& b : scene.bodies) {
+    if (!b->material().has("thermal")) continue;
+    ThermalBody tb;
+    tb.body = b.get();
+    tb.material = ThermalMaterial::of(*b, "thermal");
+    linear_ = linear_ && tb.material.constantProperties();
+    tb.temperature = &b->fields.declare<Real>(thermal_field::kTemperature, "thermal", "K",
+                                             b->initialTemperature());
+    tb.heatSource = &b->fields.declare<Real>(thermal_field::kHeatSource, "thermal", "W/m^3", 0.0);
+    tb.surfaceArea =
+        &b->fields.declare<Real>(thermal_field::kSurfaceArea, "thermal", "m^2", 0.0);
+    tb.offset = size_;
+    size_ += b->size();
+    bodies_.push_back(std::move(tb));
+  }
+  if (bodies_.empty()) {
+    std::string names;
+    for (const auto& b : scene.bodies) names += (names.empty() ? "" : ", ") + b->name();
+    throw SetupError("the thermal module is enabled (" + in.where() +
+                     ") but no body's material has a `thermal:` section (bodies: " +
+                     (names.empty() ? std::string("none") : names) +
+                     "). Add one (see tlsph help thermal-material) or remove the module.");
+  }
+  // Validate every boundary condition now, so that errors come before anything runs.
+  for (const Input& raw : in.sectionList("boundary_conditions")) {
+    const std::string type = raw.typeName();
+    const auto types = ThermalBoundaryCondition::types();
+    if (std::find(types.begin(), types.end(), type) == types.end())
+      Input(raw).validated(ThermalBoundaryCondition::schema("temperature"));  // fails on type
+    Input bc = raw.validated(ThermalBoundaryCondition::schema(type));
+    ThermalBoundaryCondition c;
+    c.type = type;
+    if (bc.has("body")) {
+      Body& body = scene.body(bc.string("body"), bc, "body");
+      auto it = std::find_if(bodies_.begin(), bodies_.end(),
+                             [&](const ThermalBody& t) { return t.body == &body; });
+      if (it == bodies_.end())
+        bc.fail("body", "'" + body.name() + "' (its material has no thermal: section)",
+                "a body with thermal properties");
+      c.body = static_cast<std::size_t>(it - bodies_.begin());
+    } else if (bodies_.size() != 1) {
+      bc.fail("body", "nothing", "the name of a body (the scene has several thermal bodies)");
+    }
+    if (type == "temperature") {
+      c.kind = ThermalBoundaryCondition::Kind::Temperature;
+      c.value = bc.real("value");
+    } else if (type == "flux") {
+      c.kind = ThermalBoundaryCondition::Kind::Flux;
+      c.value = bc.real("value");
+    } else if (type == "convection") {
+      c.kind = ThermalBoundaryCondition::Kind::Convection;
+      c.h = bc.real("h");
+      c.ambient = bc.real("ambient");
+    } else {
+      c.kind = ThermalBoundaryCondition::Kind::Contact;
+      c.h = bc.real("conductance");
+      c.gap = bc.real("gap");
+      const std::string tool = bc.string("tool");
+      for (const auto& t : scene.tools)
+        if (t->name() == tool) c.tool = t.get();
+      if (!c.tool) {
+        std::string known;
+        for (const auto& t : scene.tools) known += (known.empty() ? "" : ", ") + t->name();
+        bc.fail("tool", "'" + tool + "'",
+                "the name of a tool: one of " + (known.empty() ? std::string("(none)") : known));
+      }
+      hasContact_ = true;
+    }
+    bcInputs_.push_back(bc);
+    bcs_.push_back(c);
+  }
+}
+
+void ThermalModule::initialize(Scene& scene) {
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    ThermalBody& tb = bodies_[b];
+    Body& body = *tb.body;
+    if (body.graph().numParticles() != body.size())
+      throw SetupError("thermal: the neighbour graph of body '" + body.name() +
+                       "' is not built (Body::buildReference must run before initialize)");
+    tb.F = body.fields.find<Mat3>(thermal_field::kDeformationGradient);
+    tb.surface = SurfaceParticles::detect(body);
+    tb.conduction.build(body);
+    tb.conduction.update(body, tb.F);
+    const std::size_t n = body.size();
+    tb.prescribed.assign(n, 0);
+    tb.prescribedValue.assign(n, 0.0);
+    tb.linearCoefficient.assign(n, 0.0);
+    tb.linearTarget.assign(n, 0.0);
+    tb.flux.assign(n, 0.0);
+    tb.k.assign(n, 0.0);
+  }
+  // Resolve the particle sets; surface conditions keep the surface particles of their set.
+  for (std::size_t c = 0; c < bcs_.size(); ++c) {
+    ThermalBoundaryCondition& bc = bcs_[c];
+    const Input& in = bcInputs_[c];
+    ThermalBody& tb = bodies_[bc.body];
+    const std::string set = in.string("set");
+    if (bc.kind == ThermalBoundaryCondition::Kind::Temperature) {
+      bc.particles = tb.body->set(set, in, "set");
+      for (Index i : bc.particles) {
+        tb.prescribed[i] = 1;
+        tb.prescribedValue[i] = bc.value;
+        (*tb.temperature)[i] = bc.value;
+      }
+      continue;
+    }
+    if (set == "surface" && !tb.body->hasSet("surface")) {
+      bc.particles = tb.surface.indices;
+    } else {
+      for (Index i : tb.body->set(set, in, "set"))
+        if (tb.surface.isSurface[i]) bc.particles.push_back(i);
+    }
+    if (bc.particles.empty())
+      in.fail("set", "'" + set + "' (none of its particles is on the surface of body '" +
+                         tb.body->name() + "')",
+              "a set that contains surface particles");
+  }
+  updateBoundaryTerms(scene);
+}
+
+void ThermalModule::updateBoundaryTerms(const Scene&) {
+  for (ThermalBody& tb : bodies_) {
+    const Body& body = *tb.body;
+    // Current surface areas by Nanson's formula a = J |F^-T N| A.
+    for (Index i : tb.surface.indices) {
+      Real a = tb.surface.area[i];
+      if (tb.F) {
+        const Mat3& F = (*tb.F)[i];
+        a *= F.determinant() * (F.inverse().transpose() * tb.surface.normal[i]).norm();
+      }
+      (*tb.surfaceArea)[i] = a;
+    }
+    std::fill(tb.linearCoefficient.begin(), tb.linearCoefficient.end(), 0.0);
+    std::fill(tb.linearTarget.begin(), tb.linearTarget.end(), 0.0);
+    std::fill(tb.flux.begin(), tb.flux.end(), 0.0);
+    (void)body;
+  }
+  for (const ThermalBoundaryCondition& bc : bcs_) {
+    ThermalBody& tb = bodies_[bc.body];
+    const auto& area = *tb.surfaceArea;
+    const auto& x = tb.body->x();
+    for (Index i : bc.particles) {
+      switch (bc.kind) {
+        case ThermalBoundaryCondition::Kind::Temperature: break;
+        case ThermalBoundaryCondition::Kind::Flux: tb.flux[i] += bc.value * area[i]; break;
+        case ThermalBoundaryCondition::Kind::Convection:
+          tb.linearCoefficient[i] += bc.h * area[i];
+          tb.linearTarget[i] += bc.h * area[i] * bc.ambient;
+          break;
+        case ThermalBoundaryCondition::Kind::Contact: {
+          Vec3 normal;
+          if (bc.tool->signedDistance(x[i], normal) <= bc.gap) {
+            tb.linearCoefficient[i] += bc.h * area[i];
+            tb.linearTarget[i] += bc.h * area[i] * bc.tool->temperature();
+          }
+          break;
+        }
+      }
+    }
+  }
+}
+
+void ThermalModule::gather(std::vector<Real>& T) const {
+  T.resize(size_);
+  for (const ThermalBody& tb : bodies_)
+    std::copy(tb.temperature->begin(), tb.temperature->end(), T.begin() + tb.offset);
+}
+
+void ThermalModule::scatter(const std::vector<Real>& T) {
+  for (ThermalBody& tb : bodies_)
+    std::copy(T.begin() + tb.offset, T.begin() + tb.offset + tb.body->size(),
+              tb.temperature->begin());
+}
+
+void ThermalModule::advance(Scene& scene, Real t, Real dt) {
+  // The deformation (and with it the conduction operator and the surface areas) is frozen
+  // over the window: it changes only between windows, when mechanics has moved.
+  for (ThermalBody& tb : bodies_)
+    if (tb.F) tb.conduction.update(*tb.body, tb.F);
+  updateBoundaryTerms(scene);
+  if (windows_ > 0) integrator_->problemChanged();
+  gather(state_);
+  for (const ThermalBody& tb : bodies_)  // prescribed temperatures hold exactly
+    for (std::size_t i = 0; i < tb.body->size(); ++i)
+      if (tb.prescribed[i]) state_[tb.offset + i] = tb.prescribedValue[i];
+  lastStableStep_ = explicitStableStep(state_.data());
+  integrator_->advance(*this, t, dt, state_);
+  scatter(state_);
+  ++windows_;
+}
+
+void ThermalModule::evaluate(const Real* T, Real* dTdt, int parts) {
+  for (ThermalBody& tb : bodies_) {
+    const Body& body = *tb.body;
+    const Index n = static_cast<Index>(body.size());
+    const Real* Tb = T + tb.offset;
+    Real* out = dTdt + tb.offset;
+    const auto& graph = body.graph();
+    const auto& G = tb.conduction.conductance();
+    const auto& V = body.V();
+    const auto& m = body.m();
+    const auto& source = *tb.heatSource;
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i) tb.k[i] = tb.material.conductivity(Tb[i]);
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i) {
+      if (tb.prescribed[i]) {
+        out[i] = 0.0;
+        continue;
+      }
+      Real q = 0.0;  // W
+      if (parts & kImplicit) {
+        const Real ki = tb.k[i];
+        for (Offset p = graph.begin(i); p < graph.end(i); ++p) {
+          const Index j = graph.neighbours[p];
+          const Real kj = tb.k[j];
+          q += G[p] * (2.0 * ki * kj / (ki + kj)) * (Tb[j] - Tb[i]);
+        }
+        q += tb.linearTarget[i] - tb.linearCoefficient[i] * Tb[i];
+      }
+      if (parts & kExplicit) q += V[i] * source[i] + tb.flux[i];
+      out[i] = q / (m[i] * tb.material.specificHeat(Tb[i]));
+    }
+  }
+}
+
+void ThermalModule::rhs(Real, const Real* T, Real* dTdt) { evaluate(T, dTdt, kAll); }
+void ThermalModule::rhsImplicit(Real, const Real* T, Real* dTdt) {
+  evaluate(T, dTdt, kImplicit);
+}
+void ThermalModule::rhsExplicit(Real, const Real* T, Real* dTdt) {
+  evaluate(T, dTdt, kExplicit);
+}
+
+void ThermalModule::jacobianTimes(Real, const Real* T, const Real* v, Real* Jv) {
+  for (ThermalBody& tb : bodies_) {
+    const Body& body = *tb.body;
+    const Index n = static_cast<Index>(body.size());
+    const Real* Tb = T + tb.offset;
+    const Real* vb = v + tb.offset;
+    Real* out = Jv + tb.offset;
+    const auto& graph = body.graph();
+    const auto& G = tb.conduction.conductance();
+    const auto& m = body.m();
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i) tb.k[i] = tb.material.conductivity(Tb[i]);
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i) {
+      if (tb.prescribed[i]) {
+        out[i] = 0.0;
+        continue;
+      }
+      // Columns of prescribed particles are dropped (their v is 0 in every Newton update),
+      // which keeps the Jacobian symmetric in the C inner product.
+      const Real ki = tb.k[i];
+      Real q = -tb.linearCoefficient[i] * vb[i];
+      for (Offset p = graph.begin(i); p < graph.end(i); ++p) {
+        const Index j = graph.neighbours[p];
+        const Real kj = tb.k[j];
+        const Real g = G[p] * (2.0 * ki * kj / (ki + kj));
+        q += g * ((tb.prescribed[j] ? 0.0 : vb[j]) - vb[i]);
+      }
+      out[i] = q / (m[i] * tb.material.specificHeat(Tb[i]));
+    }
+  }
+}
+
+void ThermalModule::jacobianDiagonal(Real, const Real* T, Real* diag) {
+  for (ThermalBody& tb : bodies_) {
+    const Body& body = *tb.body;
+    const Index n = static_cast<Index>(body.size());
+    const Real* Tb = T + tb.offset;
+    const auto& graph = body.graph();
+    const auto& G = tb.conduction.conductance();
+    const auto& m = body.m();
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i) {
+      if (tb.prescribed[i]) {
+        diag[tb.offset + i] = 0.0;
+        continue;
+      }
+      const Real ki = tb.material.conductivity(Tb[i]);
+      Real s = tb.linearCoefficient[i];
+      for (Offset p = graph.begin(i); p < graph.end(i); ++p) {
+        const Real kj = tb.material.conductivity(Tb[graph.neighbours[p]]);
+        s += G[p] * (2.0 * ki * kj / (ki + kj));
+      }
+      diag[tb.offset + i] = -s / (m[i] * tb.material.specificHeat(Tb[i]));
+    }
+  }
+}
+
+void ThermalModule::capacity(const Real* T, Real* C) {
+  for (const ThermalBody& tb : bodies_) {
+    const auto& m = tb.body->m();
+    for (std::size_t i = 0; i < tb.body->size(); ++i)
+      C[tb.offset + i] = m[i] * tb.material.specificHeat(T[tb.offset + i]);
+  }
+}
+
+// Every eigenvalue of J lies in [-2 max_i |J_ii|, 0] (Gershgorin; the off-diagonal row sum is
+// at most |J_ii|), and forward Euler is stable for dt |lambda| <= 2: dt <= 1 / max_i |J_ii|.
+Real ThermalModule::explicitStableStep(const Real* T) {
+  std::vector<Real> d(size_);
+  jacobianDiagonal(0.0, T, d.data());
+  Real worst = 0.0;
+  for (Real v : d) worst = std::max(worst, -v);
+  return worst > 0.0 ? 1.0 / worst : std::numeric_limits<Real>::infinity();
+}
+
+Real ThermalModule::stableStep(const Scene&) const {
+  std::vector<Real> T;
+  gather(T);
+  return const_cast<ThermalModule*>(this)->explicitStableStep(T.data());
+}
+
+// The paper's estimate dt_T ~ dr^2 / (2 d alpha), d = 3, for the summary.
+Real ThermalModule::paperStableStep() const {
+  Real dt = std::numeric_limits<Real>::infinity();
+  for (const ThermalBody& tb : bodies_) {
+    Real cmin = std::numeric_limits<Real>::infinity();
+    for (Real T : *tb.temperature) cmin = std::min(cmin, tb.material.specificHeat(T));
+    const Real alpha = tb.material.maxConductivity() / (tb.body->density() * cmin);
+    const Real dr = tb.body->spacing();
+    dt = std::min(dt, dr * dr / (6.0 * alpha));
+  }
+  return dt;
+}
+
+std::string ThermalModule::describe(std::size_t k) const {
+  for (const ThermalBody& tb : bodies_)
+    if (k >= tb.offset && k < tb.offset + tb.body->size()) {
+      const std::size_t i = k - tb.offset;
+      std::ostringstream os;
+      os << "particle " << i << " of body '" << tb.body->name() << "' at X = ("
+         << tb.body->X()[i].transpose() << ") m, quantity temperature";
+      return os.str();
+    }
+  return "entry " + std::to_string(k);
+}
+
+void ThermalModule::checkState(const Scene& scene) const {
+  for (const ThermalBody& tb : bodies_)
+    for (std::size_t i = 0; i < tb.body->size(); ++i) {
+      const Real T = (*tb.temperature)[i];
+      if (!std::isfinite(T) || T <= 0.0) {
+        std::ostringstream os;
+        os << "thermal: at step " << scene.step << " (t = " << scene.time << " s) "
+           << describe(tb.offset + i) << " = " << T
+           << " K is not a positive finite temperature. With forward-euler or arkode-erk, "
+              "the step is probably beyond the stability limit: use arkode-dirk.";
+        throw InstabilityError(os.str());
+      }
+    }
+}
+
+Real ThermalModule::heatContent() const {
+  Real e = 0.0;
+  for (const ThermalBody& tb : bodies_)
+    for (std::size_t i = 0; i < tb.body->size(); ++i) {
+      const Real T = (*tb.temperature)[i];
+      e += tb.body->m()[i] * tb.material.specificHeat(T) * T;
+    }
+  return e;
+}
+
+void ThermalModule::recordHistory(const Scene&, HistoryRow& row) const {
+  for (const ThermalBody& tb : bodies_) {
+    const auto& T = *tb.temperature;
+    const auto [lo, hi] = std::minmax_element(T.begin(), T.end());
+    row.set("T_min_" + tb.body->name(), "K", *lo);
+    row.set("T_max_" + tb.body->name(), "K", *hi);
+  }
+  row.set("thermal_heat_content", "J", heatContent());
+}
+
+void ThermalModule::writeSummary(nlohmann::json& summary) const {
+  nlohmann::json& j = summary["thermal"];
+  j["integrator"] = integrator_->summary();
+  j["windows"] = windows_;
+  j["explicit_stable_step_s"] = lastStableStep_ > 0.0 ? lastStableStep_ : stableStep(Scene{});
+  j["paper_stable_step_estimate_s"] = paperStableStep();
+  j["heat_content_J"] = heatContent();
+  for (const ThermalBody& tb : bodies_) {
+    nlohmann::json& b = j["bodies"][tb.body->name()];
+    b["surface_particles"] = tb.surface.indices.size();
+    b["surface_area_m2"] = tb.surface.totalArea();
+    b["clamped_pairs"] = tb.conduction.clampedPairs();
+    b["fallback_particles"] = tb.conduction.fallbackParticles();
+  }
+}
+
+}  // namespace tlsph

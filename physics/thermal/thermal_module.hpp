@@ -1,0 +1,107 @@
+#pragma once
+// The thermal module (method.md §3): heat conduction in the reference configuration with the
+// pulled-back conductivity, volumetric sources (the "heat_source" field, written by coupling
+// exchanges such as plastic heating), surface boundary conditions, integrated over each window
+// by a swappable ThermalIntegrator.
+//
+// Fields declared on each thermal body:
+//   temperature   (K)      initial: the body's initial temperature
+//   heat_source   (W/m^3)  per unit reference volume; added to the right-hand side
+//   surface_area  (m^2)    current surface area of the detected surface particles (0 inside)
+// Fields read if another module declared them: deformation_gradient (Mat3; identity if absent).
+//
+// Energy balance per particle: m_i c(T_i) dT_i/dt = sum_j G_ij k_ij (T_j - T_i)
+//   + V_i heat_source_i + (surface terms); prescribed-temperature particles have dT/dt = 0.
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "framework/module.hpp"
+#include "framework/surface.hpp"
+#include "physics/thermal/conduction_operator.hpp"
+#include "physics/thermal/thermal_boundary.hpp"
+#include "physics/thermal/thermal_integrator.hpp"
+#include "physics/thermal/thermal_material.hpp"
+
+namespace tlsph {
+
+// Field names of the thermal module.
+namespace thermal_field {
+inline constexpr const char* kTemperature = "temperature";
+inline constexpr const char* kHeatSource = "heat_source";
+inline constexpr const char* kSurfaceArea = "surface_area";
+inline constexpr const char* kDeformationGradient = "deformation_gradient";  // read only
+}  // namespace thermal_field
+
+class ThermalModule : public Module, public ThermalRhs {
+ public:
+  static Schema schema();
+  ThermalModule(const Input& validated, Scene& scene);
+
+  // Module
+  std::string name() const override { return "thermal"; }
+  void initialize(Scene& scene) override;
+  Real stableStep(const Scene& scene) const override;
+  void advance(Scene& scene, Real t, Real dt) override;
+  void checkState(const Scene& scene) const override;
+  void recordHistory(const Scene& scene, HistoryRow& row) const override;
+  void writeSummary(nlohmann::json& summary) const override;
+
+  // The window the case asks for when the thermal module runs alone (key `window`).
+  std::optional<Real> window() const { return window_; }
+  const ThermalIntegrator& integrator() const { return *integrator_; }
+  // Total heat content sum_i m_i c(T_i) T_i of all thermal bodies (J).
+  Real heatContent() const;
+  const SurfaceParticles& surface(std::size_t body) const { return bodies_[body].surface; }
+
+  // ThermalRhs (the vector is the temperatures of all thermal bodies, concatenated).
+  std::size_t size() const override { return size_; }
+  void rhs(Real t, const Real* T, Real* dTdt) override;
+  void rhsImplicit(Real t, const Real* T, Real* dTdt) override;
+  void rhsExplicit(Real t, const Real* T, Real* dTdt) override;
+  void jacobianTimes(Real t, const Real* T, const Real* v, Real* Jv) override;
+  void jacobianDiagonal(Real t, const Real* T, Real* diag) override;
+  void capacity(const Real* T, Real* C) override;
+  Real explicitStableStep(const Real* T) override;
+  bool linear() const override { return linear_; }
+  std::string describe(std::size_t i) const override;
+
+ private:
+  struct ThermalBody {
+    Body* body = nullptr;
+    ThermalMaterial material;
+    std::vector<Real>* temperature = nullptr;
+    std::vector<Real>* heatSource = nullptr;
+    std::vector<Real>* surfaceArea = nullptr;
+    const std::vector<Mat3>* F = nullptr;
+    SurfaceParticles surface;
+    ConductionOperator conduction;
+    std::size_t offset = 0;           // first entry in the ODE vector
+    std::vector<char> prescribed;     // 1: temperature prescribed
+    std::vector<Real> prescribedValue;
+    std::vector<Real> linearCoefficient;  // sum of h a over convection/contact (W/K)
+    std::vector<Real> linearTarget;       // sum of h a T_target (W)
+    std::vector<Real> flux;               // prescribed heat inflow (W)
+    std::vector<Real> k;                  // conductivity at the current evaluation (scratch)
+  };
+  enum Part : int { kImplicit = 1, kExplicit = 2, kAll = 3 };
+  void evaluate(const Real* T, Real* dTdt, int parts);
+  void updateBoundaryTerms(const Scene& scene);
+  void gather(std::vector<Real>& T) const;
+  void scatter(const std::vector<Real>& T);
+  Real paperStableStep() const;
+
+  std::vector<ThermalBody> bodies_;
+  std::vector<Input> bcInputs_;
+  std::vector<ThermalBoundaryCondition> bcs_;
+  std::unique_ptr<ThermalIntegrator> integrator_;
+  std::optional<Real> window_;
+  std::size_t size_ = 0;
+  bool linear_ = true;
+  bool hasContact_ = false;
+  std::vector<Real> state_;
+  long windows_ = 0;
+  Real lastStableStep_ = 0.0;
+};
+
+}  // namespace tlsph
