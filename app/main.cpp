@@ -9,6 +9,7 @@
 #include "framework/errors.hpp"
 #include "framework/registry.hpp"
 #include "framework/simulation.hpp"
+#include "framework/study.hpp"
 
 namespace {
 
@@ -62,6 +63,11 @@ int main(int argc, char** argv) {
   check->add_option("case", caseFile, "case file (YAML)")->required();
   check->add_option("--set", overrides, "override a case-file key: key.path=value (repeatable)");
 
+  std::string studyFile, onlyFamily;
+  auto* study = app.add_subcommand("study", "run a case over families of settings: error against run time");
+  study->add_option("study", studyFile, "study file (YAML)")->required();
+  study->add_option("--family", onlyFamily, "run only this family");
+
   auto* help = app.add_subcommand("help", "case-file reference");
   help->add_option("name", helpName, "entry to describe (a module, material model, ...)");
 
@@ -73,6 +79,10 @@ int main(int argc, char** argv) {
 
   try {
     if (*help) return printHelp(helpName);
+    if (*study) {
+      std::cout << "study written: " << runStudy(studyFile, onlyFamily) << "\n";
+      return kExitOk;
+    }
     const Input root = Input::loadFile(caseFile, overrides);
     Simulation sim(root);
     if (*check) {

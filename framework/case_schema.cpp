@@ -43,6 +43,9 @@ Schema bodySchema() {
   s.vec3("initial_velocity", "m/s", "initial velocity of every particle").defaultValue("[0, 0, 0]");
   s.real("initial_temperature", "K", "initial temperature of every particle")
       .defaultValue(293.15).positive();
+  s.real("max_particles", "1",
+         "largest particle count this body may have; a guard against a mistyped spacing")
+      .defaultValue(5e7).positive();
   s.sectionList("sets", "named particle sets selected by region, for boundary conditions")
       .defaultValue("[]").documentedBy("set");
   return s;

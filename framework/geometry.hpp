@@ -21,6 +21,8 @@ class Geometry {
   // Particles on a cubic lattice of spacing dr whose centres lie inside the shape, each with
   // volume dr^3. File geometries ignore dr for positions and read volumes from the file.
   virtual ParticleCloud fill(Real dr) const = 0;
+  // Volume of the shape (m^3), to estimate the particle count before filling; 0 if unknown.
+  virtual Real volume() const = 0;
   // Whether a point lies inside (inclusive within a tolerance of 1e-9 of the shape's size).
   virtual bool contains(const Vec3& p) const = 0;
 };

@@ -99,6 +99,13 @@ void Simulation::buildMaterialsAndBodies(const Input& root) {
     }
     const Real spacing = b.real("spacing");
     auto geometry = GeometryRegistry::instance().create(b.section("geometry"));
+    const Real estimate = geometry->volume() / (spacing * spacing * spacing);
+    if (estimate > b.real("max_particles"))
+      b.fail("spacing", std::to_string(spacing) + " m, which would create about " +
+                            std::to_string(static_cast<long long>(estimate)) + " particles",
+             "at most max_particles = " + std::to_string(static_cast<long long>(
+                                              b.real("max_particles"))) +
+                 " particles (raise max_particles if this is intended)");
     ParticleCloud cloud = geometry->fill(spacing);
     if (cloud.X.empty())
       b.fail("geometry", "a shape with no particle at spacing " + std::to_string(spacing) + " m",

@@ -42,6 +42,7 @@ class BoxGeometry : public Geometry {
     return c;
   }
 
+  Real volume() const override { return (hi_ - lo_).prod(); }
   bool contains(const Vec3& p) const override {
     const Real tol = 1e-9 * std::max(1e-12, (hi_ - lo_).norm());
     return (p.array() >= lo_.array() - tol).all() && (p.array() <= hi_.array() + tol).all();

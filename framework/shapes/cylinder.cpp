@@ -47,6 +47,7 @@ class CylinderGeometry : public Geometry {
     return c;
   }
 
+  Real volume() const override { return std::numbers::pi * radius_ * radius_ * length_; }
   bool contains(const Vec3& p) const override {
     const Real tol = 1e-9 * std::max(radius_, length_);
     const Vec3 d = p - base_;

@@ -114,6 +114,7 @@ class FileGeometry : public Geometry {
     }
   }
   ParticleCloud fill(Real dr) const override { return readParticleFile(path_, dr * dr * dr); }
+  Real volume() const override { return 0.0; }
   bool contains(const Vec3&) const override { return false; }
 
  private:

@@ -30,6 +30,7 @@ class SphereGeometry : public Geometry {
         }
     return cloud;
   }
+  Real volume() const override { return 4.0 / 3.0 * 3.14159265358979 * r_ * r_ * r_; }
   bool contains(const Vec3& p) const override { return (p - c_).norm() <= r_ * (1 + 1e-9); }
 
  private:

@@ -29,6 +29,7 @@ class ThermalMaterial {
  public:
   static Schema schema();
   static Schema tableSchema(const std::string& unit);
+  ThermalMaterial() = default;
   explicit ThermalMaterial(const Input& validated);
   // The thermal section of a body's material; SetupError naming the body when it has none.
   static ThermalMaterial of(const Body& body, const std::string& who);

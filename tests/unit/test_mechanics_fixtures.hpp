@@ -1,0 +1,69 @@
+#pragma once
+// Shared set-up of the mechanics tests: bodies built programmatically (shape, spacing, material
+// as YAML text), a scene around them, the mechanics module from a YAML section, and a time loop.
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "framework/body.hpp"
+#include "framework/geometry.hpp"
+#include "framework/scene.hpp"
+#include "framework/tool.hpp"
+#include "physics/mechanics/mechanics_module.hpp"
+
+namespace tlsph::testing {
+
+inline Input yaml(const std::string& text, const std::string& name = "<test>") {
+  return Input::loadString(text, name);
+}
+
+// A steel-like linear elastic material (E 200 GPa, nu 0.3, rho 7850 kg/m^3).
+inline std::string elasticSteel(double nu = 0.3) {
+  return "name: steel\ndensity: 7850\nelastic: {youngs_modulus: 200.0e9, poisson_ratio: " +
+         std::to_string(nu) + "}\n";
+}
+
+// Armco iron of reference/materials.md with the Johnson-Cook law.
+inline std::string armcoIron() {
+  return "name: armco\ndensity: 7870\n"
+         "elastic: {youngs_modulus: 207.0e9, poisson_ratio: 0.29}\n"
+         "flow_stress: {type: johnson-cook, A: 175.0e6, B: 380.0e6, n: 0.32, C: 0.06,\n"
+         "  reference_strain_rate: 1.0, m: 0.55, reference_temperature: 293.0,\n"
+         "  melt_temperature: 1811.0}\n";
+}
+
+inline std::unique_ptr<Body> makeBody(const std::string& name, const std::string& geometry,
+                                      Real spacing, const std::string& material,
+                                      Real smoothingRatio = 1.2, Real T0 = 293.0) {
+  auto shape = GeometryRegistry::instance().create(yaml(geometry, name + ".geometry"));
+  ParticleCloud cloud = shape->fill(spacing);
+  Input mat = yaml(material, name + ".material").validated(Body::materialSchema());
+  auto body = std::make_unique<Body>(name, std::move(cloud), spacing, smoothingRatio,
+                                     KernelType::WendlandC2, mat, T0);
+  body->buildReference();
+  return body;
+}
+
+inline std::unique_ptr<MechanicsModule> makeMechanics(Scene& scene, const std::string& section) {
+  Input in = yaml(section, "mechanics.yaml").validated(MechanicsModule::schema());
+  return std::make_unique<MechanicsModule>(in, scene);
+}
+
+// Runs the module from scene.time to tEnd at its stable step; calls `each` after every step.
+inline void run(MechanicsModule& m, Scene& scene, Real tEnd,
+                const std::function<void()>& each = {}) {
+  while (scene.time < tEnd * (1 - 1e-12)) {
+    const Real dt = std::min(m.stableStep(scene), tEnd - scene.time);
+    m.advance(scene, scene.time, dt);
+    scene.time += dt;
+    ++scene.step;
+    m.checkState(scene);
+    if (each) each();
+  }
+}
+
+inline Vec3& velocity(Body& b, Index i) { return b.fields.require<Vec3>("velocity", "test")[i]; }
+
+}  // namespace tlsph::testing

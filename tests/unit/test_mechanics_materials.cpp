@@ -1,0 +1,135 @@
+// Material models of the mechanics module: flow stress laws, equations of state, elastic
+// constants and their input validation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "physics/mechanics/stress_update.hpp"
+#include "unit/test_mechanics_fixtures.hpp"
+
+namespace tlsph {
+namespace {
+
+using testing::yaml;
+
+std::unique_ptr<FlowStress> flow(const std::string& text) {
+  return FlowStressRegistry::instance().create(yaml(text));
+}
+
+// Requirement: Johnson-Cook evaluates (A + B ep^n)(1 + C ln(max(epdot/epdot0,1)))(1 - T*^m) of
+// method.md §2. Reference: the formula evaluated here with std::pow; tolerance: round-off.
+TEST(MechanicsFlowStress, JohnsonCookMatchesTheFormula) {
+  auto jc = flow("{type: johnson-cook, A: 175.0e6, B: 380.0e6, n: 0.32, C: 0.06, "
+                 "reference_strain_rate: 1.0, m: 0.55, reference_temperature: 293.0, "
+                 "melt_temperature: 1811.0}");
+  const Real ep = 0.3, rate = 1e4, T = 600.0;
+  const Real Ts = (T - 293.0) / (1811.0 - 293.0);
+  const Real expected =
+      (175e6 + 380e6 * std::pow(ep, 0.32)) * (1 + 0.06 * std::log(rate)) * (1 - std::pow(Ts, 0.55));
+  EXPECT_NEAR(jc->stress(ep, rate, T), expected, 1e-9 * expected);
+  // Below the reference rate and temperature the extra factors are 1.
+  EXPECT_NEAR(jc->stress(0.0, 0.1, 250.0), 175e6, 1e-6);
+  // Analytic derivatives against central differences (relative 1e-5: difference truncation).
+  const FlowStress::Value v = jc->evaluate(ep, rate, T);
+  const Real h = 1e-6;
+  EXPECT_NEAR(v.dStrain, (jc->stress(ep + h, rate, T) - jc->stress(ep - h, rate, T)) / (2 * h),
+              1e-5 * std::abs(v.dStrain));
+  EXPECT_NEAR(v.dRate, (jc->stress(ep, rate * (1 + h), T) - jc->stress(ep, rate * (1 - h), T)) /
+                           (2 * h * rate),
+              1e-5 * std::abs(v.dRate));
+  // At the melt temperature the material has no strength.
+  EXPECT_NEAR(jc->stress(0.1, 1.0, 1811.0), 0.0, 1e-6);
+}
+
+// Requirement: the tabulated law interpolates bilinearly and holds its end values. Reference:
+// hand-computed interpolation of a 2 x 2 table; tolerance: round-off.
+TEST(MechanicsFlowStress, TabulatedIsBilinearAndClamped) {
+  auto t = flow("{type: tabulated, plastic_strain: [0.0, 1.0], temperature: [300.0, 500.0], "
+                "stress: [100.0e6, 50.0e6, 300.0e6, 150.0e6]}");
+  EXPECT_NEAR(t->stress(0.5, 0.0, 400.0), 0.25 * (100e6 + 50e6 + 300e6 + 150e6), 1e-3);
+  EXPECT_NEAR(t->stress(2.0, 0.0, 300.0), 300e6, 1e-3);  // beyond the last strain: held
+  EXPECT_NEAR(t->stress(0.0, 0.0, 100.0), 100e6, 1e-3);  // below the first temperature
+  EXPECT_NEAR(t->evaluate(0.5, 0.0, 300.0).dStrain, 200e6, 1e-3);
+}
+
+// Requirement: a table of the wrong size is an input error naming the key and the sizes.
+TEST(MechanicsFlowStress, TabulatedRejectsWrongSize) {
+  try {
+    flow("{type: tabulated, plastic_strain: [0.0, 1.0], stress: [1.0e6]}");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("stress"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("2 values"), std::string::npos) << e.what();
+  }
+}
+
+// Requirement: a bad Poisson ratio is reported with file:line and the admissible range.
+TEST(MechanicsElastic, PoissonRatioHalfIsRejectedWithPosition) {
+  Input mat = yaml("name: rubber\ndensity: 1000\nelastic:\n  youngs_modulus: 1.0e6\n"
+                   "  poisson_ratio: 0.5\n",
+                   "rubber.yaml")
+                  .validated(Body::materialSchema());
+  try {
+    ElasticConstants::fromInput(mat.section("elastic"));
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("rubber.yaml:5:"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("poisson_ratio"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("< 0.5"), std::string::npos) << msg;
+  }
+}
+
+// Requirement: the moduli follow isotropic elasticity. Reference: G = E/(2(1+nu)),
+// K = E/(3(1-2nu)).
+TEST(MechanicsElastic, Moduli) {
+  const ElasticConstants c = ElasticConstants::fromModuli(207e9, 0.29);
+  EXPECT_NEAR(c.shearModulus, 207e9 / 2.58, 1.0);
+  EXPECT_NEAR(c.bulkModulus, 207e9 / (3 * 0.42), 1.0);
+  // Dilatational wave speed of Armco iron, materials.md quotes 5960 m/s (2 %: source spread).
+  EXPECT_NEAR(std::sqrt(c.dilatationalModulus() / 7870.0), 5960.0, 0.02 * 5960.0);
+}
+
+// Requirement: the EOS give p = -K(J-1) and the Mie-Gruneisen Hugoniot form with its linear
+// limit rho0 c0^2 mu for small compression.
+TEST(MechanicsEquationOfState, LinearAndMieGruneisen) {
+  auto lin = EquationOfStateRegistry::instance().create(yaml("{type: linear}"), 7870.0, 160e9);
+  EXPECT_NEAR(lin->pressure(0.99, 0.0), 1.6e9, 1.0);
+  auto mg = EquationOfStateRegistry::instance().create(
+      yaml("{type: mie-gruneisen, c0: 4569.0, s: 1.49, gamma0: 2.17}"), 7870.0, 160e9);
+  const Real k = 7870.0 * 4569.0 * 4569.0;
+  const Real mu = 1e-6;
+  EXPECT_NEAR(mg->pressure(1.0 / (1 + mu), 0.0), k * mu, 1e-4 * k * mu);
+  const Real J = 0.9, m = 1 / J - 1, D = 1 - 0.49 * m;
+  EXPECT_NEAR(mg->pressure(J, 1e6), k * m * (1 + (1 - 2.17 / 2) * m) / (D * D) + 2.17e6, 1.0);
+  EXPECT_GT(mg->tangentBulkModulus(J, 0.0), k);
+}
+
+// Requirement: the radial return lands on the yield surface, q = sigma_y(ep + dep, dep/dt, T),
+// with the rate-dependent Johnson-Cook law. Reference: the consistency condition itself;
+// tolerance 1e-9 relative (the Newton tolerance is 1e-12 on dep).
+TEST(MechanicsStressUpdate, RadialReturnIsConsistent) {
+  Body* none = nullptr;
+  (void)none;
+  Input mat = yaml(testing::armcoIron()).validated(Body::materialSchema());
+  MechanicalMaterial m;
+  m.density = 7870;
+  m.elastic = ElasticConstants::fromInput(mat.section("elastic"));
+  m.flowStress = FlowStressRegistry::instance().create(mat.section("flow_stress"));
+  m.eos = EquationOfStateRegistry::instance().create(yaml("{}"), 7870, m.elastic.bulkModulus,
+                                                     "linear");
+  StressUpdate su(m);
+  const Real G = m.elastic.shearModulus, dt = 1e-8;
+  for (Real q : {200e6, 400e6, 2e9}) {
+    Real sy;
+    const Real dep = su.returnMapping(q, 0.1, dt, 400.0, sy);
+    ASSERT_GT(dep, 0.0);
+    EXPECT_NEAR(q - 3 * G * dep, m.flowStress->stress(0.1 + dep, dep / dt, 400.0), 1e-9 * q);
+    EXPECT_NEAR(sy, q - 3 * G * dep, 1e-9 * q);
+  }
+  Real sy;
+  EXPECT_EQ(su.returnMapping(100e6, 0.0, dt, 293.0, sy), 0.0);  // below A: elastic
+}
+
+}  // namespace
+}  // namespace tlsph
