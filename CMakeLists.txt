@@ -13,6 +13,11 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(TLSPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TLSPH_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+option(TLSPH_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(TLSPH_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(TLSPH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -51,6 +56,10 @@ vtk_module_autoinit(TARGETS tlsph_lib MODULES ${VTK_LIBRARIES})
 
 add_executable(tlsph app/main.cpp)
 target_link_libraries(tlsph PRIVATE tlsph_lib CLI11::CLI11)
+
+if(TLSPH_FUZZ)
+  add_subdirectory(tools/fuzz)
+endif()
 
 enable_testing()
 add_subdirectory(tests)
