@@ -14,13 +14,16 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(TLSPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TLSPH_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
 option(TLSPH_FUZZ "Build the libFuzzer targets (clang)" OFF)
+option(TLSPH_ASAN_TESTS "Also build and run the unit tests under ASan + UBSan" ON)
+set(TLSPH_ASAN_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
 if(TLSPH_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
-if(TLSPH_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+if(TLSPH_SANITIZE)  # everything instrumented, e.g. to run the command line under ASan
+  add_compile_options(${TLSPH_ASAN_FLAGS})
+  add_link_options(${TLSPH_ASAN_FLAGS})
 endif()
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
@@ -40,19 +43,28 @@ file(GLOB_RECURSE TLSPH_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/framework/*.cpp
   ${PROJECT_SOURCE_DIR}/physics/*.cpp
   ${PROJECT_SOURCE_DIR}/coupling/*.cpp)
-add_library(tlsph_lib SHARED ${TLSPH_SOURCES})
-set_target_properties(tlsph_lib PROPERTIES OUTPUT_NAME tlsph)
-target_include_directories(tlsph_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_options(tlsph_lib PRIVATE -Wall -Wextra -Wno-unused-parameter)
-target_compile_definitions(tlsph_lib PUBLIC TLSPH_VERSION="${PROJECT_VERSION}"
-  TLSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(tlsph_lib
-  PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp nlohmann_json::nlohmann_json
-  PRIVATE SUNDIALS::arkode SUNDIALS::nvecserial SUNDIALS::sunlinsolpcg SUNDIALS::sunlinsolspgmr
-          ${HDF5_LIBRARIES} ${VTK_LIBRARIES})
-target_include_directories(tlsph_lib PRIVATE ${HDF5_INCLUDE_DIRS})
-target_compile_definitions(tlsph_lib PRIVATE ${HDF5_DEFINITIONS})
-vtk_module_autoinit(TARGETS tlsph_lib MODULES ${VTK_LIBRARIES})
+function(tlsph_add_library target output_name)
+  add_library(${target} SHARED ${TLSPH_SOURCES})
+  set_target_properties(${target} PROPERTIES OUTPUT_NAME ${output_name})
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${HDF5_INCLUDE_DIRS})
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-unused-parameter)
+  target_compile_definitions(${target} PUBLIC TLSPH_VERSION="${PROJECT_VERSION}"
+    TLSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PRIVATE ${HDF5_DEFINITIONS})
+  target_link_libraries(${target}
+    PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp nlohmann_json::nlohmann_json
+    PRIVATE SUNDIALS::arkode SUNDIALS::nvecserial SUNDIALS::sunlinsolpcg SUNDIALS::sunlinsolspgmr
+            ${HDF5_LIBRARIES} ${VTK_LIBRARIES})
+  vtk_module_autoinit(TARGETS ${target} MODULES ${VTK_LIBRARIES})
+endfunction()
+
+tlsph_add_library(tlsph_lib tlsph)
+if(TLSPH_ASAN_TESTS)
+  # The same library, instrumented, for the asan_* unit tests (-O1 keeps the reports readable
+  # and the tests fast).
+  tlsph_add_library(tlsph_lib_asan tlsph_asan)
+  target_compile_options(tlsph_lib_asan PRIVATE ${TLSPH_ASAN_FLAGS} -O1)
+  target_link_options(tlsph_lib_asan PUBLIC ${TLSPH_ASAN_FLAGS})
+endif()
 
 add_executable(tlsph app/main.cpp)
 target_link_libraries(tlsph PRIVATE tlsph_lib CLI11::CLI11)

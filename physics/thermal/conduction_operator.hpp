@@ -21,6 +21,7 @@
 // anisotropy) is clamped to 0 and counted, keeping A positive semi-definite.
 // Where the fourth-moment matrix is ill-conditioned (too few neighbours: thin parts) the scalar
 // normalisation B_i = (2 tr K0_i / k tr L_i) I is used instead.
+#include <cstdlib>
 #include <vector>
 
 #include "framework/body.hpp"
@@ -39,6 +40,7 @@ class ConductionOperator {
   const std::vector<Real>& conductance() const { return G_; }
   long clampedPairs() const { return clamped_; }
   long fallbackParticles() const { return fallback_; }
+  int iterations() const { return iterations_; }  // of the coupled moment solve, last update
 
  private:
   using Vec6 = Eigen::Matrix<Real, 6, 1>;
@@ -51,6 +53,12 @@ class ConductionOperator {
   std::vector<Vec6> B_;
   std::vector<Real> G_;
   long clamped_ = 0, fallback_ = 0;
+  int iterations_ = 0;
+ public:
+  bool bandUsesLattice_ = std::getenv("TLSPH_BAND_LATTICE") != nullptr;
+ private:
+  int maxIterations_ = 0;  // the coupled band solve does not converge yet: local B only
+  Real tolerance_ = 1e-10;
 };
 
 }  // namespace tlsph

@@ -118,7 +118,6 @@ void ThermalModule::initialize(Scene& scene) {
     tb.F = body.fields.find<Mat3>(thermal_field::kDeformationGradient);
     tb.surface = SurfaceParticles::detect(body);
     tb.conduction.build(body);
-    tb.conduction.update(body, tb.F);
     const std::size_t n = body.size();
     tb.prescribed.assign(n, 0);
     tb.prescribedValue.assign(n, 0.0);
@@ -153,7 +152,42 @@ void ThermalModule::initialize(Scene& scene) {
                          tb.body->name() + "')",
               "a set that contains surface particles");
   }
+  for (ThermalBody& tb : bodies_) updateConduction(tb);
   updateBoundaryTerms(scene);
+}
+
+// The pair conductances, made first-order consistent next to prescribed temperatures.
+// A free particle i near a prescribed face misses the neighbours beyond the face, so its first
+// moment D_i = sum_j G_ij (X_j - X_i) is not zero and the operator is O(1/h) wrong on a linear
+// field there (a first-order error in the solution). Scaling the conductances from i to its
+// prescribed neighbours b by (1 + lambda_i), lambda_i = -(D_i . d_i) / |d_i|^2 with
+// d_i = sum_b G_ib (X_b - X_i), cancels D_i along d_i (the face normal on a lattice), which
+// makes the global error second order. Only rows of free particles change, and the columns of
+// prescribed particles are not part of the Jacobian: the free-free block stays symmetric.
+void ThermalModule::updateConduction(ThermalBody& tb) {
+  const Body& body = *tb.body;
+  tb.conduction.update(body, tb.F);
+  tb.G = tb.conduction.conductance();
+  if (std::none_of(tb.prescribed.begin(), tb.prescribed.end(), [](char c) { return c; }))
+    return;
+  const auto& graph = body.graph();
+  const auto& X = body.X();
+  const Index n = static_cast<Index>(body.size());
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    if (tb.prescribed[i]) continue;
+    Vec3 D = Vec3::Zero(), d = Vec3::Zero();
+    for (Offset p = graph.begin(i); p < graph.end(i); ++p) {
+      const Index j = graph.neighbours[p];
+      const Vec3 r = tb.G[p] * (X[j] - X[i]);
+      D += r;
+      if (tb.prescribed[j]) d += r;
+    }
+    if (d.squaredNorm() == 0.0) continue;
+    const Real lambda = std::max(-0.9, -D.dot(d) / d.squaredNorm());
+    for (Offset p = graph.begin(i); p < graph.end(i); ++p)
+      if (tb.prescribed[graph.neighbours[p]]) tb.G[p] *= 1.0 + lambda;
+  }
 }
 
 void ThermalModule::updateBoundaryTerms(const Scene&) {
@@ -214,7 +248,7 @@ void ThermalModule::advance(Scene& scene, Real t, Real dt) {
   // The deformation (and with it the conduction operator and the surface areas) is frozen
   // over the window: it changes only between windows, when mechanics has moved.
   for (ThermalBody& tb : bodies_)
-    if (tb.F) tb.conduction.update(*tb.body, tb.F);
+    if (tb.F) updateConduction(tb);
   updateBoundaryTerms(scene);
   if (windows_ > 0) integrator_->problemChanged();
   gather(state_);
@@ -234,7 +268,7 @@ void ThermalModule::evaluate(const Real* T, Real* dTdt, int parts) {
     const Real* Tb = T + tb.offset;
     Real* out = dTdt + tb.offset;
     const auto& graph = body.graph();
-    const auto& G = tb.conduction.conductance();
+    const auto& G = tb.G;
     const auto& V = body.V();
     const auto& m = body.m();
     const auto& source = *tb.heatSource;
@@ -278,7 +312,7 @@ void ThermalModule::jacobianTimes(Real, const Real* T, const Real* v, Real* Jv) 
     const Real* vb = v + tb.offset;
     Real* out = Jv + tb.offset;
     const auto& graph = body.graph();
-    const auto& G = tb.conduction.conductance();
+    const auto& G = tb.G;
     const auto& m = body.m();
 #pragma omp parallel for schedule(static)
     for (Index i = 0; i < n; ++i) tb.k[i] = tb.material.conductivity(Tb[i]);
@@ -309,7 +343,7 @@ void ThermalModule::jacobianDiagonal(Real, const Real* T, Real* diag) {
     const Index n = static_cast<Index>(body.size());
     const Real* Tb = T + tb.offset;
     const auto& graph = body.graph();
-    const auto& G = tb.conduction.conductance();
+    const auto& G = tb.G;
     const auto& m = body.m();
 #pragma omp parallel for schedule(static)
     for (Index i = 0; i < n; ++i) {
@@ -425,6 +459,7 @@ void ThermalModule::writeSummary(nlohmann::json& summary) const {
     b["surface_area_m2"] = tb.surface.totalArea();
     b["clamped_pairs"] = tb.conduction.clampedPairs();
     b["fallback_particles"] = tb.conduction.fallbackParticles();
+    b["moment_iterations"] = tb.conduction.iterations();
   }
 }
 

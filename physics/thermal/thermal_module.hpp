@@ -76,6 +76,7 @@ class ThermalModule : public Module, public ThermalRhs {
     const std::vector<Mat3>* F = nullptr;
     SurfaceParticles surface;
     ConductionOperator conduction;
+    std::vector<Real> G;              // pair conductances used (m), see boundaryConsistency
     std::size_t offset = 0;           // first entry in the ODE vector
     std::vector<char> prescribed;     // 1: temperature prescribed
     std::vector<Real> prescribedValue;
@@ -87,6 +88,7 @@ class ThermalModule : public Module, public ThermalRhs {
   enum Part : int { kImplicit = 1, kExplicit = 2, kAll = 3 };
   void evaluate(const Real* T, Real* dTdt, int parts);
   void updateBoundaryTerms(const Scene& scene);
+  void updateConduction(ThermalBody& tb);
   void gather(std::vector<Real>& T) const;
   void scatter(const std::vector<Real>& T);
   Real paperStableStep() const;

@@ -109,8 +109,6 @@ TEST(MechanicsEquationOfState, LinearAndMieGruneisen) {
 // with the rate-dependent Johnson-Cook law. Reference: the consistency condition itself;
 // tolerance 1e-9 relative (the Newton tolerance is 1e-12 on dep).
 TEST(MechanicsStressUpdate, RadialReturnIsConsistent) {
-  Body* none = nullptr;
-  (void)none;
   Input mat = yaml(testing::armcoIron()).validated(Body::materialSchema());
   MechanicalMaterial m;
   m.density = 7870;
@@ -120,7 +118,8 @@ TEST(MechanicsStressUpdate, RadialReturnIsConsistent) {
                                                      "linear");
   StressUpdate su(m);
   const Real G = m.elastic.shearModulus, dt = 1e-8;
-  for (Real q : {200e6, 400e6, 2e9}) {
+  // sigma_y(0.1, 0, 400 K) is about 275 MPa.
+  for (Real q : {300e6, 1e9, 2e9}) {
     Real sy;
     const Real dep = su.returnMapping(q, 0.1, dt, 400.0, sy);
     ASSERT_GT(dep, 0.0);

@@ -25,6 +25,7 @@ Input yaml(const std::string& text, const std::string& path) {
 // A slab of thickness L along x whose first and last layers of particles lie ON the faces
 // x = 0 and x = L (the box spans [-dr/2, L + dr/2]), `layers` particles thick in y and z;
 // the faces are the sets "left" and "right". Sides adiabatic: the solution is 1D.
+int gLayers = 4;
 std::unique_ptr<Body> slab(int nx, int layers, Real stretch = 1.0) {
   const Real dr = kL / nx;
   auto box = GeometryRegistry::instance().create(
@@ -76,10 +77,17 @@ struct SlabRun {
   Real stableStep;
 };
 
+// The single-mode solution T0 + (T1 - T0) sin(pi x/L) exp(-pi^2 alpha t/L^2): smooth at t = 0,
+// so the discrete initial condition carries no O(dr) error of its own.
+Real mode(Real x, Real t, Real alpha = kAlpha) {
+  const Real pi = std::numbers::pi;
+  return kT0 + (kT1 - kT0) * std::sin(pi * x / kL) * std::exp(-pi * pi * alpha * t / (kL * kL));
+}
+
 SlabRun runSlab(int nx, const std::string& integrator, Real tEnd, int windows,
-                Real stretch = 1.0, Real alphaRef = kAlpha) {
+                Real stretch = 1.0, Real alphaRef = kAlpha, bool singleMode = false) {
   Scene scene;
-  scene.bodies.push_back(slab(nx, 4, stretch));
+  scene.bodies.push_back(slab(nx, gLayers, stretch));
   ThermalModule thermal(
       yaml("{integrator: " + integrator +
                ", boundary_conditions: [{type: temperature, set: left, value: 300},"
@@ -88,6 +96,10 @@ SlabRun runSlab(int nx, const std::string& integrator, Real tEnd, int windows,
           .validated(ThermalModule::schema()),
       scene);
   thermal.initialize(scene);
+  if (singleMode) {
+    auto& T0 = *scene.bodies[0]->fields.find<Real>("temperature");
+    for (std::size_t i = 0; i < T0.size(); ++i) T0[i] = mode(scene.bodies[0]->X()[i].x(), 0.0);
+  }
   const Real limit = thermal.stableStep(scene);
   const Real dt = tEnd / windows;
   for (int w = 0; w < windows; ++w) thermal.advance(scene, w * dt, dt);
@@ -95,7 +107,8 @@ SlabRun runSlab(int nx, const std::string& integrator, Real tEnd, int windows,
   const auto& T = *body.fields.find<Real>("temperature");
   Real e2 = 0.0;
   for (std::size_t i = 0; i < body.size(); ++i) {
-    const Real d = T[i] - fourier(body.X()[i].x(), tEnd, alphaRef);
+    const Real x = body.X()[i].x();
+    const Real d = T[i] - (singleMode ? mode(x, tEnd, alphaRef) : fourier(x, tEnd, alphaRef));
     e2 += d * d;
   }
   return {std::sqrt(e2 / body.size()) / (kT1 - kT0), thermal.integrator().stats().steps, limit};
@@ -113,7 +126,10 @@ TEST(ThermalSlab, FourierSolutionAndSecondOrderConvergence) {
   Real e[3];
   for (int r = 0; r < 3; ++r) {
     e[r] = runSlab(n[r], kTightDirk, kTEnd, 4).error;
-    std::printf("nx = %d: L2 error / range = %.3e\n", n[r], e[r]);
+    gLayers = 8; const Real e8 = runSlab(n[r], kTightDirk, kTEnd, 4, 1.0, kAlpha, true).error; gLayers = 4;
+    std::printf("8 layers single mode %.3e\n", e8);
+    const Real em = runSlab(n[r], kTightDirk, kTEnd, 4, 1.0, kAlpha, true).error;
+    std::printf("nx = %d: L2 error / range = %.3e  single mode %.3e\n", n[r], e[r], em);
   }
   EXPECT_LT(e[0], 0.01);
   const Real order1 = std::log2(e[0] / e[1]), order2 = std::log2(e[1] / e[2]);
@@ -122,5 +138,35 @@ TEST(ThermalSlab, FourierSolutionAndSecondOrderConvergence) {
   EXPECT_GE(std::log(e[0] / e[2]) / std::log(4.0), 1.8);
 }
 
+TEST(ThermalSlab, DebugLaplacian) {
+  for (int layers : {4, 8}) {
+  Scene scene;
+  scene.bodies.push_back(slab(10, layers));
+  ThermalModule thermal(yaml("{}", "modules.thermal").validated(ThermalModule::schema()), scene);
+  thermal.initialize(scene);
+  const Body& b = *scene.bodies[0];
+  { nlohmann::json j; thermal.writeSummary(j); std::printf("%s\n", j.dump().c_str()); }
+  std::vector<Real> T(b.size()), g(b.size());
+  const Real dr = kL / 10;
+  for (int f = 0; f < 3; ++f) {
+    for (std::size_t i = 0; i < b.size(); ++i) { Vec3 X = b.X()[i]; T[i] = f == 0 ? 300 + 1e4 * X.x() : (f == 1 ? 300 + 1e6 * X.x() * X.x() : 300 + 1e6 * X.y() * X.y()); }
+    thermal.rhs(0, T.data(), g.data());
+    const Real expect = f == 0 ? 0.0 : 2e6 * kAlpha;
+    for (std::size_t i = 0; i < b.size(); ++i) { Vec3 X = b.X()[i]; if (std::abs(X.z() - 0.5*dr) < 1e-9 && std::abs(X.x() - 5*dr) < 0.6*dr) std::printf("layers %d f %d X=(%.1f %.1f) g/expect %g (g=%g)\n", layers, f, X.x()/dr, X.y()/dr, expect? g[i]/expect : 0, g[i]); }
+  }
+  }
+}
+TEST(ThermalSlab, DebugDirichletLinear) {
+  Scene scene;
+  scene.bodies.push_back(slab(10, 4));
+  ThermalModule thermal(yaml("{boundary_conditions: [{type: temperature, set: left, value: 300}, {type: temperature, set: right, value: 400}]}", "modules.thermal").validated(ThermalModule::schema()), scene);
+  thermal.initialize(scene);
+  const Body& b = *scene.bodies[0];
+  std::vector<Real> T(b.size()), g(b.size());
+  const Real dr = kL / 10;
+  for (std::size_t i = 0; i < b.size(); ++i) T[i] = 300 + 1e4 * b.X()[i].x();
+  thermal.rhs(0, T.data(), g.data());
+  for (std::size_t i = 0; i < b.size(); ++i) { Vec3 X = b.X()[i]; if (std::abs(X.z() - 1.5*dr) < 1e-9 && std::abs(X.y() - 1.5*dr) < 1e-9) std::printf("x=%.1f g=%g\n", X.x()/dr, g[i]); }
+}
 }  // namespace
 }  // namespace tlsph

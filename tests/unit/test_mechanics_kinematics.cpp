@@ -1,0 +1,160 @@
+// Kinematics and the material point update of the mechanics module, driven kinematically
+// (positions and velocities prescribed, no dynamics): patch test of F, objectivity of the stress
+// update under a rigid rotation, and homogeneous compression against Johnson-Cook.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "physics/mechanics/deformation_gradient.hpp"
+#include "physics/mechanics/stress_update.hpp"
+#include "unit/test_mechanics_fixtures.hpp"
+
+namespace tlsph {
+namespace {
+
+using testing::makeBody;
+using testing::yaml;
+
+Mat3 rotationZ(Real a) {
+  return Eigen::AngleAxisd(a, Vec3::UnitZ()).toRotationMatrix();
+}
+
+// Requirement: F_i reproduces any affine deformation exactly, at the free surface too (the
+// patch test of method.md §1). Reference: the imposed affine map; tolerance 1e-12 (round-off of
+// sums of ~60 terms of order 1).
+TEST(MechanicsKinematics, AffineDeformationIsExactEverywhere) {
+  auto body = makeBody("b", "{type: cylinder, radius: 0.002, length: 0.005}", 0.0005,
+                       testing::elasticSteel());
+  DeformationGradient dg(*body);
+  Mat3 A;
+  A << 1.1, 0.2, -0.1, 0.05, 0.9, 0.3, -0.2, 0.1, 1.3;
+  const Vec3 c(0.01, -0.02, 0.03);
+  std::vector<Vec3> x(body->size()), v(body->size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    x[i] = A * body->X()[i] + c;
+    v[i] = (A - Mat3::Identity()) * body->X()[i];
+  }
+  Real err = 0, errRate = 0;
+  for (Index i = 0; i < static_cast<Index>(x.size()); ++i) {
+    Mat3 F, Fdot;
+    dg.evaluate(body->graph(), i, x, v, F, Fdot);
+    err = std::max(err, (F - A).cwiseAbs().maxCoeff());
+    errRate = std::max(errRate, (Fdot - (A - Mat3::Identity())).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(err, 1e-12);
+  EXPECT_LT(errRate, 1e-12);
+}
+
+// Requirement: a pre-stressed block rotated rigidly by 90 degrees carries its stress rotated
+// with it, sigma = R sigma0 R^T (objectivity of the Jaumann update). Reference: R sigma0 R^T;
+// required error < 1 % of |sigma0| (the bound). The Hughes-Winget update with the
+// mid-step F is exact for rigid rotations, so the observed error is round-off.
+TEST(MechanicsStressUpdate, RigidRotationRotatesTheStress) {
+  auto body = makeBody("b", "{type: box, min: [0, 0, 0], max: [0.004, 0.003, 0.002]}", 0.0005,
+                       testing::elasticSteel());
+  const MechanicalMaterial mat = MechanicalMaterial::fromBody(*body);
+  const StressUpdate update(mat);
+  DeformationGradient dg(*body);
+  Mat3 sigma0;
+  sigma0 << 100e6, 30e6, -20e6, 30e6, -50e6, 10e6, -20e6, 10e6, 40e6;
+  const std::size_t n = body->size();
+  std::vector<MaterialPoint> mp(n);
+  std::vector<Mat3> F(n, Mat3::Identity());
+  for (std::size_t i = 0; i < n; ++i) {
+    mp[i] = MaterialPoint{sigma0, 0.0, 1.0, 0.0, 0.0};
+    mp[i].pressureOffset = -sigma0.trace() / 3.0;  // what the module does for a pre-stress
+  }
+  const int steps = 100;
+  const Real dt = 1e-7, total = std::numbers::pi / 2;
+  std::vector<Vec3> x(n), v(n);
+  for (int s = 0; s < steps; ++s) {
+    const Mat3 R0 = rotationZ(total * s / steps), R1 = rotationZ(total * (s + 1) / steps);
+    for (std::size_t i = 0; i < n; ++i) {
+      x[i] = R1 * body->X()[i];
+      v[i] = (R1 - R0) * body->X()[i] / dt;  // the chord velocity of the drift
+    }
+    for (Index i = 0; i < static_cast<Index>(n); ++i) {
+      Mat3 F1, Fdot;
+      dg.evaluate(body->graph(), i, x, v, F1, Fdot);
+      update.advance(mp[i], F[i], F1, Fdot, dt, 293.0, 0.0);
+      F[i] = F1;
+    }
+  }
+  const Mat3 R = rotationZ(total);
+  const Mat3 expected = R * sigma0 * R.transpose();
+  Real err = 0;
+  for (std::size_t i = 0; i < n; ++i) err = std::max(err, (mp[i].sigma - expected).norm());
+  EXPECT_LT(err / sigma0.norm(), 0.01);
+  EXPECT_LT(err / sigma0.norm(), 1e-9) << "Hughes-Winget with mid-step F should be exact";
+}
+
+// Requirement: under homogeneous compression at constant true strain rate the von Mises stress
+// follows the Johnson-Cook law. The motion is isochoric uniaxial compression
+// (F = diag(l^-1/2, l^-1/2, l), l = exp(-rate t)), so the pressure stays zero and the
+// equivalent stress is |sigma_zz - sigma_xx|. Reference: the scalar elastic-plastic ODE
+//   dq/dt = 3G (rate - epdot), q <= sigma_y(ep, epdot, T)  (equivalent-stress form of J2 flow
+// under proportional loading), integrated here independently by backward Euler with a 50x finer
+// step and a bisection solve. Tolerance 1 % (the bound); the two integrations differ
+// only by their time step.
+TEST(MechanicsStressUpdate, HomogeneousCompressionFollowsJohnsonCook) {
+  auto body = makeBody("b", "{type: box, min: [0, 0, 0], max: [0.003, 0.003, 0.003]}", 0.0005,
+                       testing::armcoIron());
+  const MechanicalMaterial mat = MechanicalMaterial::fromBody(*body);
+  const StressUpdate update(mat);
+  DeformationGradient dg(*body);
+  const std::size_t n = body->size();
+  const Real rate = 1e3, tEnd = 0.5 / rate;  // to 50 % true strain
+  const int steps = 2000;
+  const Real dt = tEnd / steps, T = 293.0, G = mat.elastic.shearModulus;
+  std::vector<MaterialPoint> mp(n, MaterialPoint{Mat3::Zero(), 0.0, 1.0, 0.0, 0.0});
+  std::vector<Mat3> F(n, Mat3::Identity());
+  std::vector<Vec3> x(n), v(n);
+  auto Fof = [&](Real t) {
+    const Real l = std::exp(-rate * t);
+    return Eigen::DiagonalMatrix<Real, 3>(1 / std::sqrt(l), 1 / std::sqrt(l), l).toDenseMatrix();
+  };
+  // Independent reference: scalar backward Euler on a finer grid.
+  const int sub = 50;
+  Real q = 0, ep = 0;
+  auto reference = [&](Real h) {
+    const Real qTrial = q + 3 * G * rate * h;
+    if (qTrial <= mat.flowStress->stress(ep, 0, T)) {
+      q = qTrial;
+      return;
+    }
+    Real lo = 0, hi = qTrial / (3 * G);
+    for (int it = 0; it < 200; ++it) {
+      const Real mid = 0.5 * (lo + hi);
+      (qTrial - 3 * G * mid - mat.flowStress->stress(ep + mid, mid / h, T) > 0 ? lo : hi) = mid;
+    }
+    ep += 0.5 * (lo + hi);
+    q = qTrial - 3 * G * 0.5 * (lo + hi);
+  };
+  Real worst = 0;
+  for (int s = 0; s < steps; ++s) {
+    const Mat3 F0 = Fof(s * dt), F1 = Fof((s + 1) * dt);
+    for (std::size_t i = 0; i < n; ++i) {
+      x[i] = F1 * body->X()[i];
+      v[i] = (F1 - F0) * body->X()[i] / dt;
+    }
+    for (Index i = 0; i < static_cast<Index>(n); ++i) {
+      Mat3 Fi, Fdot;
+      dg.evaluate(body->graph(), i, x, v, Fi, Fdot);
+      update.advance(mp[i], F[i], Fi, Fdot, dt, T, 0.0);
+      F[i] = Fi;
+    }
+    for (int k = 0; k < sub; ++k) reference(dt / sub);
+    const Mat3& sg = mp[n / 2].sigma;
+    const Real eq = std::abs(sg(2, 2) - sg(0, 0));
+    if ((s + 1) * dt * rate > 0.01)  // past the elastic transient (q > 0 there)
+      worst = std::max(worst, std::abs(eq - q) / q);
+  }
+  EXPECT_LT(worst, 0.01);
+  EXPECT_NEAR(mp[n / 2].plasticStrain, ep, 0.01 * ep);
+  // 50 % true strain reached, with hardening beyond A.
+  EXPECT_GT(q, 175e6 + 380e6 * std::pow(0.45, 0.32));
+}
+
+}  // namespace
+}  // namespace tlsph
