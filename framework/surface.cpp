@@ -36,7 +36,13 @@ SurfaceParticles SurfaceParticles::detect(const Body& body, const Options& optio
     if (!outermost) continue;
     s.isSurface[i] = 1;
     s.normal[i] = nrm;
-    s.area[i] = spacing * spacing * nrm.lpNorm<1>() / nrm.lpNorm<Eigen::Infinity>();
+    // Exposed cube faces: the lattice directions in which the normal is at least half its
+    // largest component (1 on a face, 2 on an edge, 3 at a corner; robust to the slight tilt
+    // of normals next to edges).
+    const Real largest = nrm.lpNorm<Eigen::Infinity>();
+    int exposed = 0;
+    for (int d = 0; d < 3; ++d) exposed += std::abs(nrm[d]) >= 0.5 * largest ? 1 : 0;
+    s.area[i] = spacing * spacing * exposed;
   }
   for (Index i = 0; i < n; ++i)
     if (s.isSurface[i]) s.indices.push_back(i);

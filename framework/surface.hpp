@@ -13,13 +13,14 @@
 //
 // Area. A lattice particle is the centre of a cube of side V_i^(1/3); a surface particle
 // exposes as many cube faces as there are lattice directions in which it has no outer
-// neighbour: 1 on a face, 2 on an edge, 3 at a corner. With the normal n_i these counts are
-// |n|_1 / |n|_inf (1, 2, 3 for the face, edge and corner normals), so
-//   a_i = V_i^(2/3) * |n_i|_1 / |n_i|_inf,
+// neighbour: 1 on a face, 2 on an edge, 3 at a corner. These are the components of the normal
+// n_i that are at least half its largest one (1, 2, 3 for face, edge and corner normals), so
+//   a_i = V_i^(2/3) * #{d : |n_d| >= max|n| / 2},
 // exact for faces, edges and corners of lattice-aligned bodies (the box test checks the total
 // area and the normals). On surfaces cut obliquely through the lattice it counts the exposed
-// cube faces, so it overestimates the true area by up to |n|_1 (<= sqrt(3)); the current-
-// configuration area follows from Nanson's formula a = J |F^-T N| A.
+// cube faces of the staircase, so it overestimates the true area (by up to |n|_1 <= sqrt(3)):
+// a better estimate for curved surfaces is open. The current-configuration area follows from
+// Nanson's formula a = J |F^-T N| A (done by the users, e.g. the thermal module).
 #include <vector>
 
 #include "framework/body.hpp"

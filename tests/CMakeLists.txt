@@ -15,8 +15,10 @@ function(tlsph_add_test name src lib label)
     TLSPH_BINARY="$<TARGET_FILE:tlsph>"
     TLSPH_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
   add_dependencies(${name} tlsph)
+  # ctest -j2 runs two tests at once on a 2-core machine: one OpenMP thread each, or the
+  # spinning OpenMP barriers of two oversubscribed tests slow both by an order of magnitude.
   gtest_discover_tests(${name} TEST_PREFIX "${ARGN}" PROPERTIES LABELS ${label}
-                       DISCOVERY_TIMEOUT 60)
+                       ENVIRONMENT "OMP_NUM_THREADS=1" DISCOVERY_TIMEOUT 60)
 endfunction()
 
 foreach(kind unit verification)

@@ -2,7 +2,7 @@
 
 namespace tlsph {
 
-HourglassControl::HourglassControl(const Body& body, Real alpha, Real E) {
+HourglassControl::HourglassControl(const Body& body, Real alpha) {
   if (alpha <= 0.0) return;
   const NeighbourGraph& graph = body.graph();
   const std::vector<Vec3>& X = body.X();
@@ -14,7 +14,7 @@ HourglassControl::HourglassControl(const Body& body, Real alpha, Real E) {
     for (Offset k = graph.begin(i); k < graph.end(i); ++k) {
       const Index j = graph.neighbours[k];
       const Real r2 = (X[j] - X[i]).squaredNorm();
-      coef_[k] = 0.5 * alpha * E * V[i] * V[j] * body.kernel().value(std::sqrt(r2)) / r2;
+      coef_[k] = 0.5 * alpha * V[i] * V[j] * body.kernel().value(std::sqrt(r2)) / r2;
     }
 }
 

@@ -6,9 +6,22 @@
 // actual one x_ij; the error projected on the pair direction drives a penalty force along the
 // pair:
 //   delta_ij = ((F_i + F_j) X_ij - 2 x_ij) . x_ij / |x_ij|     (= delta_i + delta_j of the paper)
-//   f_i     = -(alpha/2) E V_i V_j W(|X_ij|) / |X_ij|^2 * delta_ij * x_ij / |x_ij|,   f_j = -f_i
-// with X_ij = X_j - X_i, x_ij = x_j - x_i. The force is along the pair and antisymmetric, so
-// linear and angular momentum are conserved; it vanishes for any affine motion.
+//   f_i     = -(alpha/2) M_ij V_i V_j W(|X_ij|) / |X_ij|^2 * delta_ij * x_ij / |x_ij|,  f_j = -f_i
+// with X_ij = X_j - X_i, x_ij = x_j - x_i, M_ij = (M_i + M_j)/2. The force is along the pair
+// and antisymmetric, so linear and angular momentum are conserved; it vanishes for any affine
+// motion.
+//
+// The modulus M: Ganzenmuller uses Young's modulus E (hourglass_modulus: youngs). In a region
+// that flows plastically the material's incremental stiffness is far below E, and an E-scaled
+// penalty then also resists the physical, strongly non-affine flow (delta grows with the second
+// gradient of the motion over the kernel): in the Taylor impact it stiffens the impact face and
+// keeps the mushroom ~25 % too small even at alpha = 0.1. With hourglass_modulus: tangent
+// (default) a particle that has yielded uses its elastic-plastic tangent modulus E H / (E + H)
+// (H = d sigma_y / d ep), floored at its flow stress so that perfectly plastic regions keep some
+// control, and never more than the smallest value it had so far (the penalty is of total form:
+// a modulus rising again on elastic unloading would release energy the pair never stored; a
+// falling one only dissipates). Particles that never yielded use E, so elastic zero-energy
+// modes are held exactly as in the original method.
 //
 // alpha is dimensionless. Default 10: in our scaling the summed hourglass stiffness of a
 // particle is about alpha/10 * E * dr (it is the E * spacing stiffness of a lattice spring times
@@ -25,23 +38,23 @@ namespace tlsph {
 class HourglassControl {
  public:
   HourglassControl() = default;
-  // alpha: dimensionless coefficient; E: Young's modulus of the body (Pa).
-  HourglassControl(const Body& body, Real alpha, Real youngsModulus);
+  // alpha: dimensionless coefficient.
+  HourglassControl(const Body& body, Real alpha);
 
   bool active() const { return !coef_.empty(); }
 
   // Force on i from its k-th pair (i, j): Fi, Fj deformation gradients, Xij = X_j - X_i,
-  // xij = x_j - x_i.
-  Vec3 pairForce(Offset k, const Mat3& Fi, const Mat3& Fj, const Vec3& Xij,
-                 const Vec3& xij) const {
+  // xij = x_j - x_i, M the pair's modulus (Pa).
+  Vec3 pairForce(Offset k, const Mat3& Fi, const Mat3& Fj, const Vec3& Xij, const Vec3& xij,
+                 Real M) const {
     const Real r2 = xij.squaredNorm();
     if (!(r2 > 0.0)) return Vec3::Zero();
     const Real delta_r = ((Fi + Fj) * Xij - 2.0 * xij).dot(xij);  // delta_ij * |x_ij|
-    return (-coef_[k] * delta_r / r2) * xij;
+    return (-M * coef_[k] * delta_r / r2) * xij;
   }
 
  private:
-  std::vector<Real> coef_;  // (alpha/2) E V_i V_j W(|X_ij|) / |X_ij|^2 per directed pair (N/m)
+  std::vector<Real> coef_;  // (alpha/2) V_i V_j W(|X_ij|) / |X_ij|^2 per directed pair (m)
 };
 
 }  // namespace tlsph

@@ -30,7 +30,9 @@ void InternalForce::compute(const Body& body, const ForceState& s, ParticleForce
     for (Offset k = graph.begin(i); k < graph.end(i); ++k) {
       const Index j = graph.neighbours[k];
       stress.noalias() += s.B[j] * g[k];
-      if (hg) fh += hourglass_.pairForce(k, Fi, s.F[j], X[j] - Xi, s.x[j] - xi);
+      if (hg)
+        fh += hourglass_.pairForce(k, Fi, s.F[j], X[j] - Xi, s.x[j] - xi,
+                                   0.5 * (s.hourglassModulus[i] + s.hourglassModulus[j]));
       if (av)
         fv += viscosity_.pairForce(k, s.mass[i], s.mass[j], xi - s.x[j], vi - s.v[j],
                                    0.5 * (s.c[i] + s.c[j]), 0.5 * (s.rho[i] + s.rho[j]));

@@ -35,6 +35,7 @@ struct ForceState {
   const std::vector<Real>& mass;  // inertial (possibly scaled) masses (kg)
   const std::vector<Real>& c;     // sound speeds (m/s)
   const std::vector<Real>& rho;   // current densities (kg/m^3)
+  const std::vector<Real>& hourglassModulus;  // M_i of hourglass_control.hpp (Pa)
 };
 
 class InternalForce {

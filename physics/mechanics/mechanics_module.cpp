@@ -34,6 +34,7 @@ struct MechanicsModule::BodyState {
   std::vector<Mat3> P, B;                 // first Piola-Kirchhoff stress, V P L^{-1}
   std::vector<Real> mass;                 // inertial mass (mass scaling applied)
   std::vector<Real> c, rho, minStretch;   // sound speed, current density, smallest stretch
+  std::vector<Real> hourglassModulus;     // M_i of hourglass_control.hpp
   std::vector<Real> thermalJ, energyDensity, pressureOffset;
   ParticleForces forces;                  // f^{n+1} (stress + hourglass + viscosity)
   std::vector<Vec3> contactForce;         // contact part
@@ -79,6 +80,11 @@ Schema MechanicsModule::schema() {
   s.real("hourglass_coefficient", "1",
          "Ganzenmuller hourglass control coefficient alpha (0 switches it off)")
       .defaultValue(10.0).nonNegative();
+  s.string("hourglass_modulus",
+           "modulus scaling the hourglass penalty: 'youngs' (E, Ganzenmuller 2015) or 'tangent' "
+           "(E where elastic, the elastic-plastic tangent where yielding; see "
+           "hourglass_control.hpp)")
+      .defaultValue("tangent").oneOf({"youngs", "tangent"});
   s.real("viscosity_alpha", "1", "linear Monaghan artificial viscosity coefficient")
       .defaultValue(1.0).nonNegative();
   s.real("viscosity_beta", "1", "quadratic Monaghan artificial viscosity coefficient")
@@ -107,6 +113,7 @@ MechanicsModule::~MechanicsModule() = default;
 MechanicsModule::MechanicsModule(const Input& in, Scene& scene)
     : cfl_(in.real("cfl")),
       hourglassAlpha_(in.real("hourglass_coefficient")),
+      hourglassTangent_(in.string("hourglass_modulus") == "tangent"),
       viscosityAlpha_(in.real("viscosity_alpha")),
       viscosityBeta_(in.real("viscosity_beta")),
       massScaling_(in.real("mass_scaling")) {
@@ -144,7 +151,7 @@ MechanicsModule::MechanicsModule(const Input& in, Scene& scene)
 
     const ElasticConstants& el = b->material.elastic;
     b->kinematics = DeformationGradient(*body);
-    b->internal = InternalForce(*body, HourglassControl(*body, hourglassAlpha_, el.youngsModulus),
+    b->internal = InternalForce(*body, HourglassControl(*body, hourglassAlpha_),
                                 ArtificialViscosity(*body, viscosityAlpha_, viscosityBeta_));
     b->contact = ToolContact(contact_, el.youngsModulus, body->spacing());
     b->constraints = VelocityConstraints(n);
@@ -156,6 +163,7 @@ MechanicsModule::MechanicsModule(const Input& in, Scene& scene)
     b->c.assign(n, 0.0);
     b->rho.assign(n, body->density() * massScaling_);
     b->minStretch.assign(n, 1.0);
+    b->hourglassModulus.assign(n, el.youngsModulus);
     b->thermalJ.assign(n, 1.0);
     b->energyDensity.assign(n, 0.0);
     b->pressureOffset.assign(n, 0.0);
@@ -237,7 +245,7 @@ void MechanicsModule::initialize(Scene& scene) {
 
 void MechanicsModule::computeForces(BodyState& b, const Scene& scene, Real dt) {
   const Body& body = *b.body;
-  b.internal.compute(body, ForceState{body.x(), *b.v, *b.F, b.B, b.mass, b.c, b.rho}, b.forces);
+  b.internal.compute(body, ForceState{body.x(), *b.v, *b.F, b.B, b.mass, b.c, b.rho, b.hourglassModulus}, b.forces);
   b.contact.compute(scene.tools, body.x(), *b.v, b.mass, dt, b.contactForce, b.toolSum.data());
   const std::size_t n = body.size();
 #pragma omp parallel for schedule(static)
@@ -347,6 +355,10 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
       b.rho[i] = massScaling_ * body.density() / r.J;
       b.c[i] = std::sqrt(std::max(r.waveModulus, 0.0) / b.rho[i] * std::max(r.J, 0.0));
       b.minStretch[i] = r.minStretch;
+      // Non-increasing: the penalty is of total form (delta is measured from the reference), so a
+      // modulus that rose again on elastic unloading would release energy it never stored.
+      if (hourglassTangent_)
+        b.hourglassModulus[i] = std::min(b.hourglassModulus[i], r.tangentModulus);
     }
     energy_.internal += internal;
     energy_.plastic += plastic;

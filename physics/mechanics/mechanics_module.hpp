@@ -70,7 +70,9 @@ class MechanicsModule : public Module {
   void computeForces(BodyState& b, const Scene& scene, Real dt);
   void kick(BodyState& b, Real halfDt);
 
-  Real cfl_, hourglassAlpha_, viscosityAlpha_, viscosityBeta_, massScaling_;
+  Real cfl_, hourglassAlpha_;
+  bool hourglassTangent_;
+  Real viscosityAlpha_, viscosityBeta_, massScaling_;
   ContactParameters contact_;
   std::vector<std::unique_ptr<BodyState>> bodies_;
   EnergyAccount energy_;

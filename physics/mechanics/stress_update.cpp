@@ -13,13 +13,15 @@ Real smallestStretch(const Mat3& F) {
 
 }  // namespace
 
-Real StressUpdate::returnMapping(Real qTrial, Real ep, Real dt, Real T, Real& flowStress) const {
+Real StressUpdate::returnMapping(Real qTrial, Real ep, Real dt, Real T, Real& flowStress,
+                                 Real* hardening) const {
   const FlowStress& flow = *m_.flowStress;
   const Real G = m_.elastic.shearModulus;
   // The yield test uses the static flow stress: the rate term of Johnson-Cook is >= 1.
   const FlowStress::Value y0 = flow.evaluate(ep, 0.0, T);
   if (qTrial <= y0.stress) {
     flowStress = y0.stress;
+    if (hardening) *hardening = y0.dStrain;
     return 0.0;
   }
   Real lo = 0.0, hi = qTrial / (3.0 * G);
@@ -38,7 +40,9 @@ Real StressUpdate::returnMapping(Real qTrial, Real ep, Real dt, Real T, Real& fl
     dep = next;
     if (change <= 1e-12 * dep || hi - lo <= 1e-14 * hi) break;
   }
-  flowStress = flow.stress(ep + dep, dep / dt, T);
+  const FlowStress::Value y = flow.evaluate(ep + dep, dep / dt, T);
+  flowStress = y.stress;
+  if (hardening) *hardening = y.dStrain;
   (void)sy;
   return dep;
 }
@@ -55,6 +59,7 @@ StressUpdateResult StressUpdate::evaluate(const MaterialPoint& state, const Mat3
       m_.eos->tangentBulkModulus(r.J / state.thermalJacobian, state.energyDensity) +
       4.0 / 3.0 * m_.elastic.shearModulus;
   r.minStretch = smallestStretch(F);
+  r.tangentModulus = m_.elastic.youngsModulus;
   return r;
 }
 
@@ -84,13 +89,17 @@ StressUpdateResult StressUpdate::advance(MaterialPoint& s, const Mat3& F0, const
   r.plasticIncrement = 0.0;
   r.plasticWork = 0.0;
   r.J = F1.determinant();
+  r.tangentModulus = m_.elastic.youngsModulus;
   if (m_.flowStress->elastic()) {
     r.flowStress = std::numeric_limits<Real>::infinity();
   } else {
     const Real qTrial = std::sqrt(1.5 * dev.squaredNorm());
-    Real sy;
-    const Real dep = returnMapping(qTrial, s.plasticStrain, dt, T, sy);
+    Real sy, H;
+    const Real dep = returnMapping(qTrial, s.plasticStrain, dt, T, sy, &H);
     if (dep > 0.0) {
+      const Real E = m_.elastic.youngsModulus;
+      H = std::max(H, 0.0);
+      r.tangentModulus = std::max(E * H / (E + H), sy);
       dev *= sy / qTrial;  // radial return onto the yield surface
       s.plasticStrain += dep;
       r.plasticIncrement = dep;

@@ -26,6 +26,7 @@ struct StressUpdateResult {
   Real plasticWork;        // sigma_y dep J: plastic dissipation per reference volume (J/m^3)
   Real waveModulus;        // tangent dilatational modulus K_t + 4G/3 (Pa), for the time step
   Real minStretch;         // smallest principal stretch of F (1), for the time step
+  Real tangentModulus;     // E if elastic this step, else max(E H / (E + H), sigma_y) (Pa)
 };
 
 class StressUpdate {
@@ -44,7 +45,9 @@ class StressUpdate {
   // Plastic strain increment of the J2 radial return: solves
   //   q_trial - 3 G dep = sigma_y(ep + dep, dep / dt, T)
   // by Newton's method safeguarded by bisection on [0, q_trial / 3G]. Returns 0 if elastic.
-  Real returnMapping(Real qTrial, Real ep, Real dt, Real T, Real& flowStress) const;
+  // `hardening` (optional) receives d sigma_y / d ep at the solution.
+  Real returnMapping(Real qTrial, Real ep, Real dt, Real T, Real& flowStress,
+                     Real* hardening = nullptr) const;
 
  private:
   const MechanicalMaterial& m_;

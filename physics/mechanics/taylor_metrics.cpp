@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace tlsph {
 
@@ -12,9 +13,74 @@ Real TaylorMetrics::error(const TaylorMetrics& ref) const {
          3.0;
 }
 
+namespace {
+
+// The Section measure: reference layers as filled discs.
+TaylorMetrics measureBySection(const Body& body, const Vec3& axis, Real L0, Real fraction) {
+  const std::vector<Vec3>& x = body.x();
+  const std::vector<Vec3>& X = body.X();
+  const std::size_t n = x.size();
+  const Real dr = body.spacing();
+  const std::vector<Mat3>* F = body.fields.find<Mat3>("deformation_gradient");
+  // Layers by reference axial coordinate (lattice layers are dr apart; cluster within dr/4).
+  Real Zmin = std::numeric_limits<Real>::infinity();
+  for (const Vec3& p : X) Zmin = std::min(Zmin, p.dot(axis));
+  struct Layer {
+    Real w = 0, z = 0, thickness = 0;
+    Vec3 c = Vec3::Zero();
+    std::vector<std::size_t> members;
+  };
+  std::vector<Layer> layers;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t k = static_cast<std::size_t>(std::lround((X[i].dot(axis) - Zmin) / dr));
+    if (k >= layers.size()) layers.resize(k + 1);
+    layers[k].members.push_back(i);
+  }
+  std::vector<Layer> kept;
+  for (Layer& L : layers) {
+    if (L.members.empty()) continue;
+    for (std::size_t i : L.members) {
+      L.c += x[i];
+      L.z += x[i].dot(axis);
+      L.thickness += F ? 0.5 * dr * ((*F)[i].transpose() * axis).norm() : 0.5 * dr;
+    }
+    const Real m = static_cast<Real>(L.members.size());
+    L.c /= m;
+    L.z /= m;
+    L.thickness /= m;
+    Real r2 = 0;
+    for (std::size_t i : L.members) {
+      const Vec3 d = x[i] - L.c;
+      r2 += (d - d.dot(axis) * axis).squaredNorm();
+    }
+    r2 /= m;
+    L.w = std::sqrt(2.0 * r2 / (1.0 - std::numbers::pi / (3.0 * m)));  // radius
+    kept.push_back(std::move(L));
+  }
+  TaylorMetrics out;
+  const Layer& face = kept.front();
+  const Layer& end = kept.back();
+  const Real zFace = face.z - face.thickness;
+  out.length = end.z + end.thickness - zFace;
+  out.faceDiameter = 2.0 * face.w;
+  const Real zw = zFace + fraction * L0;
+  out.diameterAt = 2.0 * kept.back().w;
+  for (std::size_t k = 0; k + 1 < kept.size(); ++k)
+    if (kept[k].z <= zw && kept[k + 1].z > zw) {
+      const Real a = (zw - kept[k].z) / (kept[k + 1].z - kept[k].z);
+      out.diameterAt = 2.0 * ((1 - a) * kept[k].w + a * kept[k + 1].w);
+      break;
+    }
+  if (zw < face.z) out.diameterAt = 2.0 * face.w;
+  return out;
+}
+
+}  // namespace
+
 TaylorMetrics measureTaylorSpecimen(const Body& body, const Vec3& axisIn, Real L0, Real fraction,
                                     TaylorExtent extent) {
   const Vec3 axis = axisIn.normalized();
+  if (extent == TaylorExtent::Section) return measureBySection(body, axis, L0, fraction);
   const std::vector<Vec3>& x = body.x();
   const std::size_t n = x.size();
   const Real half = 0.5 * body.spacing();

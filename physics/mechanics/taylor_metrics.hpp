@@ -1,10 +1,20 @@
 #pragma once
 // Final shape of a Taylor impact specimen (paper §8.1, method.md §5): final length H,
 // impact-face diameter D, and diameter W at 20 % of the initial length from the impact face,
-// measured from particle positions. A particle occupies its centre plus half a spacing in every
-// direction (the reference spacing, as the paper's measure), or, with Extent::Deformed, the
-// image of that half-cube under its deformation gradient (half-extent along a unit direction e:
-// dr/2 |F^T e|), which follows the stretched particles of the mushroomed face.
+// measured from particle positions. Three measures:
+//  - HalfSpacing (envelope): a particle occupies its centre plus half the reference spacing;
+//    H, D, W are the outer envelope of those boxes. Biased wide for lattice-filled circular
+//    sections: the outermost lattice centres of a cylinder lie up to half a spacing from the
+//    true surface, so the undeformed rod of spacing 0.51 mm measures ~8.0 mm, not 7.6 (5 %).
+//  - Deformed: the same envelope with the half-box mapped by F (half-extent dr/2 |F^T e|).
+//  - Section (default for the case): each reference layer of particles (same reference axial
+//    coordinate, a material cross-section) is treated as a filled disc: its radius follows from
+//    the second moment of the particle centres, R^2 = 2 <r^2> / (1 - pi / (3 N)) (the cells'
+//    own moment dr^2/6 folded in with the mean cell area pi R^2 / N), with N particles in the
+//    layer. W interpolates R linearly between the two layers around z_w = face + 0.2 L0; D is
+//    the impact layer's diameter; H spans the face and end layers including their deformed
+//    half-thickness dr/2 |F^T axis|. For the undeformed rod it returns 7.6 mm and 25.4 mm
+//    to within 0.5 %.
 #include "framework/body.hpp"
 
 namespace tlsph {
@@ -20,13 +30,13 @@ struct TaylorMetrics {
   static TaylorMetrics armcoIronExperiment() { return TaylorMetrics{19.8e-3, 13.7e-3, 8.8e-3}; }
 };
 
-enum class TaylorExtent { HalfSpacing, Deformed };
+enum class TaylorExtent { HalfSpacing, Deformed, Section };
 
 // axis: unit vector along the rod from the impact face towards the rear. initialLength: L0 (m).
 // The axis line passes through the centroid of the particles. Deformed extents read the body's
 // "deformation_gradient" field (identity if absent).
 TaylorMetrics measureTaylorSpecimen(const Body& body, const Vec3& axis, Real initialLength,
                                     Real fraction = 0.2,
-                                    TaylorExtent extent = TaylorExtent::HalfSpacing);
+                                    TaylorExtent extent = TaylorExtent::Section);
 
 }  // namespace tlsph

@@ -40,34 +40,6 @@ void ConductionOperator::build(const Body& body) {
       traceL += V[j] * w * r * r;
     }
     traceL_[i] = traceL;
-    if (bandUsesLattice_) {
-      Vec3 deficiency = Vec3::Zero();
-      for (Offset k = graph.begin(i); k < graph.end(i); ++k)
-        deficiency += V[graph.neighbours[k]] * body.gradient().grad[k];
-      if (deficiency.norm() * kernel.h() > 1e-8) {  // near the surface: full-lattice moments
-        const Real dr = std::cbrt(V[i]);
-        const int R = static_cast<int>(std::ceil(kernel.support() / dr));
-        M = Mat6::Zero();
-        traceL = 0.0;
-        for (int a = -R; a <= R; ++a)
-          for (int b = -R; b <= R; ++b)
-            for (int c = -R; c <= R; ++c) {
-              const Vec3 d(a * dr, b * dr, c * dr);
-              const Real r = d.norm();
-              if (r == 0.0 || r >= kernel.support()) continue;
-              const Real w = -kernel.derivative(r) / r;
-              const Vec3 e = d / r;
-              Vec6 s, row;
-              s << e.x() * e.x(), e.y() * e.y(), e.z() * e.z(), 2 * e.x() * e.y(),
-                  2 * e.x() * e.z(), 2 * e.y() * e.z();
-              row << d.x() * d.x(), d.y() * d.y(), d.z() * d.z(), d.x() * d.y(), d.x() * d.z(),
-                  d.y() * d.z();
-              M += (V[i] * w) * row * s.transpose();
-              traceL += V[i] * w * r * r;
-            }
-        traceL_[i] = traceL;
-      }
-    }
     Eigen::JacobiSVD<Mat6> svd(M);
     const auto& sv = svd.singularValues();
     if (sv(0) > 0.0 && sv(5) > 1e-3 * sv(0)) {
@@ -83,8 +55,6 @@ void ConductionOperator::build(const Body& body) {
 void ConductionOperator::update(const Body& body, const std::vector<Mat3>* F) {
   const Index n = static_cast<Index>(body.size());
   const auto& graph = body.graph();
-  const auto& X = body.X();
-  const auto& V = body.V();
   std::vector<Vec6> target(n);  // 2 K0_i / k as (xx, yy, zz, xy, xz, yz)
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
@@ -102,43 +72,10 @@ void ConductionOperator::update(const Body& body, const std::vector<Mat3>* F) {
       B_[i] = momentInverse_[i] * target[i];
     }
   }
-  // The pair factor is the mean (e^T B_i e + e^T B_j e)/2, so particle i's moment condition
-  //   sum_j V_j w_ij (s_ij . (B_i + B_j))/2 X_ji X_ji^T = 2 K0_i/k,  i.e.
-  //   M_i B_i + sum_j N_ij B_j = 4 K0_i/k,   N_ij B_j = V_j w_ij X_ji X_ji^T (s_ij . B_j),
-  // couples neighbours. Where the B_j are all equal (inside a uniform neighbourhood) the local
-  // solution B_i = M_i^-1 2 K0_i satisfies it; in the band of width 2h along the surface, where
-  // the neighbourhoods differ, a damped Jacobi iteration (omega = 1/2, which converges since
-  // the iteration matrix I - omega (I + M^-1 N) has its spectrum in [0, 1) for these kernel
-  // graphs) solves the coupled system from the local solution.
-  std::vector<Vec6> next(n);
-  const Real omega = 0.5;
-  iterations_ = 0;
-  for (int it = 0; it < maxIterations_; ++it) {
-    Real change = 0.0, scale = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : change, scale)
-    for (Index i = 0; i < n; ++i) {
-      if (useFallback_[i]) {
-        next[i] = B_[i];
-        continue;
-      }
-      Vec6 coupled = Vec6::Zero();
-      for (Offset k = graph.begin(i); k < graph.end(i); ++k) {
-        const Index j = graph.neighbours[k];
-        const Vec3 d = X[j] - X[i];
-        Vec6 row;
-        row << d.x() * d.x(), d.y() * d.y(), d.z() * d.z(), d.x() * d.y(), d.x() * d.z(),
-            d.y() * d.z();
-        coupled += (base_[k] / V[i] * direction_[k].dot(B_[j])) * row;
-      }
-      const Vec6 local = momentInverse_[i] * (2.0 * target[i] - coupled);
-      next[i] = (1.0 - omega) * B_[i] + omega * local;
-      change = std::max(change, (next[i] - B_[i]).cwiseAbs().maxCoeff());
-      scale = std::max(scale, B_[i].cwiseAbs().maxCoeff());
-    }
-    std::swap(B_, next);
-    ++iterations_;
-    if (change <= tolerance_ * scale) break;
-  }
+  // The pair factor is the mean (e^T B_i e + e^T B_j e)/2 (symmetric, so conservative). Where
+  // B_i = B_j (uniform neighbourhoods) each particle's moment condition holds exactly; in the
+  // band of width 2h along a surface the neighbours' B differ and it holds only approximately
+  // (see the known limitation in the header).
   long clamped = 0;
 #pragma omp parallel for schedule(static) reduction(+ : clamped)
   for (Index i = 0; i < n; ++i)

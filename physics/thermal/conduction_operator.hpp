@@ -21,7 +21,15 @@
 // anisotropy) is clamped to 0 and counted, keeping A positive semi-definite.
 // Where the fourth-moment matrix is ill-conditioned (too few neighbours: thin parts) the scalar
 // normalisation B_i = (2 tr K0_i / k tr L_i) I is used instead.
-#include <cstdlib>
+//
+// Known limitation: B_i is solved per particle, and the pair uses the mean of B_i and B_j.
+// Inside a uniform neighbourhood the two agree and the operator is second-order consistent;
+// within 2h of a surface they differ and the mean satisfies neither particle's moment
+// condition exactly (about 5-15 % on a lattice face/edge). Together with the truncated
+// neighbourhood next to a prescribed-temperature face this leaves the slab test first order
+// (see tests/verification/test_thermal_slab.cpp). A jointly solved (coupled) B in the band, a
+// damped Jacobi attempt of which did not converge, or mirror (ghost) particles at Dirichlet
+// faces are the candidate fixes.
 #include <vector>
 
 #include "framework/body.hpp"
@@ -40,7 +48,6 @@ class ConductionOperator {
   const std::vector<Real>& conductance() const { return G_; }
   long clampedPairs() const { return clamped_; }
   long fallbackParticles() const { return fallback_; }
-  int iterations() const { return iterations_; }  // of the coupled moment solve, last update
 
  private:
   using Vec6 = Eigen::Matrix<Real, 6, 1>;
@@ -54,9 +61,7 @@ class ConductionOperator {
   std::vector<Real> G_;
   long clamped_ = 0, fallback_ = 0;
   int iterations_ = 0;
- public:
-  bool bandUsesLattice_ = std::getenv("TLSPH_BAND_LATTICE") != nullptr;
- private:
+
   int maxIterations_ = 0;  // the coupled band solve does not converge yet: local B only
   Real tolerance_ = 1e-10;
 };

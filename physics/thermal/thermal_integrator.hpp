@@ -33,8 +33,8 @@ class ThermalRhs {
   // The lumped heat capacity C_i = m_i c(T_i) (J/K): J = -C^-1 A is symmetric in the inner
   // product weighted by C, which the implicit integrators use to keep PCG applicable.
   virtual void capacity(const Real* T, Real* C) = 0;
-  // A sufficient forward-Euler stability limit at T (s): 1 / max_i(|J_ii| + sum_j |J_ij|) by
-  // Gershgorin's theorem, since every eigenvalue of J lies in [-2 max_i |J_ii|, 0].
+  // A sufficient forward-Euler stability limit at T (s): 1 / max_i |J_ii|, since by
+  // Gershgorin's theorem every eigenvalue of J lies in [-2 max_i |J_ii|, 0].
   virtual Real explicitStableStep(const Real* T) = 0;
   // True when g is linear in T (constant properties): implicit solvers need one Newton step.
   virtual bool linear() const = 0;

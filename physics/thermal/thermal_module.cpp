@@ -117,7 +117,6 @@ void ThermalModule::initialize(Scene& scene) {
                        "' is not built (Body::buildReference must run before initialize)");
     tb.F = body.fields.find<Mat3>(thermal_field::kDeformationGradient);
     tb.surface = SurfaceParticles::detect(body);
-    tb.conduction.build(body);
     const std::size_t n = body.size();
     tb.prescribed.assign(n, 0);
     tb.prescribedValue.assign(n, 0.0);
@@ -152,7 +151,10 @@ void ThermalModule::initialize(Scene& scene) {
                          tb.body->name() + "')",
               "a set that contains surface particles");
   }
-  for (ThermalBody& tb : bodies_) updateConduction(tb);
+  for (ThermalBody& tb : bodies_) {
+    tb.conduction.build(*tb.body);
+    updateConduction(tb);
+  }
   updateBoundaryTerms(scene);
 }
 
@@ -459,7 +461,6 @@ void ThermalModule::writeSummary(nlohmann::json& summary) const {
     b["surface_area_m2"] = tb.surface.totalArea();
     b["clamped_pairs"] = tb.conduction.clampedPairs();
     b["fallback_particles"] = tb.conduction.fallbackParticles();
-    b["moment_iterations"] = tb.conduction.iterations();
   }
 }
 

@@ -24,8 +24,21 @@ struct TaylorRun {
   long steps = 0;
 };
 
+// Adiabatic heating, as the coupling layer's plastic heating does it without conduction
+// (method.md §4): rho0 c dT = beta sigma_y dep J per unit reference volume, with the Armco iron
+// data of reference/materials.md (c = 452 J/(kg K), beta = 0.9).
+void heatAdiabatically(Body& b) {
+  constexpr Real beta = 0.9, specificHeat = 452.0;
+  auto& T = b.fields.require<Real>("material_temperature", "test");
+  const auto& dep = b.fields.require<Real>("plastic_strain_increment", "test");
+  const auto& sy = b.fields.require<Real>("flow_stress", "test");
+  const auto& J = b.fields.require<Real>("jacobian", "test");
+  for (std::size_t i = 0; i < b.size(); ++i)
+    T[i] += beta * sy[i] * dep[i] * J[i] / (b.density() * specificHeat);
+}
+
 TaylorRun runTaylor(Real spacing, Real endTime, const std::string& options = "",
-                    Real smoothingRatio = 1.2) {
+                    Real smoothingRatio = 1.2, bool adiabatic = true) {
   Scene scene;
   scene.bodies.push_back(makeBody("rod",
                                   "{type: cylinder, radius: " + std::to_string(kRadius) +
@@ -37,7 +50,10 @@ TaylorRun runTaylor(Real spacing, Real endTime, const std::string& options = "",
                                        (options.empty() ? "" : ", " + options) + "}");
   const auto start = std::chrono::steady_clock::now();
   mech->initialize(scene);
-  run(*mech, scene, endTime);
+  Body& body = *scene.bodies[0];
+  run(*mech, scene, endTime, [&] {
+    if (adiabatic) heatAdiabatically(body);
+  });
   TaylorRun r;
   r.wallSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -48,6 +64,8 @@ TaylorRun runTaylor(Real spacing, Real endTime, const std::string& options = "",
   r.particles = rod.size();
   r.steps = mech->steps();
   const TaylorMetrics exp = TaylorMetrics::armcoIronExperiment();
+  const auto& T = rod.fields.require<Real>("material_temperature", "test");
+  std::printf("Taylor max temperature %.0f K\n", *std::max_element(T.begin(), T.end()));
   std::printf("Taylor dr %.3f mm (%zu particles, %s): H %.2f D %.2f W %.2f mm, error %.2f %% "
               "(deformed extents: H %.2f D %.2f W %.2f, %.2f %%); %ld steps, %.1f s; "
               "KE %.3g J of %.3g, plastic %.3g, balance %.2e\n",
@@ -80,7 +98,7 @@ TEST(MechanicsTaylorImpact, PaperResolutionMatchesExperiment) {
   const char* dr = std::getenv("TLSPH_TAYLOR_SPACING");
   const char* hr = std::getenv("TLSPH_TAYLOR_SMOOTHING");
   const TaylorRun r = runTaylor(dr ? std::atof(dr) : 0.51e-3, 100e-6, opts ? opts : "",
-                                hr ? std::atof(hr) : 1.2);
+                                hr ? std::atof(hr) : 1.2, !std::getenv("TLSPH_TAYLOR_ISOTHERMAL"));
   EXPECT_LT(r.metrics.error(TaylorMetrics::armcoIronExperiment()), 0.03);
   EXPECT_LT(r.energy.balanceError(), 0.01);
 }

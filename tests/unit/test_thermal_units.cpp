@@ -1,0 +1,238 @@
+// Unit tests of the thermal module's parts: surface detection, material tables, conservation,
+// the Jacobian's symmetry, forward Euler's instability report, the registries.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "framework/body.hpp"
+#include "framework/geometry.hpp"
+#include "framework/scene.hpp"
+#include "framework/surface.hpp"
+#include "physics/thermal/thermal_material.hpp"
+#include "physics/thermal/thermal_module.hpp"
+
+namespace tlsph {
+namespace {
+
+Input yaml(const std::string& text, const std::string& path = "test") {
+  return Input(YAML::Load(text), std::make_shared<InputSource>(InputSource{"<test>", {}}), path);
+}
+
+// A box of nx x ny x nz particles of spacing dr (steel-like thermal data).
+std::unique_ptr<Body> box(int nx, int ny, int nz, Real dr, const std::string& thermal =
+                              "{conductivity: 50, specific_heat: 500}") {
+  auto geometry = GeometryRegistry::instance().create(yaml(
+      "{type: box, min: [0, 0, 0], max: [" + std::to_string(nx * dr) + ", " +
+      std::to_string(ny * dr) + ", " + std::to_string(nz * dr) + "]}"));
+  Input material = yaml("{name: steel, density: 7800, thermal: " + thermal + "}", "material")
+                       .validated(Body::materialSchema());
+  auto body = std::make_unique<Body>("block", geometry->fill(dr), dr, 1.2,
+                                     KernelType::WendlandC2, material, 300.0);
+  body->buildReference();
+  return body;
+}
+
+// Requirement: surface particles and areas are found automatically. Reference: the exact
+// area 2(ab + bc + ca) of the box; on a lattice-aligned box the exposed-face count is exact
+// (faces, edges, corners), so the tolerance is 1e-9 relative. Normals: within 0.1 (6 deg) of
+// the face / edge / corner normal: next to an edge the kernel deficiency tilts them by ~0.03.
+TEST(ThermalSurface, BoxAreaAndNormals) {
+  const Real dr = 1e-3;
+  const int n[3] = {10, 8, 6};
+  auto body = box(n[0], n[1], n[2], dr);
+  const SurfaceParticles s = SurfaceParticles::detect(*body);
+  const Real a = n[0] * dr, b = n[1] * dr, c = n[2] * dr;
+  const Real exact = 2 * (a * b + b * c + c * a);
+  EXPECT_NEAR(s.totalArea(), exact, 1e-9 * exact);
+  // Exactly the outer layer: all particles minus the interior block.
+  EXPECT_EQ(s.indices.size(), static_cast<std::size_t>(10 * 8 * 6 - 8 * 6 * 4));
+  for (Index i : s.indices) {
+    const Vec3 X = body->X()[i] / dr;  // cell centres at k + 0.5
+    Vec3 expected = Vec3::Zero();
+    for (int d = 0; d < 3; ++d) {
+      if (X[d] < 1.0) expected[d] = -1.0;
+      if (X[d] > n[d] - 1.0) expected[d] = 1.0;
+    }
+    EXPECT_LT((s.normal[i] - expected.normalized()).norm(), 0.1) << "particle " << i;
+  }
+}
+
+// Requirement: conductivity and heat capacity tables over temperature; the schema rejects
+// inconsistent input with a message naming the key.
+TEST(ThermalMaterial, TablesAndValidation) {
+  ThermalMaterial m(yaml("{conductivity_table: {temperature: [300, 500], value: [50, 30]},"
+                         " specific_heat: 460, taylor_quinney: 0.85}")
+                        .validated(ThermalMaterial::schema()));
+  EXPECT_DOUBLE_EQ(m.conductivity(200), 50);  // constant beyond the ends
+  EXPECT_DOUBLE_EQ(m.conductivity(400), 40);  // linear between
+  EXPECT_DOUBLE_EQ(m.conductivity(900), 30);
+  EXPECT_DOUBLE_EQ(m.specificHeat(1000), 460);
+  EXPECT_DOUBLE_EQ(m.taylorQuinney(), 0.85);
+  EXPECT_FALSE(m.constantProperties());
+  auto make = [](const std::string& text) {
+    ThermalMaterial(yaml(text).validated(ThermalMaterial::schema()));
+  };
+  EXPECT_THROW(make("{conductivity: 50}"), InputError);  // no specific heat
+  EXPECT_THROW(make("{conductivity: 50, conductivity_table: {temperature: [1], value: [2]},"
+                    " specific_heat: 1}"),
+               InputError);
+  EXPECT_THROW(make("{conductivity_table: {temperature: [500, 300], value: [1, 2]},"
+                    " specific_heat: 1}"),
+               InputError);
+  EXPECT_THROW(make("{conductivity: -1, specific_heat: 1}"), InputError);
+  EXPECT_NE(HelpIndex::instance().find("thermal-material"), nullptr);
+}
+
+// Requirement: integrators registered by name in their own registry (thermal-integrator).
+TEST(ThermalIntegrators, Registered) {
+  for (const char* name : {"arkode-erk", "arkode-dirk", "arkode-imex", "forward-euler"})
+    EXPECT_TRUE(ThermalIntegratorRegistry::instance().contains(name)) << name;
+  EXPECT_THROW(ThermalIntegratorRegistry::instance().create(yaml("{type: rk4}")), InputError);
+  EXPECT_THROW(ThermalIntegratorRegistry::instance().create(
+                   yaml("{type: arkode-erk, table: NOT_A_TABLE}")),
+               InputError);
+}
+
+std::unique_ptr<ThermalModule> module(Scene& scene, const std::string& text) {
+  auto m = std::make_unique<ThermalModule>(
+      yaml(text, "modules.thermal").validated(ThermalModule::schema()), scene);
+  m->initialize(scene);
+  return m;
+}
+
+void randomTemperatures(Body& body, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<Real> u(300.0, 600.0);
+  for (Real& T : *body.fields.find<Real>("temperature")) T = u(gen);
+}
+
+// Requirement: total heat conserved to round-off with adiabatic boundaries. The pair fluxes
+// are antisymmetric, so sum_i C_i T_i changes only by round-off: 1e-12 relative over many
+// steps, for an implicit and an explicit integrator.
+TEST(ThermalConservation, AdiabaticHeatConserved) {
+  for (const char* integrator : {"{type: arkode-dirk}", "{type: forward-euler}"}) {
+    Scene scene;
+    scene.bodies.push_back(box(8, 7, 6, 1e-3));
+    auto thermal = module(scene, std::string("{integrator: ") + integrator + "}");
+    randomTemperatures(*scene.bodies[0], 7);
+    const Real before = thermal->heatContent();
+    for (int w = 0; w < 5; ++w) thermal->advance(scene, w * 0.05, 0.05);
+    const Real after = thermal->heatContent();
+    EXPECT_NEAR(after, before, 1e-12 * before) << integrator;
+    // ... and it did conduct: the spread fell.
+    const auto& T = *scene.bodies[0]->fields.find<Real>("temperature");
+    const auto [lo, hi] = std::minmax_element(T.begin(), T.end());
+    EXPECT_LT(*hi - *lo, 150.0) << integrator;
+  }
+}
+
+// Requirement: PCG needs a symmetric operator: J is symmetric in the C inner product,
+// <u, C J v> = <v, C J u> (with prescribed rows and columns dropped), J v matches a finite
+// difference of g, and the diagonal is J's. Reference: the definitions; tolerances round-off
+// (1e-12 relative) and the FD truncation (1e-6 relative, g is affine so FD is exact up to
+// round-off amplified by 1/eps).
+TEST(ThermalJacobian, SymmetricInCapacityInnerProductAndExact) {
+  Scene scene;
+  scene.bodies.push_back(box(6, 6, 6, 1e-3));
+  Body& body = *scene.bodies[0];
+  std::vector<Index> left;
+  for (Index i = 0; i < static_cast<Index>(body.size()); ++i)
+    if (body.X()[i].x() < 1e-3) left.push_back(i);
+  body.addSet("left", left);
+  auto thermal = module(scene,
+                        "{boundary_conditions: [{type: temperature, set: left, value: 500},"
+                        " {type: convection, h: 1000, ambient: 290}]}");
+  const std::size_t n = thermal->size();
+  std::mt19937 gen(3);
+  std::uniform_real_distribution<Real> u(-1.0, 1.0);
+  std::vector<Real> T(n), a(n), b(n), Ja(n), Jb(n), C(n), g0(n), g1(n), diag(n);
+  for (auto& x : T) x = 400 + 50 * u(gen);
+  for (std::size_t i = 0; i < n; ++i) {
+    a[i] = u(gen);
+    b[i] = u(gen);
+  }
+  for (Index i : left) a[i] = b[i] = 0.0;  // Newton corrections vanish on prescribed rows
+  thermal->capacity(T.data(), C.data());
+  thermal->jacobianTimes(0, T.data(), a.data(), Ja.data());
+  thermal->jacobianTimes(0, T.data(), b.data(), Jb.data());
+  Real ab = 0, ba = 0, norm = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    ab += b[i] * C[i] * Ja[i];
+    ba += a[i] * C[i] * Jb[i];
+    norm += std::abs(b[i] * C[i] * Ja[i]);
+  }
+  EXPECT_NEAR(ab, ba, 1e-12 * norm);
+  // Finite difference of g along a.
+  const Real eps = 1e-3;
+  std::vector<Real> Tp(T);
+  for (std::size_t i = 0; i < n; ++i) Tp[i] += eps * a[i];
+  thermal->rhs(0, T.data(), g0.data());
+  thermal->rhs(0, Tp.data(), g1.data());
+  Real maxJ = 0;
+  for (Real v : Ja) maxJ = std::max(maxJ, std::abs(v));
+  for (std::size_t i = 0; i < n; ++i)
+    EXPECT_NEAR((g1[i] - g0[i]) / eps, Ja[i], 1e-6 * maxJ) << i;
+  thermal->jacobianDiagonal(0, T.data(), diag.data());
+  std::vector<Real> e(n, 0.0), Je(n);
+  for (std::size_t k : {std::size_t{40}, std::size_t{100}, n - 1}) {
+    std::fill(e.begin(), e.end(), 0.0);
+    e[k] = 1.0;
+    thermal->jacobianTimes(0, T.data(), e.data(), Je.data());
+    EXPECT_NEAR(Je[k], diag[k], 1e-12 * std::abs(diag[k]) + 1e-300) << k;
+  }
+}
+
+// Requirement: forward Euler beyond its limit is stopped with a clear InstabilityError that
+// names the step, the particle and the quantity and hints at arkode-dirk.
+TEST(ThermalForwardEuler, BeyondLimitThrowsInstabilityError) {
+  Scene scene;
+  scene.bodies.push_back(box(8, 6, 6, 1e-3));
+  Scene probeScene;
+  probeScene.bodies.push_back(box(8, 6, 6, 1e-3));
+  const Real limit = module(probeScene, "{}")->stableStep(probeScene);
+  auto thermal = module(scene, "{integrator: {type: forward-euler, substep: " +
+                                   std::to_string(3.0 * limit) + "}}");
+  randomTemperatures(*scene.bodies[0], 11);
+  try {
+    thermal->advance(scene, 0.0, 400 * limit);
+    FAIL() << "no InstabilityError";
+  } catch (const InstabilityError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("substep"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("particle"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("temperature"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("arkode-dirk"), std::string::npos) << msg;
+  }
+  // At its own limit the same run is stable and stays within the initial range (maximum
+  // principle of forward Euler below the Gershgorin limit).
+  Scene ok;
+  ok.bodies.push_back(box(8, 6, 6, 1e-3));
+  auto stable = module(ok, "{integrator: {type: forward-euler}}");
+  randomTemperatures(*ok.bodies[0], 11);
+  stable->advance(ok, 0.0, 400 * limit);
+  for (Real T : *ok.bodies[0]->fields.find<Real>("temperature")) {
+    EXPECT_GE(T, 300.0 - 1e-9);
+    EXPECT_LE(T, 600.0 + 1e-9);
+  }
+}
+
+// Requirement: the module declares temperature and heat_source on every thermal body and adds
+// heat_source to the right-hand side: a uniform source q in an adiabatic body heats it at
+// q / (rho c) exactly.
+TEST(ThermalSources, HeatSourceFieldHeatsUniformly) {
+  Scene scene;
+  scene.bodies.push_back(box(6, 6, 6, 1e-3));
+  auto thermal = module(scene, "{integrator: {type: arkode-imex}}");
+  auto& q = *scene.bodies[0]->fields.find<Real>("heat_source");
+  std::fill(q.begin(), q.end(), 7.8e6);  // W/m^3: 2 K/s for rho c = 3.9e6
+  thermal->advance(scene, 0.0, 1.0);
+  for (Real T : *scene.bodies[0]->fields.find<Real>("temperature")) EXPECT_NEAR(T, 302.0, 1e-6);
+  nlohmann::json summary;
+  thermal->writeSummary(summary);
+  EXPECT_EQ(summary["thermal"]["integrator"]["type"], "arkode-imex");
+  EXPECT_GT(summary["thermal"]["integrator"]["steps"].get<long>(), 0);
+}
+
+}  // namespace
+}  // namespace tlsph
