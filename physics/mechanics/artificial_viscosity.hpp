@@ -8,9 +8,13 @@
 // slope is the reference one (total Lagrangian). The force is central and antisymmetric, so it
 // conserves linear and angular momentum, and it only dissipates (f . v_ij <= 0).
 //
-// Defaults alpha = 1, beta = 0: the linear term is what smears a shock over a few particles in
-// solids (the values of Ganzenmuller's and LAMMPS smd/tlsph impact examples); the quadratic term
-// matters for strong gas-dynamic shocks, not for metal impact at a few hundred m/s.
+// Defaults alpha = 0.1, beta = 0. The fluid value alpha = 1 is far too strong for a metal
+// flowing plastically at 1e5 /s: its viscous stress ~ alpha rho c h |div v| reaches GPa, several
+// times the flow stress. In the Taylor impact (0.51 mm, hourglass 10) alpha = 1 dissipates ~25 %
+// of the impact energy and shrinks the impact face diameter by ~20 %; alpha = 0.1 still damps
+// the ringing behind the elastic precursor and changes the final shape by < 1 % relative to no
+// viscosity. The quadratic term matters for strong gas-dynamic shocks, not for metal impact at a
+// few hundred m/s.
 #include <vector>
 
 #include "framework/body.hpp"

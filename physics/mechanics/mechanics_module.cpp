@@ -1,5 +1,6 @@
 #include "physics/mechanics/mechanics_module.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -85,8 +86,9 @@ Schema MechanicsModule::schema() {
            "(E where elastic, the elastic-plastic tangent where yielding; see "
            "hourglass_control.hpp)")
       .defaultValue("tangent").oneOf({"youngs", "tangent"});
-  s.real("viscosity_alpha", "1", "linear Monaghan artificial viscosity coefficient")
-      .defaultValue(1.0).nonNegative();
+  s.real("viscosity_alpha", "1",
+         "linear Monaghan artificial viscosity coefficient (see artificial_viscosity.hpp)")
+      .defaultValue(0.1).nonNegative();
   s.real("viscosity_beta", "1", "quadratic Monaghan artificial viscosity coefficient")
       .defaultValue(0.0).nonNegative();
   s.real("mass_scaling", "1",
@@ -128,6 +130,28 @@ MechanicsModule::MechanicsModule(const Input& in, Scene& scene)
   } else {
     for (const auto& n : splitNames(names)) selected.push_back(&scene.body(n, in, "bodies"));
   }
+
+  // Validate the lists before declaring anything, so that an input error leaves the bodies as
+  // they were.
+  auto selectedBody = [&](const Input& e) -> Body& {
+    Body& body = scene.body(e.string("body"), e, "body");
+    if (std::find(selected.begin(), selected.end(), &body) == selected.end())
+      e.fail("body", "'" + body.name() + "'", "a body the mechanics module acts on (see 'bodies')");
+    body.set(e.string("set"), e, "set");  // exists and is not empty
+    return body;
+  };
+  std::vector<std::pair<Body*, Input>> initialVelocities, constraints;
+  for (const Input& raw : in.sectionList("initial_velocity")) {
+    Input e = raw.validated(initialVelocitySchema());
+    initialVelocities.emplace_back(&selectedBody(e), e);
+  }
+  for (const Input& raw : in.sectionList("boundary_conditions")) {
+    Input e = raw.validated(VelocityConstraints::schema());
+    Body* body = &selectedBody(e);
+    VelocityConstraints(body->size()).add(*body, e);  // checks the form of the entry
+    constraints.emplace_back(body, e);
+  }
+  for (Body* body : selected) MechanicalMaterial::fromBody(*body);  // material errors first
 
   const std::string owner = "mechanics";
   for (Body* body : selected) {
@@ -174,23 +198,17 @@ MechanicsModule::MechanicsModule(const Input& in, Scene& scene)
     bodies_.push_back(std::move(b));
   }
 
-  auto stateOf = [&](const std::string& name, const Input& where) -> BodyState& {
-    Body& body = scene.body(name, where, "body");
+  auto stateOf = [&](Body* body) -> BodyState& {
     for (auto& b : bodies_)
-      if (b->body == &body) return *b;
-    where.fail("body", "'" + name + "'", "a body the mechanics module acts on (see 'bodies')");
+      if (b->body == body) return *b;
+    throw SetupError("internal: mechanics body state missing");
   };
-  for (const Input& raw : in.sectionList("initial_velocity")) {
-    const Input e = raw.validated(initialVelocitySchema());
-    BodyState& b = stateOf(e.string("body"), e);
+  for (const auto& [body, e] : initialVelocities) {
+    BodyState& b = stateOf(body);
     const Vec3 v0 = e.vec3("velocity");
-    for (Index i : b.body->set(e.string("set"), e, "set")) (*b.v)[i] = v0;
+    for (Index i : body->set(e.string("set"), e, "set")) (*b.v)[i] = v0;
   }
-  for (const Input& raw : in.sectionList("boundary_conditions")) {
-    const Input e = raw.validated(VelocityConstraints::schema());
-    BodyState& b = stateOf(e.string("body"), e);
-    b.constraints.add(*b.body, e);
-  }
+  for (const auto& [body, e] : constraints) stateOf(body).constraints.add(*body, e);
   toolSumPrev_.assign(scene.tools.size(), Vec3::Zero());
   toolSumNow_.assign(scene.tools.size(), Vec3::Zero());
 }

@@ -17,7 +17,7 @@ using namespace tlsph::testing;
 constexpr Real kRadius = 3.8e-3, kLength = 25.4e-3, kSpeed = 221.0;
 
 struct TaylorRun {
-  TaylorMetrics metrics, deformed;
+  TaylorMetrics metrics, envelope;  // section measure (default), centres + half spacing
   EnergyAccount energy;
   double wallSeconds = 0;
   std::size_t particles = 0;
@@ -59,7 +59,7 @@ TaylorRun runTaylor(Real spacing, Real endTime, const std::string& options = "",
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const Body& rod = *scene.bodies[0];
   r.metrics = measureTaylorSpecimen(rod, Vec3::UnitZ(), kLength);
-  r.deformed = measureTaylorSpecimen(rod, Vec3::UnitZ(), kLength, 0.2, TaylorExtent::Deformed);
+  r.envelope = measureTaylorSpecimen(rod, Vec3::UnitZ(), kLength, 0.2, TaylorExtent::HalfSpacing);
   r.energy = mech->energy();
   r.particles = rod.size();
   r.steps = mech->steps();
@@ -67,12 +67,12 @@ TaylorRun runTaylor(Real spacing, Real endTime, const std::string& options = "",
   const auto& T = rod.fields.require<Real>("material_temperature", "test");
   std::printf("Taylor max temperature %.0f K\n", *std::max_element(T.begin(), T.end()));
   std::printf("Taylor dr %.3f mm (%zu particles, %s): H %.2f D %.2f W %.2f mm, error %.2f %% "
-              "(deformed extents: H %.2f D %.2f W %.2f, %.2f %%); %ld steps, %.1f s; "
+              "(envelope: H %.2f D %.2f W %.2f, %.2f %%); %ld steps, %.1f s; "
               "KE %.3g J of %.3g, plastic %.3g, balance %.2e\n",
               spacing * 1e3, r.particles, options.c_str(), r.metrics.length * 1e3,
               r.metrics.faceDiameter * 1e3, r.metrics.diameterAt * 1e3,
-              100 * r.metrics.error(exp), r.deformed.length * 1e3, r.deformed.faceDiameter * 1e3,
-              r.deformed.diameterAt * 1e3, 100 * r.deformed.error(exp), r.steps, r.wallSeconds,
+              100 * r.metrics.error(exp), r.envelope.length * 1e3, r.envelope.faceDiameter * 1e3,
+              r.envelope.diameterAt * 1e3, 100 * r.envelope.error(exp), r.steps, r.wallSeconds,
               r.energy.kinetic, r.energy.initialKinetic, r.energy.plastic,
               r.energy.balanceError());
   return r;

@@ -1,0 +1,106 @@
+// The Taylor impact's metric for summary.json: final length H, impact-face diameter D and
+// diameter W at 20 % of the initial length, their error against the experiment by the paper's
+// eq. 73, and a table beside the paper's two rows (Ba & Gakwaya 2018, Table 1).
+#include <cstdio>
+#include <sstream>
+
+#include "framework/metric.hpp"
+#include "physics/mechanics/taylor_metrics.hpp"
+
+namespace tlsph {
+namespace {
+
+class TaylorImpactMetric : public Metric {
+ public:
+  static Schema schema() {
+    Schema s("taylor-impact",
+             "Final dimensions of a Taylor impact rod measured from the particles (centres plus "
+             "half a spacing) and their error against the experiment (paper eq. 73).");
+    s.string("body", "the rod");
+    s.vec3("axis", "1", "rod axis from the impact face towards the rear").defaultValue("[0, 0, 1]");
+    s.real("initial_length", "m", "initial length L0 of the rod").positive();
+    s.real("fraction", "1", "W is measured at this fraction of L0 from the impact face")
+        .defaultValue(0.2).positive().atMost(1.0);
+    s.real("experiment_length", "m", "measured final length H").defaultValue(19.8e-3).positive();
+    s.real("experiment_face_diameter", "m", "measured impact-face diameter D").defaultValue(13.7e-3)
+        .positive();
+    s.real("experiment_diameter", "m", "measured diameter W").defaultValue(8.8e-3).positive();
+    s.string("extent", "particle extent: half-spacing (the paper's convention) or deformed "
+                       "(half-cube mapped by F)")
+        .defaultValue("half-spacing").oneOf({"half-spacing", "deformed"});
+    return s;
+  }
+  TaylorImpactMetric(const Input& in, const Scene& scene)
+      : body_(in.string("body")), axis_(in.vec3("axis").normalized()),
+        length_(in.real("initial_length")), fraction_(in.real("fraction")),
+        experiment_{in.real("experiment_length"), in.real("experiment_face_diameter"),
+                    in.real("experiment_diameter")},
+        extent_(in.string("extent") == "deformed" ? TaylorExtent::Deformed
+                                                  : TaylorExtent::HalfSpacing) {
+    const_cast<Scene&>(scene).body(body_, in, "body");  // validates the name now
+  }
+
+  void evaluate(const Scene& scene, Real wallTime, nlohmann::json& m) const override {
+    const Body* body = nullptr;
+    for (const auto& b : scene.bodies)
+      if (b->name() == body_) body = b.get();
+    const TaylorMetrics t = measureTaylorSpecimen(*body, axis_, length_, fraction_, extent_);
+    auto& j = m["taylor"];
+    j["H_mm"] = 1e3 * t.length;
+    j["D_mm"] = 1e3 * t.faceDiameter;
+    j["W_mm"] = 1e3 * t.diameterAt;
+    j["error_percent"] = 100.0 * t.error(experiment_);
+    j["experiment"] = {{"H_mm", 1e3 * experiment_.length},
+                       {"D_mm", 1e3 * experiment_.faceDiameter},
+                       {"W_mm", 1e3 * experiment_.diameterAt}};
+    j["error_formula"] = "(|dW|/W + |dD|/D + |dH|/H) / 3 (Ba & Gakwaya 2018, eq. 73)";
+    j["convention"] = extent_ == TaylorExtent::Deformed
+                          ? "particle extent: half-cube of the reference spacing mapped by F"
+                          : "particle centres plus half the reference spacing";
+    j["wall_time_s"] = wallTime;
+    j["particles"] = body->size();
+    j["paper"] = {{{"row", "VUEL total Lagrangian"}, {"H_mm", 19.35}, {"D_mm", 13.71},
+                   {"W_mm", 8.96}, {"error_percent", 1.39}, {"time_s", 23}, {"particles", 8608}},
+                  {{"row", "Abaqus Eulerian SPH"}, {"H_mm", 17.53}, {"D_mm", 13.15},
+                   {"W_mm", 9.54}, {"error_percent", 7.96}, {"time_s", 336}, {"particles", 8608}}};
+  }
+
+  std::string report(const nlohmann::json& m) const override {
+    const auto& j = m.at("taylor");
+    std::ostringstream os;
+    char line[200];
+    std::snprintf(line, sizeof line, "\n%-28s %8s %8s %8s %8s %10s %10s\n", "Taylor impact",
+                  "H [mm]", "D [mm]", "W [mm]", "error", "time [s]", "particles");
+    os << line;
+    std::snprintf(line, sizeof line, "%-28s %8.2f %8.2f %8.2f %8s %10s %10s\n", "experiment",
+                  j["experiment"]["H_mm"].get<double>(), j["experiment"]["D_mm"].get<double>(),
+                  j["experiment"]["W_mm"].get<double>(), "-", "-", "-");
+    os << line;
+    std::snprintf(line, sizeof line, "%-28s %8.2f %8.2f %8.2f %7.2f%% %10.1f %10ld\n",
+                  "tlsph (this run)", j["H_mm"].get<double>(), j["D_mm"].get<double>(),
+                  j["W_mm"].get<double>(), j["error_percent"].get<double>(),
+                  j["wall_time_s"].get<double>(), j["particles"].get<long>());
+    os << line;
+    for (const auto& p : j["paper"]) {
+      std::snprintf(line, sizeof line, "%-28s %8.2f %8.2f %8.2f %7.2f%% %10d %10d\n",
+                    ("paper: " + p["row"].get<std::string>()).c_str(), p["H_mm"].get<double>(),
+                    p["D_mm"].get<double>(), p["W_mm"].get<double>(),
+                    p["error_percent"].get<double>(), p["time_s"].get<int>(),
+                    p["particles"].get<int>());
+      os << line;
+    }
+    os << "(paper times on 2018 hardware; error by eq. 73 against the experiment)\n";
+    return os.str();
+  }
+
+ private:
+  std::string body_;
+  Vec3 axis_;
+  Real length_, fraction_;
+  TaylorMetrics experiment_;
+  TaylorExtent extent_;
+};
+
+}  // namespace
+TLSPH_REGISTER(MetricRegistry, TaylorImpactMetric, "taylor-impact")
+}  // namespace tlsph

@@ -1,0 +1,160 @@
+// The mechanics module's contract: schema, fields, boundary conditions, tools and guards.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "unit/test_mechanics_fixtures.hpp"
+
+namespace tlsph {
+namespace {
+
+using namespace tlsph::testing;
+
+Scene blockScene(const std::string& material = elasticSteel()) {
+  Scene scene;
+  scene.bodies.push_back(makeBody("blk", "{type: box, min: [0, 0, 0], max: [0.003, 0.003, 0.003]}",
+                                  0.0005, material));
+  return scene;
+}
+
+// Requirement: the module is registered as "mechanics" and declares the coupling fields with
+// their exact names and SI units; material_temperature starts at the body's temperature.
+TEST(MechanicsModule, RegisteredAndDeclaresTheFieldContract) {
+  Scene scene = blockScene();
+  ASSERT_TRUE(ModuleRegistry::instance().contains("mechanics"));
+  auto m = ModuleRegistry::instance().create(yaml("{type: mechanics}"), scene);
+  EXPECT_EQ(m->name(), "mechanics");
+  const FieldStore& f = scene.bodies[0]->fields;
+  const std::pair<const char*, const char*> expected[] = {
+      {"velocity", "m/s"},          {"deformation_gradient", "1"},
+      {"cauchy_stress", "Pa"},      {"plastic_strain", "1"},
+      {"plastic_strain_increment", "1"}, {"flow_stress", "Pa"},
+      {"material_temperature", "K"}, {"thermal_strain_rate", "1/s"},
+      {"jacobian", "1"},            {"plastic_strain_rate", "1/s"}};
+  for (const auto& [name, unit] : expected) {
+    ASSERT_TRUE(f.has(name)) << name;
+    EXPECT_EQ(f.info(name).unit, unit) << name;
+    EXPECT_EQ(f.info(name).owner, "mechanics") << name;
+  }
+  EXPECT_EQ(f.require<Real>("material_temperature", "t")[0], 293.0);
+}
+
+// Requirement: schema errors point at the file position and say what is expected.
+TEST(MechanicsModule, BadInputIsReportedWithPosition) {
+  Scene scene = blockScene();
+  auto expectError = [&](const std::string& text, const std::string& needle) {
+    try {
+      makeMechanics(scene, text);
+      ADD_FAILURE() << "no error for " << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("mechanics.yaml:"), std::string::npos) << e.what();
+    }
+  };
+  expectError("{cfl: 1.5}", "cfl");
+  expectError("{hourglas_coefficient: 1}", "unknown key");
+  expectError("{boundary_conditions: [{body: blk, set: top, fixed: true}]}", "top");
+  expectError("{boundary_conditions: [{body: nobody, fixed: true}]}", "nobody");
+  expectError("{boundary_conditions: [{body: blk}]}", "exactly one of");
+  // A body without elastic constants.
+  Scene bare = blockScene("name: x\ndensity: 1000\n");
+  EXPECT_THROW(makeMechanics(bare, "{}"), InputError);
+}
+
+// Requirement: velocity boundary conditions hold their components exactly; a fixed set stays
+// put; initial_velocity sets the velocity of a set.
+TEST(MechanicsModule, VelocityBoundaryConditionsHold) {
+  Scene scene = blockScene();
+  Body& b = *scene.bodies[0];
+  std::vector<Index> bottom, top;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    if (b.X()[i].z() < 0.0005) bottom.push_back(static_cast<Index>(i));
+    if (b.X()[i].z() > 0.0025) top.push_back(static_cast<Index>(i));
+  }
+  b.addSet("bottom", bottom);
+  b.addSet("top", top);
+  auto m = makeMechanics(scene,
+                         "{boundary_conditions: [{body: blk, set: bottom, fixed: true},"
+                         " {body: blk, set: top, vz: -2.0}],"
+                         " initial_velocity: [{body: blk, velocity: [1.0, 0, 0]}]}");
+  m->initialize(scene);
+  run(*m, scene, 2e-6);
+  for (Index i : bottom) {
+    EXPECT_EQ(velocity(b, i), Vec3::Zero());
+    EXPECT_EQ(b.x()[i], b.X()[i]);
+  }
+  for (Index i : top) {
+    EXPECT_EQ(velocity(b, i).z(), -2.0);
+    EXPECT_NEAR(b.x()[i].z() - b.X()[i].z(), -2.0 * scene.time, 1e-15);
+  }
+  // The constraints did work (compression) and the balance, with that work, closes.
+  EXPECT_GT(m->energy().bcWork, 0.0);
+  EXPECT_LT(m->energy().balanceError(), 1e-2);
+}
+
+// Requirement: a body thrown onto a rigid plane is stopped by the contact without any particle
+// centre crossing the wall, the reaction force is recorded in the history, and the energy
+// balance (with the contact energy) closes.
+TEST(MechanicsModule, ToolContactStopsTheBodyAndRecordsTheReaction) {
+  Scene scene = blockScene();
+  scene.tools.push_back(ToolRegistry::instance().create(
+      yaml("{type: plane, name: anvil, point: [0, 0, 0], normal: [0, 0, 1]}")));
+  Body& b = *scene.bodies[0];
+  auto m = makeMechanics(scene, "{initial_velocity: [{body: blk, velocity: [0, 0, -5.0]}]}");
+  m->initialize(scene);
+  Real mass = 0;
+  for (Real mi : b.m()) mass += mi;
+  run(*m, scene, 3e-6);
+  HistoryRow row;
+  m->recordHistory(scene, row);
+  ASSERT_NE(row.find("anvil_force_z"), nullptr);
+  ASSERT_NE(row.find("energy_balance_error"), nullptr);
+  Vec3 p = Vec3::Zero();
+  for (std::size_t i = 0; i < b.size(); ++i) p += b.m()[i] * velocity(b, i);
+  EXPECT_GT(p.z(), -0.5 * mass * 5.0);  // the block slowed down or bounced
+  Real zmin = 1;
+  for (const Vec3& x : b.x()) zmin = std::min(zmin, x.z());
+  EXPECT_GT(zmin, 0.0);  // no particle centre got through the wall
+  EXPECT_LT(m->energy().balanceError(), 1e-2);
+  nlohmann::json summary;
+  m->writeSummary(summary);
+  EXPECT_TRUE(summary["mechanics"].contains("energy_balance_error"));
+}
+
+// Requirement: checkState names step, body, particle and quantity for a NaN or an inverted
+// particle, with a hint.
+TEST(MechanicsModule, CheckStateNamesTheBadParticle) {
+  Scene scene = blockScene();
+  Body& b = *scene.bodies[0];
+  auto m = makeMechanics(scene, "{}");
+  m->initialize(scene);
+  scene.step = 7;
+  velocity(b, 5) = Vec3(std::nan(""), 0, 0);
+  try {
+    m->checkState(scene);
+    FAIL() << "expected an InstabilityError";
+  } catch (const InstabilityError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("step 7"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("'blk'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("particle 5"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("velocity"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("Hint"), std::string::npos) << msg;
+  }
+  velocity(b, 5).setZero();
+  b.fields.require<Real>("jacobian", "t")[3] = -0.1;
+  EXPECT_THROW(m->checkState(scene), InstabilityError);
+}
+
+// Requirement: a body the module does not act on keeps no mechanics fields.
+TEST(MechanicsModule, BodiesSelection) {
+  Scene scene = blockScene();
+  scene.bodies.push_back(makeBody("other", "{type: box, min: [0.01, 0, 0], max: [0.013, 0.003, 0.003]}",
+                                  0.0005, elasticSteel()));
+  auto m = makeMechanics(scene, "{bodies: blk}");
+  EXPECT_TRUE(scene.bodies[0]->fields.has("velocity"));
+  EXPECT_FALSE(scene.bodies[1]->fields.has("velocity"));
+}
+
+}  // namespace
+}  // namespace tlsph
