@@ -19,6 +19,7 @@ void EnergyAccount::record(HistoryRow& row) const {
   row.set("contact_energy", "J", contact);
   row.set("tool_work", "J", toolWork);
   row.set("boundary_work", "J", bcWork);
+  row.set("integration_defect", "J", integrationDefect);
   row.set("energy_balance_error", "1", balanceError());
   row.set("kinetic_internal_ratio", "1", internal != 0.0 ? kinetic / std::abs(internal) : 0.0);
 }
@@ -35,6 +36,7 @@ nlohmann::json EnergyAccount::summary() const {
   j["contact_energy_J"] = contact;
   j["tool_work_J"] = toolWork;
   j["boundary_work_J"] = bcWork;
+  j["integration_defect_J"] = integrationDefect;
   j["balance_error"] = balanceError();
   return j;
 }

@@ -8,6 +8,12 @@
 // of the tools (contact force times tool velocity) and of the velocity constraints.
 // The balance error is |E_kin + E_int + E_hg + E_visc + E_contact - E_kin0 - W_tools - W_bc|
 // divided by the largest energy put in so far, max(E_kin0 + W_tools + W_bc).
+// Kick-drift-kick changes the kinetic energy by exactly the trapezoidal work plus
+// dt^2/8 sum (|f^{n+1}|^2 - |f^n|^2)/m per step (over the free components). That sum, the
+// integration defect, is O(dt^2) and bounded (it telescopes at constant dt); it is reported
+// separately, and imbalance() - integrationDefect is zero to round-off exactly when the forces
+// are the derivative of the discrete energy the stress update integrates: the sharp test of
+// the force/stress consistency.
 // Kinetic energy uses the inertial (mass-scaled) masses: with mass scaling the run conserves
 // that energy, and kinetic_internal_ratio shows whether it stays small in quasi-static runs.
 #include <nlohmann/json.hpp>
@@ -22,6 +28,7 @@ struct EnergyAccount {
   Real hourglass = 0.0, viscous = 0.0, contact = 0.0;
   Real toolWork = 0.0, bcWork = 0.0;
   Real maxInput = 0.0;
+  Real integrationDefect = 0.0;
 
   Real elastic() const { return internal - plastic; }
   Real input() const { return initialKinetic + toolWork + bcWork; }

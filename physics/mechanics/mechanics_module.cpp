@@ -41,6 +41,7 @@ struct MechanicsModule::BodyState {
   std::vector<Vec3> contactForce;         // contact part
   std::vector<Vec3> total;                // all forces
   std::vector<Real> toolSum;              // 3 per tool, this body's contact force sums
+  Real forceNorm = 0.0;                   // sum |f|^2 / m over the free components, at f^n
 };
 
 namespace {
@@ -266,8 +267,15 @@ void MechanicsModule::computeForces(BodyState& b, const Scene& scene, Real dt) {
   b.internal.compute(body, ForceState{body.x(), *b.v, *b.F, b.B, b.mass, b.c, b.rho, b.hourglassModulus}, b.forces);
   b.contact.compute(scene.tools, body.x(), *b.v, b.mass, dt, b.contactForce, b.toolSum.data());
   const std::size_t n = body.size();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) b.total[i] = b.forces.total[i] + b.contactForce[i];
+  Real norm = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : norm)
+  for (std::size_t i = 0; i < n; ++i) {
+    b.total[i] = b.forces.total[i] + b.contactForce[i];
+    const std::uint8_t mask = b.constraints.empty() ? 0 : b.constraints.mask(i);
+    for (int c = 0; c < 3; ++c)
+      if (!(mask & (1u << c))) norm += b.total[i][c] * b.total[i][c] / b.mass[i];
+  }
+  b.forceNorm = norm;
 }
 
 void MechanicsModule::kick(BodyState& b, Real halfDt) {
@@ -288,11 +296,15 @@ Real MechanicsModule::stableStep(const Scene&) const {
     Real local = std::numeric_limits<Real>::infinity();
 #pragma omp parallel for schedule(static) reduction(min : local)
     for (std::size_t i = 0; i < n; ++i) {
-      // A compressed neighbourhood is a shorter one: h scales with the smallest stretch.
       const Real c = initialized_ ? b.c[i]
                                   : std::sqrt(b.material.elastic.dilatationalModulus() /
                                               (massScaling_ * b.body->density()));
-      local = std::min(local, h * b.minStretch[i] / (c + v[i].norm()));
+      // A compressed neighbourhood is a shorter one. The linearised bound scales h with the
+      // smallest principal stretch lambda; in the Taylor impact (lambda ~ 0.2 at the face) that
+      // is ~2x conservative: without any stretch factor cfl 0.6 inverts particles, with
+      // sqrt(lambda) cfl 0.6 runs stable and gives the same final shape to 0.1 %. The default
+      // cfl 0.3 keeps a factor 2 margin on that.
+      local = std::min(local, h * std::sqrt(b.minStretch[i]) / (c + v[i].norm()));
     }
     dt = std::min(dt, cfl_ * local);
   }
@@ -388,7 +400,9 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
   for (auto& s : toolNow) s.setZero();
   for (auto& bp : bodies_) {
     BodyState& b = *bp;
+    const Real normBefore = b.forceNorm;
     computeForces(b, scene, dt);
+    energy_.integrationDefect += dt * dt / 8.0 * (b.forceNorm - normBefore);
     account(b);
     for (std::size_t t = 0; t < scene.tools.size(); ++t)
       toolNow[t] += Vec3(b.toolSum[3 * t], b.toolSum[3 * t + 1], b.toolSum[3 * t + 2]);

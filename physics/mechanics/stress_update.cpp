@@ -27,23 +27,23 @@ Real StressUpdate::returnMapping(Real qTrial, Real ep, Real dt, Real T, Real& fl
   Real lo = 0.0, hi = qTrial / (3.0 * G);
   Real dep = (qTrial - y0.stress) / (3.0 * G + y0.dStrain);  // linear-hardening first guess
   if (!(dep > lo && dep < hi)) dep = 0.5 * (lo + hi);
-  Real sy = y0.stress;
+  FlowStress::Value y = y0;
   for (int it = 0; it < 50; ++it) {
-    const FlowStress::Value y = flow.evaluate(ep + dep, dep / dt, T);
-    sy = y.stress;
+    y = flow.evaluate(ep + dep, dep / dt, T);
     const Real g = qTrial - 3.0 * G * dep - y.stress;
     if (g > 0.0) lo = dep; else hi = dep;
     const Real dg = -3.0 * G - y.dStrain - y.dRate / dt;
     Real next = dep - g / dg;
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);  // Newton left the bracket
     const Real change = std::abs(next - dep);
-    dep = next;
+    // Converged: keep dep consistent with the flow stress evaluated at it (the Newton step
+    // left is below 1e-12 dep, and radial return with this dep lands on sigma_y(dep) exactly
+    // up to that).
     if (change <= 1e-12 * dep || hi - lo <= 1e-14 * hi) break;
+    dep = next;
   }
-  const FlowStress::Value y = flow.evaluate(ep + dep, dep / dt, T);
   flowStress = y.stress;
   if (hardening) *hardening = y.dStrain;
-  (void)sy;
   return dep;
 }
 

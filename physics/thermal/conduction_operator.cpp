@@ -1,91 +1,288 @@
 #include "physics/thermal/conduction_operator.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace tlsph {
+namespace {
 
-void ConductionOperator::build(const Body& body) {
-  const Index n = static_cast<Index>(body.size());
+// Harmonic mean of two non-negative pair conductivities (material interfaces).
+inline Real harmonic(Real a, Real b) { return a + b > 0.0 ? 2.0 * a * b / (a + b) : 0.0; }
+
+// Pseudo-inverse of a symmetric positive semi-definite 3x3 matrix (a free particle in the
+// plane of a partial prescribed face has no normal moment: least norm in the span).
+Mat3 pseudoInverse(const Mat3& M) {
+  Eigen::SelfAdjointEigenSolver<Mat3> es(M);
+  const Vec3 ev = es.eigenvalues();
+  const Real top = ev.cwiseAbs().maxCoeff();
+  Vec3 inv = Vec3::Zero();
+  for (int d = 0; d < 3; ++d)
+    if (ev(d) > 1e-8 * top) inv(d) = 1.0 / ev(d);
+  return es.eigenvectors() * inv.asDiagonal() * es.eigenvectors().transpose();
+}
+
+}  // namespace
+
+void ConductionOperator::build(const Body& body, const std::vector<char>& prescribed,
+                               Real stabilisation) {
+  body_ = &body;
+  c_ = stabilisation;
+  n_ = body.size();
+  const Index n = static_cast<Index>(n_);
   const auto& X = body.X();
   const auto& V = body.V();
   const auto& graph = body.graph();
+  const auto& grad = body.gradient();
   const Kernel& kernel = body.kernel();
-  base_.resize(graph.numPairs());
-  direction_.resize(graph.numPairs());
-  momentInverse_.resize(n);
-  useFallback_.assign(n, 0);
-  traceL_.assign(n, 0.0);
-  B_.resize(n);
-  G_.assign(graph.numPairs(), 0.0);
-  long fallback = 0;
-#pragma omp parallel for schedule(static) reduction(+ : fallback)
+  const std::size_t pairs = graph.numPairs();
+  prescribed_ = prescribed;
+  prescribed_.resize(n_, 0);
+  Linv_ = grad.Linv;
+  Khat_.assign(n_, Mat3::Identity());
+  P_.resize(n_);
+  S_.assign(n_, Vec3::Zero());
+  w_.resize(n_);
+  cg_.resize(pairs);
+  dX_.resize(pairs);
+  beta_.resize(pairs);
+  ai_.assign(pairs, 1.0);
+  aj_.assign(pairs, 1.0);
+  grad_.assign(n_, Vec3::Zero());
+  b_.assign(n_, Vec3::Zero());
+#pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
-    Mat6 M = Mat6::Zero();
-    Real traceL = 0.0;
-    for (Offset k = graph.begin(i); k < graph.end(i); ++k) {
-      const Index j = graph.neighbours[k];
+    w_[i] = prescribed_[i] ? 0.5 : 1.0;
+    Vec3 S = Vec3::Zero();
+    for (Offset p = graph.begin(i); p < graph.end(i); ++p) {
+      const Index j = graph.neighbours[p];
       const Vec3 d = X[j] - X[i];
       const Real r = d.norm();
-      const Real w = r > 0.0 ? -kernel.derivative(r) / r : 0.0;
-      const Vec3 e = d / r;
-      Vec6 s;
-      s << e.x() * e.x(), e.y() * e.y(), e.z() * e.z(), 2 * e.x() * e.y(), 2 * e.x() * e.z(),
-          2 * e.y() * e.z();
-      direction_[k] = s;
-      base_[k] = V[i] * V[j] * w;
-      Vec6 row;  // components (xx, yy, zz, xy, xz, yz) of X_ji X_ji^T
-      row << d.x() * d.x(), d.y() * d.y(), d.z() * d.z(), d.x() * d.y(), d.x() * d.z(),
-          d.y() * d.z();
-      M += (V[j] * w) * row * s.transpose();
-      traceL += V[j] * w * r * r;
+      S += V[j] * grad.grad[p];
+      cg_[p] = V[j] * (Linv_[i] * grad.grad[p]);
+      dX_[p] = d;
+      beta_[p] = r > 0.0 ? c_ * V[i] * V[j] * (-kernel.derivative(r) / r) : 0.0;
     }
-    traceL_[i] = traceL;
-    Eigen::JacobiSVD<Mat6> svd(M);
-    const auto& sv = svd.singularValues();
-    if (sv(0) > 0.0 && sv(5) > 1e-3 * sv(0)) {
-      momentInverse_[i] = M.inverse();
-    } else {
-      useFallback_[i] = 1;
-      ++fallback;
-    }
+    S_[i] = S;
   }
-  fallback_ = fallback;
+
+  // Dirichlet row correction: free particles with prescribed particles within 4h (found
+  // through the two-ring of the graph, which contains every particle within 4h on a lattice).
+  corrRow_.clear();
+  corrOffset_.assign(1, 0);
+  corrPartner_.clear();
+  corrC_.clear();
+  corrMinv_.clear();
+  if (std::none_of(prescribed_.begin(), prescribed_.end(), [](char c) { return c; })) return;
+  const Kernel wide(KernelType::WendlandC2, 2.0 * kernel.h());
+  std::vector<char> seen(n_, 0);
+  std::vector<Index> found;
+  for (Index i = 0; i < n; ++i) {
+    if (prescribed_[i]) continue;
+    found.clear();
+    for (Offset p = graph.begin(i); p < graph.end(i); ++p) {
+      const Index j = graph.neighbours[p];
+      for (Offset q = graph.begin(j); q <= graph.end(j); ++q) {
+        const Index b = q < graph.end(j) ? graph.neighbours[q] : j;
+        if (!prescribed_[b] || seen[b]) continue;
+        seen[b] = 1;
+        if ((X[b] - X[i]).norm() < wide.support()) found.push_back(b);
+      }
+    }
+    for (Offset p = graph.begin(i); p < graph.end(i); ++p) {  // reset the markers
+      const Index j = graph.neighbours[p];
+      seen[j] = 0;
+      for (Offset q = graph.begin(j); q < graph.end(j); ++q) seen[graph.neighbours[q]] = 0;
+    }
+    if (found.empty()) continue;
+    std::sort(found.begin(), found.end());
+    Mat3 M = Mat3::Zero();
+    for (Index b : found) {
+      const Vec3 d = X[i] - X[b];
+      const Real omega = wide.value(d.norm());
+      M += omega * d * d.transpose();
+      corrPartner_.push_back(b);
+      corrC_.push_back(omega * d);
+    }
+    corrRow_.push_back(i);
+    corrOffset_.push_back(static_cast<Offset>(corrPartner_.size()));
+    corrMinv_.push_back(pseudoInverse(M));
+  }
 }
 
 void ConductionOperator::update(const Body& body, const std::vector<Mat3>* F) {
-  const Index n = static_cast<Index>(body.size());
+  diagValid_ = false;
+  const Index n = static_cast<Index>(n_);
   const auto& graph = body.graph();
-  std::vector<Vec6> target(n);  // 2 K0_i / k as (xx, yy, zz, xy, xz, yz)
+  const auto& V = body.V();
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
-    Mat3 K = Mat3::Identity();  // K0 / k = J F^-1 F^-T
+    Mat3 K = Mat3::Identity();
     if (F) {
       const Mat3& f = (*F)[i];
       const Mat3 finv = f.inverse();
       K = f.determinant() * finv * finv.transpose();
     }
-    target[i] << 2 * K(0, 0), 2 * K(1, 1), 2 * K(2, 2), 2 * K(0, 1), 2 * K(0, 2), 2 * K(1, 2);
-    if (useFallback_[i]) {
-      const Real b = traceL_[i] > 0.0 ? K.trace() * 2.0 / traceL_[i] : 0.0;
-      B_[i] << b, b, b, 0, 0, 0;
-    } else {
-      B_[i] = momentInverse_[i] * target[i];
+    Khat_[i] = K;
+    P_[i] = w_[i] * V[i] * K * Linv_[i];
+  }
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i)
+    for (Offset p = graph.begin(i); p < graph.end(i); ++p) {
+      const Index j = graph.neighbours[p];
+      const Vec3 e = dX_[p].normalized();
+      ai_[p] = e.dot(Khat_[i] * e);
+      aj_[p] = e.dot(Khat_[j] * e);
+    }
+  // Rows whose diagonal the correction would lower by more than half are left alone (with
+  // unit conductivity; the correction scales with k like the rest of the row).
+  weakRows_ = 0;
+  weakRow_.assign(corrRow_.size(), 0);
+  if (corrRow_.empty()) return;
+  const std::vector<Real> unit(n_, 1.0);
+  std::vector<Offset> pos(n_, -1);
+  std::vector<Vec3> c;
+  for (std::size_t r = 0; r < corrRow_.size(); ++r) {
+    if (correctionDiagonal(r, unit.data()) <
+        -0.5 * diagonalEntry(corrRow_[r], unit.data(), pos, c)) {
+      weakRow_[r] = 1;
+      ++weakRows_;
     }
   }
-  // The pair factor is the mean (e^T B_i e + e^T B_j e)/2 (symmetric, so conservative). Where
-  // B_i = B_j (uniform neighbourhoods) each particle's moment condition holds exactly; in the
-  // band of width 2h along a surface the neighbours' B differ and it holds only approximately
-  // (see the known limitation in the header).
-  long clamped = 0;
-#pragma omp parallel for schedule(static) reduction(+ : clamped)
-  for (Index i = 0; i < n; ++i)
-    for (Offset k = graph.begin(i); k < graph.end(i); ++k) {
-      const Index j = graph.neighbours[k];
-      const Real factor = 0.5 * direction_[k].dot(B_[i] + B_[j]);
-      if (factor < 0.0) ++clamped;
-      G_[k] = base_[k] * std::max(0.0, factor);
+}
+
+Vec3 ConductionOperator::rowMoment(std::size_t r, const Real* k) const {
+  const Index i = corrRow_[r];
+  const auto& graph = body_->graph();
+  const auto& g = body_->gradient().grad;
+  Vec3 m = k[i] * (P_[i] * S_[i]);
+  Vec3 s = Vec3::Zero();
+  for (Offset p = graph.begin(i); p < graph.end(i); ++p) {
+    const Index j = graph.neighbours[p];
+    s.noalias() += k[j] * (P_[j] * g[p]);
+  }
+  return m + body_->V()[i] * s;
+}
+
+void ConductionOperator::apply(const Real* T, const Real* k, Real* Q) {
+  const Index n = static_cast<Index>(n_);
+  const auto& graph = body_->graph();
+  const auto& g = body_->gradient().grad;
+  const auto& V = body_->V();
+  // Pass 1: corrected gradients.
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    Vec3 s = Vec3::Zero();
+    const Real Ti = T[i];
+    for (Offset p = graph.begin(i); p < graph.end(i); ++p)
+      s.noalias() += (T[graph.neighbours[p]] - Ti) * cg_[p];
+    grad_[i] = s;
+  }
+  // Pass 2: stabilisation pair terms and the flux-like vectors b_i = L_i^-T phi_i.
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    const Real Ti = T[i], ki = k[i];
+    const Vec3 gi = grad_[i];
+    Vec3 phi = (-w_[i] * V[i] * ki) * (Khat_[i] * gi);
+    Real q = 0.0;
+    for (Offset p = graph.begin(i); p < graph.end(i); ++p) {
+      const Index j = graph.neighbours[p];
+      const Real r = (T[j] - Ti) - 0.5 * (gi + grad_[j]).dot(dX_[p]);
+      const Real s = beta_[p] * harmonic(ki * ai_[p], k[j] * aj_[p]) * r;
+      q += s;
+      phi.noalias() += (0.5 * s) * dX_[p];
     }
-  clamped_ = clamped / 2;  // each pair is stored twice
+    Q[i] = q;
+    b_[i] = Linv_[i].transpose() * phi;
+  }
+  // Pass 3: the adjoint of the gradient.
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    Real s = 0.0;
+    for (Offset p = graph.begin(i); p < graph.end(i); ++p) s += b_[graph.neighbours[p]].dot(g[p]);
+    Q[i] += -V[i] * s - b_[i].dot(S_[i]);
+  }
+  // Rows next to prescribed temperatures: linear fields made exactly steady.
+  const long rows = static_cast<long>(corrRow_.size());
+#pragma omp parallel for schedule(static)
+  for (long r = 0; r < rows; ++r) {
+    if (weakRow_[r]) continue;
+    const Index i = corrRow_[r];
+    const Vec3 y = corrMinv_[r] * rowMoment(r, k);
+    Vec3 s = Vec3::Zero();
+    for (Offset q = corrOffset_[r]; q < corrOffset_[r + 1]; ++q)
+      s.noalias() += (T[corrPartner_[q]] - T[i]) * corrC_[q];
+    Q[i] += y.dot(s);
+  }
+}
+
+// A_ii = sum_m w_m V_m c_mi^T K_m c_mi + sum_{pairs pq} kappa_pq (dr_pq/dT_i)^2 (+ correction)
+// with c_mi = dgrad_m/dT_i: c_ii = -L_i^-1 S_i, c_ji = -V_i L_j^-1 g_ij for neighbours j;
+//   pair (i, j):             dr_ij/dT_i = -1 - (c_ii + c_ji) . X_ij / 2,
+//   pair (p, q), p,q != i:   dr_pq/dT_i = -(c_pi + c_qi) . X_pq / 2   (c_qi = 0 unless q ~ i).
+// The second ring (pairs of neighbours p of i with their neighbours q) makes this O(deg^2)
+// per particle: it is computed for the preconditioner, not per right-hand side.
+Real ConductionOperator::diagonalEntry(Index i, const Real* k, std::vector<Offset>& pos,
+                                       std::vector<Vec3>& c) const {
+  const auto& graph = body_->graph();
+  const auto& g = body_->gradient().grad;
+  const auto& V = body_->V();
+  const Offset b0 = graph.begin(i), b1 = graph.end(i);
+  const Vec3 cii = -(Linv_[i] * S_[i]);
+  Real a = w_[i] * V[i] * k[i] * cii.dot(Khat_[i] * cii);
+  c.resize(static_cast<std::size_t>(b1 - b0));
+  for (Offset p = b0; p < b1; ++p) {
+    const Index j = graph.neighbours[p];
+    pos[j] = p - b0;
+    c[p - b0] = -V[i] * (Linv_[j] * g[p]);  // c_ji = dgrad_j/dT_i
+  }
+  for (Offset p = b0; p < b1; ++p) {
+    const Index j = graph.neighbours[p];
+    const Vec3& cji = c[p - b0];
+    a += w_[j] * V[j] * k[j] * cji.dot(Khat_[j] * cji);
+    // the pair (i, j)
+    const Real kij = beta_[p] * harmonic(k[i] * ai_[p], k[j] * aj_[p]);
+    const Real dri = -1.0 - 0.5 * (cii + cji).dot(dX_[p]);
+    a += kij * dri * dri;
+    // the pairs (j, q), q != i: weight 1/2 when q ~ i too (visited from j and from q)
+    const Real kj = k[j];
+    for (Offset t = graph.begin(j); t < graph.end(j); ++t) {
+      const Index q = graph.neighbours[t];
+      if (q == i) continue;
+      const Offset pq = pos[q];
+      const Real dr = pq >= 0 ? -0.5 * (cji + c[pq]).dot(dX_[t]) : -0.5 * cji.dot(dX_[t]);
+      a += (pq >= 0 ? 0.5 : 1.0) * beta_[t] * harmonic(kj * ai_[t], k[q] * aj_[t]) * dr * dr;
+    }
+  }
+  for (Offset p = b0; p < b1; ++p) pos[graph.neighbours[p]] = -1;
+  return a;
+}
+
+Real ConductionOperator::correctionDiagonal(std::size_t r, const Real* k) const {
+  const Vec3 y = corrMinv_[r] * rowMoment(r, k);
+  Vec3 s = Vec3::Zero();
+  for (Offset q = corrOffset_[r]; q < corrOffset_[r + 1]; ++q) s += corrC_[q];
+  return y.dot(s);
+}
+
+// The diagonal is O(deg^2) per particle (about 20 right-hand sides): it is cached and
+// recomputed only when update() ran or the conductivities changed.
+void ConductionOperator::diagonal(const Real* k, Real* Aii) {
+  const Index n = static_cast<Index>(n_);
+  if (!diagValid_ || !std::equal(k, k + n_, diagK_.begin())) {
+    diagK_.assign(k, k + n_);
+    diag_.resize(n_);
+#pragma omp parallel
+    {
+      std::vector<Offset> pos(n_, -1);  // position of a particle in i's row
+      std::vector<Vec3> c;
+#pragma omp for schedule(dynamic, 64)
+      for (Index i = 0; i < n; ++i) diag_[i] = diagonalEntry(i, k, pos, c);
+    }
+    for (std::size_t r = 0; r < corrRow_.size(); ++r)
+      if (!weakRow_[r]) diag_[corrRow_[r]] += correctionDiagonal(r, k);
+    diagValid_ = true;
+  }
+  std::copy(diag_.begin(), diag_.end(), Aii);
 }
 
 }  // namespace tlsph

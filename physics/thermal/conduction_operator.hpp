@@ -1,35 +1,57 @@
 #pragma once
 // Heat conduction between the particles of one body, in the reference configuration
-// (method.md §3): the rate of heat into particle i is
-//   Qdot_i = sum_j G_ij k_ij (T_j - T_i),      G_ij = G_ji >= 0  (m),
-// with k_ij the harmonic mean of k_i, k_j (material interfaces). Pairwise antisymmetric, so the
-// total heat is conserved to round-off with adiabatic boundaries.
+// (method.md §3), as a conservative, symmetric "Galerkin" operator built from the corrected
+// gradient. Notation: V_i reference volumes, g_ij the raw kernel gradient, L_i^-1 the
+// correction (framework/corrected_gradient.hpp), X_ij = X_j - X_i, K_i = k_i Khat_i the
+// pulled-back conductivity with Khat_i = J F^-1 F^-T (exact pull-back, any anisotropy).
 //
-// Pair conductances. With w_ij = -W'(r)/r (>= 0) and e_ij = (X_j - X_i)/r, a pair form
-//   G_ij = V_i V_j w_ij (e^T B_i e + e^T B_j e) / 2
-// reproduces Div_X(K0 grad_X T) exactly for quadratic T at a particle whose neighbours satisfy
-//   sum_j V_j w_ij (e^T B_i e) X_ji X_ji^T = 2 K0_i / k,   K0_i / k = J F^-1 F^-T,
-// six linear equations for the six components of the symmetric B_i (the fourth moments of the
-// neighbourhood, built once in the reference configuration; the right side changes with F).
-// This is the Brookshaw/Cleary pair Laplacian made consistent on the actual particle lattice
-// and for any (anisotropic) pulled-back conductivity: with F = I and a cubic lattice B_i = b I
-// and G is the classical form 2 V_i V_j k w_ij normalised by the lattice second moment, so it
-// is second order on a lattice away from the boundary. The simpler pair factor
-// J |X_ij|^2/|x_ij|^2 is exact only for pairs along a principal stretch: on a cubic lattice the
-// diagonal pairs make it 27-33 % wrong for a 50 % uniform stretch, hence this form.
-// B_i keeps the weights positive for moderate anisotropy; a negative pair factor (strong
-// anisotropy) is clamped to 0 and counted, keeping A positive semi-definite.
-// Where the fourth-moment matrix is ill-conditioned (too few neighbours: thin parts) the scalar
-// normalisation B_i = (2 tr K0_i / k tr L_i) I is used instead.
+//  gradient   grad_i T = sum_j V_j L_i^-1 g_ij (T_j - T_i)          (the matrix G; exact for
+//             linear T at every particle, the surface included)
+//  energy     E(T) = 1/2 sum_m w_m V_m grad_m^T K_m grad_m + 1/2 sum_{pairs} kappa_ij r_ij^2
+//  heat rate  Q_i = -dE/dT_i  (W into particle i)
 //
-// Known limitation: B_i is solved per particle, and the pair uses the mean of B_i and B_j.
-// Inside a uniform neighbourhood the two agree and the operator is second-order consistent;
-// within 2h of a surface they differ and the mean satisfies neither particle's moment
-// condition exactly (about 5-15 % on a lattice face/edge). Together with the truncated
-// neighbourhood next to a prescribed-temperature face this leaves the slab test first order
-// (see tests/verification/test_thermal_slab.cpp). A jointly solved (coupled) B in the band, a
-// damped Jacobi attempt of which did not converge, or mirror (ghost) particles at Dirichlet
-// faces are the candidate fixes.
+// so Q = -A T with A = G^T W V K G + R^T kappa R symmetric positive semi-definite, constants in
+// its null space: sum_i Q_i = 0 to round-off (heat conserved with adiabatic boundaries), PCG
+// applies, and free surfaces are adiabatic in the weak (natural, FEM-like) sense. The first
+// term is the negative adjoint of the gradient: Q_i = (G^T phi)_i with the flux-like vector
+// phi_m = -w_m V_m K_m grad_m, which evaluates as
+//   (G^T phi)_i = -V_i sum_j b_j . g_ij - b_i . S_i,   b_i = L_i^-T phi_i,  S_i = sum_j V_j g_ij
+// (the same structure as the mechanics internal force).
+//
+// Stabilisation. G has the lattice checkerboard in its null space (its corrected gradient
+// vanishes on symmetric neighbourhoods), so the pair term penalises the trapezoidal-rule
+// residual r_ij = (T_j - T_i) - (grad_i T + grad_j T) . X_ij / 2, which is zero for every
+// quadratic field with exact gradients (second order is kept; for linear fields it is zero
+// exactly, everywhere). kappa_ij = c V_i V_j w_ij k_ij with w_ij = -W'(r)/r (the Brookshaw
+// weight) and k_ij the harmonic mean of k_i e.Khat_i e and k_j e.Khat_j e (e = X_ij/|X_ij|).
+// c = 1: on the checkerboard r_ij = T_j - T_i and the term is c/2 times the Brookshaw
+// Laplacian (2 sum_j V_j w_ij (T_j - T_i) ~ Lap T), so the spurious mode decays at half the
+// rate the standard SPH Laplacian gives it (damped on the explicit time scale), while on a
+// smooth mode r_ij is O(h^4) relative (1D lattice symbol 4 sin^6(theta/2)). Measured on the
+// slab (exact-in-time solution, 10/20/40 layers) the error changes by < 25 % for c in
+// [0.25, 2] and the largest eigenvalue (explicit stiffness) rises 6 % from c = 0.5 to 1 and
+// 54 % to c = 2: c = 1 is the compromise.
+//
+// Prescribed temperatures (Dirichlet). The particles of a temperature set sit ON the face.
+//  1. Trapezoidal weight: in the energy, prescribed particles have w = 1/2 (free ones 1), so
+//     the discrete domain ends at the face through the prescribed particles instead of half
+//     a spacing beyond it (w = 1 leaves the solution first order: the effective face is
+//     shifted by dr/2).
+//  2. Row consistency: near a prescribed face the corrected-gradient band (2h) makes the row
+//     sums sum_m w_m V_m dgrad_m/dT_i of free particles non-zero (the discrete boundary term
+//     of the weak form, smeared over ~3 layers), so linear fields are not steady there and
+//     the error is O(dr) locally (L2 order -> 1.5). Free particles within 4h of a prescribed
+//     one get a conductance to the prescribed particles b,
+//       Q_i += sum_b d_ib (T_b - T_i),  d_ib = omega_ib (X_i - X_b) . y_i,
+//     y_i = M_i^-1 m_i, M_i = sum_b omega_ib (X_i - X_b)(X_i - X_b)^T, omega the Wendland
+//     kernel of support 4h, and m_i = Q_galerkin(X)_i the row's response to the coordinate
+//     fields (computed at each evaluation from the current k). This is the least-norm set of
+//     d_ib that makes every linear field exactly steady on those rows. It changes only the
+//     DIAGONAL of the free-free block (by -sum_b d_ib; the columns of prescribed particles are
+//     not unknowns), so the Jacobian stays symmetric; rows whose diagonal would drop by more
+//     than half are left uncorrected (counted in weakRows()). Where the Galerkin rows are
+//     consistent already (a prescribed particle inside the body) m_i = 0 and nothing changes.
+// With 1 and 2 the slab converges at second order (see tests/verification/test_thermal_slab.cpp).
 #include <vector>
 
 #include "framework/body.hpp"
@@ -38,32 +60,61 @@ namespace tlsph {
 
 class ConductionOperator {
  public:
-  // Reference-configuration data of `body`: per pair V_i V_j w_ij and the pair direction, per
-  // particle the inverse fourth-moment matrix.
-  void build(const Body& body);
-  // Pair conductances for the deformation gradient F (nullptr: F = I).
+  static constexpr Real kDefaultStabilisation = 1.0;
+
+  // Reference-configuration data of `body`; prescribed[i] = 1 marks prescribed temperatures.
+  void build(const Body& body, const std::vector<char>& prescribed,
+             Real stabilisation = kDefaultStabilisation);
+  // The pulled-back conductivity factors Khat = J F^-1 F^-T (F nullptr: identity).
   void update(const Body& body, const std::vector<Mat3>* F);
 
-  // G_ij per directed pair (graph order), m. Multiply by k_ij (W/(m K)).
-  const std::vector<Real>& conductance() const { return G_; }
-  long clampedPairs() const { return clamped_; }
-  long fallbackParticles() const { return fallback_; }
+  // Q_i (W into particle i) for temperatures T and conductivities k (W/(m K)) per particle.
+  // Linear in T for fixed k; no allocation. Rows of prescribed particles are computed too
+  // (the caller overrides them).
+  void apply(const Real* T, const Real* k, Real* Q);
+  // The diagonal of A (Q = -A T + const, A_ii >= 0 normally) for fixed k: exact, including
+  // the stabilisation's second-ring terms and the Dirichlet row correction.
+  // Cached: recomputed after update() or when k changed.
+  void diagonal(const Real* k, Real* Aii);
+
+  std::size_t size() const { return n_; }
+  long correctedRows() const { return static_cast<long>(corrRow_.size()); }
+  long weakRows() const { return weakRows_; }
+  Real stabilisation() const { return c_; }
 
  private:
-  using Vec6 = Eigen::Matrix<Real, 6, 1>;
-  using Mat6 = Eigen::Matrix<Real, 6, 6>;
-  std::vector<Real> base_;       // V_i V_j w_ij per directed pair
-  std::vector<Vec6> direction_;  // (ex^2, ey^2, ez^2, 2 ex ey, 2 ex ez, 2 ey ez) per pair
-  std::vector<Mat6> momentInverse_;
-  std::vector<char> useFallback_;
-  std::vector<Real> traceL_;     // tr sum_j V_j w_ij X_ji X_ji^T
-  std::vector<Vec6> B_;
-  std::vector<Real> G_;
-  long clamped_ = 0, fallback_ = 0;
-  int iterations_ = 0;
+  void gradients(const Real* T);
+  Real diagonalEntry(Index i, const Real* k, std::vector<Offset>& pos,
+                     std::vector<Vec3>& c) const;
+  Real correctionDiagonal(std::size_t r, const Real* k) const;
+  // m_i = Q_galerkin(X)_i of corrected row r for conductivities k.
+  Vec3 rowMoment(std::size_t r, const Real* k) const;
 
-  int maxIterations_ = 0;  // the coupled band solve does not converge yet: local B only
-  Real tolerance_ = 1e-10;
+  std::size_t n_ = 0;
+  Real c_ = kDefaultStabilisation;
+  const Body* body_ = nullptr;
+  // per particle
+  std::vector<Mat3> Linv_, Khat_, P_;   // P_j = w_j V_j Khat_j L_j^-1
+  std::vector<Vec3> S_;                 // sum_j V_j g_ij
+  std::vector<Real> w_;                 // energy weight (1, or 1/2 at prescribed particles)
+  std::vector<char> prescribed_;
+  // per directed pair (graph order)
+  std::vector<Vec3> cg_;                // V_j L_i^-1 g_ij
+  std::vector<Vec3> dX_;                // X_j - X_i
+  std::vector<Real> beta_;              // c V_i V_j w_ij
+  std::vector<Real> ai_, aj_;           // e.Khat_i e, e.Khat_j e
+  // Dirichlet row correction: rows, their prescribed partners (CSR), omega (X_i - X_b)
+  std::vector<Index> corrRow_;
+  std::vector<Offset> corrOffset_;
+  std::vector<Index> corrPartner_;
+  std::vector<Vec3> corrC_;
+  std::vector<Mat3> corrMinv_;
+  std::vector<char> weakRow_;
+  long weakRows_ = 0;
+  // work arrays (no allocation per call)
+  std::vector<Vec3> grad_, b_;
+  std::vector<Real> diag_, diagK_;
+  bool diagValid_ = false;
 };
 
 }  // namespace tlsph

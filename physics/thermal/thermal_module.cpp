@@ -152,45 +152,17 @@ void ThermalModule::initialize(Scene& scene) {
               "a set that contains surface particles");
   }
   for (ThermalBody& tb : bodies_) {
-    tb.conduction.build(*tb.body);
+    tb.conduction.build(*tb.body, tb.prescribed);
+    tb.Q.assign(tb.body->size(), 0.0);
+    tb.v.assign(tb.body->size(), 0.0);
     updateConduction(tb);
   }
   updateBoundaryTerms(scene);
 }
 
-// The pair conductances, made first-order consistent next to prescribed temperatures.
-// A free particle i near a prescribed face misses the neighbours beyond the face, so its first
-// moment D_i = sum_j G_ij (X_j - X_i) is not zero and the operator is O(1/h) wrong on a linear
-// field there (a first-order error in the solution). Scaling the conductances from i to its
-// prescribed neighbours b by (1 + lambda_i), lambda_i = -(D_i . d_i) / |d_i|^2 with
-// d_i = sum_b G_ib (X_b - X_i), cancels D_i along d_i (the face normal on a lattice), which
-// makes the global error second order. Only rows of free particles change, and the columns of
-// prescribed particles are not part of the Jacobian: the free-free block stays symmetric.
-void ThermalModule::updateConduction(ThermalBody& tb) {
-  const Body& body = *tb.body;
-  tb.conduction.update(body, tb.F);
-  tb.G = tb.conduction.conductance();
-  if (std::none_of(tb.prescribed.begin(), tb.prescribed.end(), [](char c) { return c; }))
-    return;
-  const auto& graph = body.graph();
-  const auto& X = body.X();
-  const Index n = static_cast<Index>(body.size());
-#pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) {
-    if (tb.prescribed[i]) continue;
-    Vec3 D = Vec3::Zero(), d = Vec3::Zero();
-    for (Offset p = graph.begin(i); p < graph.end(i); ++p) {
-      const Index j = graph.neighbours[p];
-      const Vec3 r = tb.G[p] * (X[j] - X[i]);
-      D += r;
-      if (tb.prescribed[j]) d += r;
-    }
-    if (d.squaredNorm() == 0.0) continue;
-    const Real lambda = std::max(-0.9, -D.dot(d) / d.squaredNorm());
-    for (Offset p = graph.begin(i); p < graph.end(i); ++p)
-      if (tb.prescribed[graph.neighbours[p]]) tb.G[p] *= 1.0 + lambda;
-  }
-}
+// The conduction operator for the current deformation (conduction_operator.hpp: the rows
+// next to prescribed temperatures are made consistent there).
+void ThermalModule::updateConduction(ThermalBody& tb) { tb.conduction.update(*tb.body, tb.F); }
 
 void ThermalModule::updateBoundaryTerms(const Scene&) {
   for (ThermalBody& tb : bodies_) {
@@ -269,13 +241,14 @@ void ThermalModule::evaluate(const Real* T, Real* dTdt, int parts) {
     const Index n = static_cast<Index>(body.size());
     const Real* Tb = T + tb.offset;
     Real* out = dTdt + tb.offset;
-    const auto& graph = body.graph();
-    const auto& G = tb.G;
     const auto& V = body.V();
     const auto& m = body.m();
     const auto& source = *tb.heatSource;
+    if (parts & kImplicit) {
 #pragma omp parallel for schedule(static)
-    for (Index i = 0; i < n; ++i) tb.k[i] = tb.material.conductivity(Tb[i]);
+      for (Index i = 0; i < n; ++i) tb.k[i] = tb.material.conductivity(Tb[i]);
+      tb.conduction.apply(Tb, tb.k.data(), tb.Q.data());
+    }
 #pragma omp parallel for schedule(static)
     for (Index i = 0; i < n; ++i) {
       if (tb.prescribed[i]) {
@@ -283,15 +256,7 @@ void ThermalModule::evaluate(const Real* T, Real* dTdt, int parts) {
         continue;
       }
       Real q = 0.0;  // W
-      if (parts & kImplicit) {
-        const Real ki = tb.k[i];
-        for (Offset p = graph.begin(i); p < graph.end(i); ++p) {
-          const Index j = graph.neighbours[p];
-          const Real kj = tb.k[j];
-          q += G[p] * (2.0 * ki * kj / (ki + kj)) * (Tb[j] - Tb[i]);
-        }
-        q += tb.linearTarget[i] - tb.linearCoefficient[i] * Tb[i];
-      }
+      if (parts & kImplicit) q += tb.Q[i] + tb.linearTarget[i] - tb.linearCoefficient[i] * Tb[i];
       if (parts & kExplicit) q += V[i] * source[i] + tb.flux[i];
       out[i] = q / (m[i] * tb.material.specificHeat(Tb[i]));
     }
@@ -306,6 +271,9 @@ void ThermalModule::rhsExplicit(Real, const Real* T, Real* dTdt) {
   evaluate(T, dTdt, kExplicit);
 }
 
+// J v = C^-1 (-A v - h a v) with the conductivities frozen at T. Columns of prescribed
+// particles are dropped (their v is 0 in every Newton update): with A symmetric this keeps J
+// symmetric in the C inner product.
 void ThermalModule::jacobianTimes(Real, const Real* T, const Real* v, Real* Jv) {
   for (ThermalBody& tb : bodies_) {
     const Body& body = *tb.body;
@@ -313,29 +281,18 @@ void ThermalModule::jacobianTimes(Real, const Real* T, const Real* v, Real* Jv) 
     const Real* Tb = T + tb.offset;
     const Real* vb = v + tb.offset;
     Real* out = Jv + tb.offset;
-    const auto& graph = body.graph();
-    const auto& G = tb.G;
     const auto& m = body.m();
 #pragma omp parallel for schedule(static)
-    for (Index i = 0; i < n; ++i) tb.k[i] = tb.material.conductivity(Tb[i]);
-#pragma omp parallel for schedule(static)
     for (Index i = 0; i < n; ++i) {
-      if (tb.prescribed[i]) {
-        out[i] = 0.0;
-        continue;
-      }
-      // Columns of prescribed particles are dropped (their v is 0 in every Newton update),
-      // which keeps the Jacobian symmetric in the C inner product.
-      const Real ki = tb.k[i];
-      Real q = -tb.linearCoefficient[i] * vb[i];
-      for (Offset p = graph.begin(i); p < graph.end(i); ++p) {
-        const Index j = graph.neighbours[p];
-        const Real kj = tb.k[j];
-        const Real g = G[p] * (2.0 * ki * kj / (ki + kj));
-        q += g * ((tb.prescribed[j] ? 0.0 : vb[j]) - vb[i]);
-      }
-      out[i] = q / (m[i] * tb.material.specificHeat(Tb[i]));
+      tb.k[i] = tb.material.conductivity(Tb[i]);
+      tb.v[i] = tb.prescribed[i] ? 0.0 : vb[i];
     }
+    tb.conduction.apply(tb.v.data(), tb.k.data(), tb.Q.data());
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i)
+      out[i] = tb.prescribed[i] ? 0.0
+                                : (tb.Q[i] - tb.linearCoefficient[i] * tb.v[i]) /
+                                      (m[i] * tb.material.specificHeat(Tb[i]));
   }
 }
 
@@ -344,23 +301,15 @@ void ThermalModule::jacobianDiagonal(Real, const Real* T, Real* diag) {
     const Body& body = *tb.body;
     const Index n = static_cast<Index>(body.size());
     const Real* Tb = T + tb.offset;
-    const auto& graph = body.graph();
-    const auto& G = tb.G;
     const auto& m = body.m();
 #pragma omp parallel for schedule(static)
-    for (Index i = 0; i < n; ++i) {
-      if (tb.prescribed[i]) {
-        diag[tb.offset + i] = 0.0;
-        continue;
-      }
-      const Real ki = tb.material.conductivity(Tb[i]);
-      Real s = tb.linearCoefficient[i];
-      for (Offset p = graph.begin(i); p < graph.end(i); ++p) {
-        const Real kj = tb.material.conductivity(Tb[graph.neighbours[p]]);
-        s += G[p] * (2.0 * ki * kj / (ki + kj));
-      }
-      diag[tb.offset + i] = -s / (m[i] * tb.material.specificHeat(Tb[i]));
-    }
+    for (Index i = 0; i < n; ++i) tb.k[i] = tb.material.conductivity(Tb[i]);
+    tb.conduction.diagonal(tb.k.data(), tb.Q.data());
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i)
+      diag[tb.offset + i] = tb.prescribed[i] ? 0.0
+                                             : -(tb.Q[i] + tb.linearCoefficient[i]) /
+                                                   (m[i] * tb.material.specificHeat(Tb[i]));
   }
 }
 
@@ -372,14 +321,68 @@ void ThermalModule::capacity(const Real* T, Real* C) {
   }
 }
 
-// Every eigenvalue of J lies in [-2 max_i |J_ii|, 0] (Gershgorin; the off-diagonal row sum is
-// at most |J_ii|), and forward Euler is stable for dt |lambda| <= 2: dt <= 1 / max_i |J_ii|.
+// Forward Euler is stable for dt <= 2 / lambda_max with lambda_max the largest eigenvalue of
+// -J = C^-1 (A + h a), which is symmetric in the C inner product. The second-order operator
+// is not diagonally dominant (its stencil reaches the second ring with mixed signs), so the
+// Gershgorin bound 2 max_i |J_ii| of the old pair operator no longer holds; lambda_max is
+// estimated by 24 Lanczos steps on the symmetric form C^-1/2 (A + h a) C^-1/2 (a lower
+// bound that converges fast for the extreme eigenvalue), raised by 10 % and never below
+// max_i |J_ii| (Rayleigh quotient of a unit vector). The result is the limit 2 / lambda,
+// i.e. about 1.8 / lambda_max: forward Euler's 0.9 safety factor then keeps a margin.
 Real ThermalModule::explicitStableStep(const Real* T) {
-  std::vector<Real> d(size_);
+  const std::size_t n = size_;
+  std::vector<Real> C(n), d(n), q(n), qPrev(n, 0.0), z(n), Jz(n);
+  capacity(T, C.data());
   jacobianDiagonal(0.0, T, d.data());
-  Real worst = 0.0;
-  for (Real v : d) worst = std::max(worst, -v);
-  return worst > 0.0 ? 1.0 / worst : std::numeric_limits<Real>::infinity();
+  Real worstDiag = 0.0;
+  for (Real v : d) worstDiag = std::max(worstDiag, -v);
+  std::vector<char> free(n, 1);
+  for (const ThermalBody& tb : bodies_)
+    for (std::size_t i = 0; i < tb.body->size(); ++i)
+      if (tb.prescribed[i]) free[tb.offset + i] = 0;
+  // Start: an alternating-sign vector rich in the highest modes, deterministic.
+  Real norm = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    q[i] = free[i] ? ((i % 2) ? 1.0 : -1.0) * (1.0 + 0.37 * std::sin(1.3 * i)) : 0.0;
+    norm += q[i] * q[i];
+  }
+  if (norm == 0.0) return std::numeric_limits<Real>::infinity();
+  norm = std::sqrt(norm);
+  for (Real& v : q) v /= norm;
+  std::vector<Real> alpha, beta;
+  Real betaPrev = 0.0;
+  for (int it = 0; it < 24; ++it) {
+    for (std::size_t i = 0; i < n; ++i) z[i] = q[i] / std::sqrt(C[i]);
+    jacobianTimes(0.0, T, z.data(), Jz.data());  // w = -C^1/2 J C^-1/2 q
+    Real a = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      Jz[i] = -Jz[i] * std::sqrt(C[i]);
+      a += q[i] * Jz[i];
+    }
+    alpha.push_back(a);
+    Real b = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      Jz[i] -= a * q[i] + betaPrev * qPrev[i];
+      b += Jz[i] * Jz[i];
+    }
+    b = std::sqrt(b);
+    if (!(b > 1e-12 * std::abs(a))) break;
+    beta.push_back(b);
+    for (std::size_t i = 0; i < n; ++i) {
+      qPrev[i] = q[i];
+      q[i] = Jz[i] / b;
+    }
+    betaPrev = b;
+  }
+  const int m = static_cast<int>(alpha.size());
+  Eigen::MatrixXd Tm = Eigen::MatrixXd::Zero(m, m);
+  for (int i = 0; i < m; ++i) {
+    Tm(i, i) = alpha[i];
+    if (i + 1 < m) Tm(i, i + 1) = Tm(i + 1, i) = beta[i];
+  }
+  const Real lanczos = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Tm).eigenvalues().maxCoeff();
+  const Real lambda = std::max(1.1 * lanczos, worstDiag);
+  return lambda > 0.0 ? 2.0 / lambda : std::numeric_limits<Real>::infinity();
 }
 
 Real ThermalModule::stableStep(const Scene&) const {
@@ -459,8 +462,9 @@ void ThermalModule::writeSummary(nlohmann::json& summary) const {
     nlohmann::json& b = j["bodies"][tb.body->name()];
     b["surface_particles"] = tb.surface.indices.size();
     b["surface_area_m2"] = tb.surface.totalArea();
-    b["clamped_pairs"] = tb.conduction.clampedPairs();
-    b["fallback_particles"] = tb.conduction.fallbackParticles();
+    b["conduction_stabilisation"] = tb.conduction.stabilisation();
+    b["dirichlet_corrected_rows"] = tb.conduction.correctedRows();
+    b["dirichlet_uncorrected_rows"] = tb.conduction.weakRows();
   }
 }
 

@@ -10,8 +10,9 @@
 //   surface_area  (m^2)    current surface area of the detected surface particles (0 inside)
 // Fields read if another module declared them: deformation_gradient (Mat3; identity if absent).
 //
-// Energy balance per particle: m_i c(T_i) dT_i/dt = sum_j G_ij k_ij (T_j - T_i)
-//   + V_i heat_source_i + (surface terms); prescribed-temperature particles have dT/dt = 0.
+// Energy balance per particle: m_i c(T_i) dT_i/dt = Q_i(T) + V_i heat_source_i + (surface
+// terms), Q the symmetric conservative conduction operator of conduction_operator.hpp;
+// prescribed-temperature particles have dT/dt = 0.
 #include <memory>
 #include <optional>
 #include <vector>
@@ -40,6 +41,8 @@ class ThermalModule : public Module, public ThermalRhs {
 
   // Module
   std::string name() const override { return "thermal"; }
+  // Advanced once per coupling window; its integrator takes its own steps inside it.
+  ModuleRole role() const override { return ModuleRole::Windowed; }
   void initialize(Scene& scene) override;
   Real stableStep(const Scene& scene) const override;
   void advance(Scene& scene, Real t, Real dt) override;
@@ -76,7 +79,6 @@ class ThermalModule : public Module, public ThermalRhs {
     const std::vector<Mat3>* F = nullptr;
     SurfaceParticles surface;
     ConductionOperator conduction;
-    std::vector<Real> G;              // pair conductances used (m), see boundaryConsistency
     std::size_t offset = 0;           // first entry in the ODE vector
     std::vector<char> prescribed;     // 1: temperature prescribed
     std::vector<Real> prescribedValue;
@@ -84,6 +86,7 @@ class ThermalModule : public Module, public ThermalRhs {
     std::vector<Real> linearTarget;       // sum of h a T_target (W)
     std::vector<Real> flux;               // prescribed heat inflow (W)
     std::vector<Real> k;                  // conductivity at the current evaluation (scratch)
+    std::vector<Real> Q, v;               // conduction heat rates, masked vector (scratch)
   };
   enum Part : int { kImplicit = 1, kExplicit = 2, kAll = 3 };
   void evaluate(const Real* T, Real* dTdt, int parts);

@@ -68,9 +68,13 @@ TEST(MechanicsConservation, SpinningPrestressedBodyConservesMomenta) {
 }
 
 // Requirement: the energy balance closes in free vibration (no tools, no BCs): kinetic +
-// internal + hourglass + viscous = initial kinetic. Reference: energy conservation; tolerance
-// 1e-3: the kick-drift-kick energy defect is dt^2/8 sum m (|a^{n+1}|^2 - |a^0|^2), of order
-// (c_d dt / h)^2 (v/c)^2 relative, far below this.
+// internal + hourglass + viscous = initial kinetic. Reference: energy conservation. Two
+// tolerances: (1) the balance as reported within 1 %, the kick-drift-kick defect
+// dt^2/8 sum (|f^{n+1}|^2 - |f^n|^2)/m being O((omega dt)^2) of the high-frequency energy;
+// (2) with that defect taken out, the balance is an identity of the discrete scheme (the
+// material-side work sum V P:Fdot equals the work of the stress forces only if the forces are
+// the exact derivative of the discrete energy, transposes included): 1e-9, round-off over a few
+// hundred steps.
 TEST(MechanicsConservation, EnergyBalanceClosesInFreeVibration) {
   Scene scene;
   scene.bodies.push_back(makeBody("blk", "{type: box, min: [0, 0, 0], max: [0.004, 0.004, 0.004]}",
@@ -82,7 +86,9 @@ TEST(MechanicsConservation, EnergyBalanceClosesInFreeVibration) {
   mech->initialize(scene);
   run(*mech, scene, 4e-6);
   const EnergyAccount& e = mech->energy();
-  EXPECT_LT(e.balanceError(), 1e-3) << "kinetic " << e.kinetic << " internal " << e.internal;
+  EXPECT_LT(e.balanceError(), 1e-2) << "kinetic " << e.kinetic << " internal " << e.internal;
+  EXPECT_LT(std::abs(e.imbalance() - e.integrationDefect) / e.initialKinetic, 1e-9)
+      << "imbalance " << e.imbalance() << " defect " << e.integrationDefect;
   EXPECT_GT(e.internal, 0.1 * e.initialKinetic);  // energy did go into strain
   EXPECT_EQ(e.plastic, 0.0);
 }

@@ -107,9 +107,10 @@ void randomTemperatures(Body& body, unsigned seed) {
   for (Real& T : *body.fields.find<Real>("temperature")) T = u(gen);
 }
 
-// Requirement: total heat conserved to round-off with adiabatic boundaries. The pair fluxes
-// are antisymmetric, so sum_i C_i T_i changes only by round-off: 1e-12 relative over many
-// steps, for an implicit and an explicit integrator.
+// Requirement: total heat conserved to round-off with adiabatic boundaries. The operator is
+// -A T with A symmetric and A 1 = 0 (conduction_operator.hpp), so sum_i Q_i = 0 and
+// sum_i C_i T_i changes only by round-off: 1e-12 relative over many steps, for an implicit
+// and an explicit integrator.
 TEST(ThermalConservation, AdiabaticHeatConserved) {
   for (const char* integrator : {"{type: arkode-dirk}", "{type: forward-euler}"}) {
     Scene scene;
@@ -183,6 +184,184 @@ TEST(ThermalJacobian, SymmetricInCapacityInnerProductAndExact) {
   }
 }
 
+// A non-uniform deformation gradient field on `body` (declared as a mechanics module would).
+void deform(Body& body) {
+  auto& F = body.fields.declare<Mat3>("deformation_gradient", "test", "1", Mat3::Identity());
+  for (std::size_t i = 0; i < body.size(); ++i) {
+    const Vec3 X = body.X()[i] / 1e-3;
+    Mat3 f = Mat3::Identity();
+    f(0, 0) = 1.3 + 0.1 * std::sin(X.y());
+    f(1, 1) = 0.9;
+    f(0, 1) = 0.2 * std::cos(X.z());
+    f(2, 0) = 0.1;
+    F[i] = f;
+  }
+}
+
+// Requirement: heat conserved to round-off also with temperature-dependent conductivity and a
+// non-uniform (anisotropic) pulled-back conductivity K0 = J k F^-1 F^-T: sum_i Q_i = 0
+// holds for any per-particle K (the operator is an exact adjoint pair plus antisymmetric pair
+// terms). Tolerance: round-off, 1e-12 relative, after 5 DIRK windows; and the rate itself
+// sums to 1e-12 of sum_i |Q_i|.
+TEST(ThermalConservation, ConservedWithVariableConductivityAndDeformation) {
+  Scene scene;
+  scene.bodies.push_back(
+      box(8, 7, 6, 1e-3,
+          "{conductivity_table: {temperature: [300, 600], value: [60, 20]}, specific_heat: 500}"));
+  deform(*scene.bodies[0]);
+  auto thermal = module(scene, "{integrator: {type: arkode-dirk}}");
+  randomTemperatures(*scene.bodies[0], 5);
+  const Real before = thermal->heatContent();
+  for (int w = 0; w < 5; ++w) thermal->advance(scene, w * 0.05, 0.05);
+  EXPECT_NEAR(thermal->heatContent(), before, 1e-12 * before);
+  const std::size_t n = thermal->size();
+  std::vector<Real> T(*scene.bodies[0]->fields.find<Real>("temperature")), g(n), C(n);
+  randomTemperatures(*scene.bodies[0], 9);
+  T = *scene.bodies[0]->fields.find<Real>("temperature");
+  thermal->rhs(0, T.data(), g.data());
+  thermal->capacity(T.data(), C.data());
+  Real sum = 0, abs = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    sum += C[i] * g[i];
+    abs += std::abs(C[i] * g[i]);
+  }
+  EXPECT_LT(std::abs(sum), 1e-12 * abs);
+}
+
+// Requirement (patch test, conduction_operator.hpp): a linear field along x with the
+// matching temperatures prescribed on the faces x = x0 and x = x1 is the exact steady
+// solution (the sides are adiabatic: zero normal gradient), and the operator must reproduce
+// it at EVERY free particle, including those within 2h of the prescribed faces (the Dirichlet
+// row correction) and of the sides. Second part: a constant field is steady with a prescribed
+// face, temperature-dependent conductivity and a non-uniform deformation. Reference: the
+// exact steady solutions. Tolerance: round-off, 1e-10 of the rate scale k (dT/dx) dr of one
+// particle (W), and 1e-9 K/s.
+TEST(ThermalOperator, LinearFieldSteadyNextToPrescribedFaces) {
+  const Real dr = 1e-3;
+  Scene scene;
+  scene.bodies.push_back(box(9, 6, 6, dr));
+  Body& body = *scene.bodies[0];
+  std::vector<Index> left, right;
+  for (Index i = 0; i < static_cast<Index>(body.size()); ++i) {
+    if (body.X()[i].x() < dr) left.push_back(i);
+    if (body.X()[i].x() > 8 * dr) right.push_back(i);
+  }
+  body.addSet("left", left);
+  body.addSet("right", right);
+  const Real x0 = 0.5 * dr, x1 = 8.5 * dr, T0 = 300, T1 = 390;
+  auto thermal = module(scene, "{boundary_conditions: [{type: temperature, set: left, value: " +
+                                   std::to_string(T0) + "}, {type: temperature, set: right, "
+                                   "value: " + std::to_string(T1) + "}]}");
+  const std::size_t n = thermal->size();
+  std::vector<Real> T(n), g(n), C(n);
+  for (std::size_t i = 0; i < n; ++i)
+    T[i] = T0 + (T1 - T0) * (body.X()[i].x() - x0) / (x1 - x0);
+  thermal->rhs(0, T.data(), g.data());
+  thermal->capacity(T.data(), C.data());
+  const Real scale = 50.0 * (T1 - T0) / (x1 - x0) * dr;  // W
+  for (std::size_t i = 0; i < n; ++i) EXPECT_NEAR(C[i] * g[i], 0.0, 1e-10 * scale) << i;
+  // A constant field is steady with prescribed faces, deformation and variable conductivity.
+  Scene scene2;
+  scene2.bodies.push_back(
+      box(9, 6, 6, dr,
+          "{conductivity_table: {temperature: [300, 600], value: [60, 20]}, specific_heat: 500}"));
+  scene2.bodies[0]->addSet("left", left);
+  deform(*scene2.bodies[0]);
+  auto thermal2 = module(scene2, "{boundary_conditions: [{type: temperature, set: left, "
+                                 "value: 350}]}");
+  std::vector<Real> Tc(n, 350.0);
+  thermal2->rhs(0, Tc.data(), g.data());
+  for (std::size_t i = 0; i < n; ++i) EXPECT_NEAR(g[i], 0.0, 1e-9) << i;
+}
+
+// Requirement: the stabilisation removes the checkerboard from the null space. On a particle
+// whose three-ring is a full lattice (the rate reaches the pair terms of its neighbours'
+// neighbours, which use their neighbours' gradients) the corrected gradient of (-1)^(i+j+k) vanishes, so the
+// whole rate is the pair term: Q_i = c k V_i sum_j V_j w_ij (T_j - T_i), i.e. c/2 times the
+// Brookshaw Laplacian 2 sum_j V_j w_ij (T_j - T_i) (conduction_operator.hpp, c = 1).
+// Reference: that sum evaluated directly. Tolerance: round-off (1e-10 relative).
+TEST(ThermalOperator, CheckerboardIsDampedByTheStabilisation) {
+  const Real dr = 1e-3;
+  Scene scene;
+  scene.bodies.push_back(box(15, 15, 15, dr));
+  const Body& body = *scene.bodies[0];
+  auto thermal = module(scene, "{}");
+  const std::size_t n = thermal->size();
+  std::vector<Real> T(n), g(n), C(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 c = body.X()[i] / dr;
+    const long s = std::lround(c.x() - 0.5) + std::lround(c.y() - 0.5) + std::lround(c.z() - 0.5);
+    T[i] = 400.0 + ((s % 2) ? 10.0 : -10.0);
+  }
+  thermal->rhs(0, T.data(), g.data());
+  thermal->capacity(T.data(), C.data());
+  Index centre = 0;
+  for (Index i = 0; i < static_cast<Index>(n); ++i)
+    if ((body.X()[i] / dr - Vec3(7.5, 7.5, 7.5)).norm() < 1e-6) centre = i;
+  ASSERT_LT((body.X()[centre] / dr - Vec3(7.5, 7.5, 7.5)).norm(), 1e-6);
+  Real brookshaw = 0.0;
+  const auto& graph = body.graph();
+  for (Offset p = graph.begin(centre); p < graph.end(centre); ++p) {
+    const Index j = graph.neighbours[p];
+    const Real r = (body.X()[j] - body.X()[centre]).norm();
+    brookshaw += body.V()[j] * (-body.kernel().derivative(r) / r) * (T[j] - T[centre]);
+  }
+  const Real expected = ConductionOperator::kDefaultStabilisation * 50.0 * body.V()[centre] *
+                        brookshaw;
+  EXPECT_NEAR(C[centre] * g[centre], expected, 1e-10 * std::abs(expected));
+  EXPECT_LT(C[centre] * g[centre] * (T[centre] - 400.0), 0.0);  // towards the mean
+}
+
+// Requirement: the Jacobi preconditioner's diagonal is J's (conduction_operator.cpp derives it
+// from the pair terms, with the stabilisation's second ring and the Dirichlet correction):
+// every diagonal entry against a finite difference of g (constant properties: g is affine,
+// so the difference is exact up to round-off amplified by 1/eps, 1e-7 relative) and, with
+// temperature-dependent conductivity and a non-uniform deformation, against J e_i (1e-12).
+TEST(ThermalJacobian, DiagonalMatchesFiniteDifferencesEverywhere) {
+  for (int variant = 0; variant < 2; ++variant) {
+    Scene scene;
+    scene.bodies.push_back(variant == 0
+                               ? box(6, 5, 5, 1e-3)
+                               : box(6, 5, 5, 1e-3,
+                                     "{conductivity_table: {temperature: [300, 600], value: "
+                                     "[60, 20]}, specific_heat: 500}"));
+    Body& body = *scene.bodies[0];
+    std::vector<Index> left;
+    for (Index i = 0; i < static_cast<Index>(body.size()); ++i)
+      if (body.X()[i].x() < 1e-3) left.push_back(i);
+    body.addSet("left", left);
+    if (variant == 1) deform(body);
+    auto thermal = module(scene,
+                          "{boundary_conditions: [{type: temperature, set: left, value: 500},"
+                          " {type: convection, h: 1000, ambient: 290}]}");
+    const std::size_t n = thermal->size();
+    std::mt19937 gen(4);
+    std::uniform_real_distribution<Real> u(-1.0, 1.0);
+    std::vector<Real> T(n), diag(n), g0(n), g1(n), e(n, 0.0), Je(n);
+    for (auto& x : T) x = 400 + 50 * u(gen);
+    thermal->jacobianDiagonal(0, T.data(), diag.data());
+    thermal->rhs(0, T.data(), g0.data());
+    Real worst = 0;
+    for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, std::abs(diag[i]));
+    for (std::size_t i = 0; i < n; ++i) {
+      if (diag[i] == 0.0) continue;  // prescribed
+      EXPECT_LT(diag[i], 0.0) << i;
+      if (variant == 0) {
+        const Real eps = 1e-2;
+        std::vector<Real> Tp(T);
+        Tp[i] += eps;
+        thermal->rhs(0, Tp.data(), g1.data());
+        EXPECT_NEAR((g1[i] - g0[i]) / eps, diag[i], 1e-7 * worst) << i;
+      } else {
+        e[i] = 1.0;
+        thermal->jacobianTimes(0, T.data(), e.data(), Je.data());
+        e[i] = 0.0;
+        EXPECT_NEAR(Je[i], diag[i], 1e-12 * worst) << i;
+      }
+    }
+  }
+}
+
 // Requirement: forward Euler beyond its limit is stopped with a clear InstabilityError that
 // names the step, the particle and the quantity and hints at arkode-dirk.
 TEST(ThermalForwardEuler, BeyondLimitThrowsInstabilityError) {
@@ -204,16 +383,36 @@ TEST(ThermalForwardEuler, BeyondLimitThrowsInstabilityError) {
     EXPECT_NE(msg.find("temperature"), std::string::npos) << msg;
     EXPECT_NE(msg.find("arkode-dirk"), std::string::npos) << msg;
   }
-  // At its own limit the same run is stable and stays within the initial range (maximum
-  // principle of forward Euler below the Gershgorin limit).
+  // At its own limit the same run is stable: the C-weighted spread sum C_i (T_i - Tmean)^2
+  // (the energy norm of the symmetric operator) does not grow, and the temperatures stay
+  // within the initial range up to a small overshoot (the second-order operator has a wide
+  // stencil with mixed signs, so the discrete maximum principle of an M-matrix scheme does not
+  // hold exactly; measured overshoot: none in this run, allowance 1 % of the range).
   Scene ok;
   ok.bodies.push_back(box(8, 6, 6, 1e-3));
   auto stable = module(ok, "{integrator: {type: forward-euler}}");
   randomTemperatures(*ok.bodies[0], 11);
-  stable->advance(ok, 0.0, 400 * limit);
+  auto spread = [&] {
+    const auto& T = *ok.bodies[0]->fields.find<Real>("temperature");
+    const auto& m = ok.bodies[0]->m();
+    Real M = 0, E = 0, S = 0;
+    for (std::size_t i = 0; i < T.size(); ++i) {
+      M += m[i];
+      E += m[i] * T[i];
+    }
+    for (std::size_t i = 0; i < T.size(); ++i) S += m[i] * (T[i] - E / M) * (T[i] - E / M);
+    return S;
+  };
+  Real last = spread();
+  for (int w = 0; w < 4; ++w) {
+    stable->advance(ok, w * 100 * limit, 100 * limit);
+    const Real now = spread();
+    EXPECT_LE(now, last * (1 + 1e-12));
+    last = now;
+  }
   for (Real T : *ok.bodies[0]->fields.find<Real>("temperature")) {
-    EXPECT_GE(T, 300.0 - 1e-9);
-    EXPECT_LE(T, 600.0 + 1e-9);
+    EXPECT_GE(T, 300.0 - 3.0);
+    EXPECT_LE(T, 600.0 + 3.0);
   }
 }
 

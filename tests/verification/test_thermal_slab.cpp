@@ -18,6 +18,14 @@ constexpr Real kL = 0.01, kK = 50.0, kRho = 7800.0, kC = 500.0;  // steel-like, 
 constexpr Real kT0 = 300.0, kT1 = 400.0;                         // faces, initial
 const Real kAlpha = kK / (kRho * kC);
 
+// Full precision: std::to_string keeps 6 decimals, which at 80 layers (dr/2 = 6.25e-5 m) moves
+// the lattice by 0.04 dr off the faces, a first-order error of the test, not of the method.
+std::string num(Real v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
 Input yaml(const std::string& text, const std::string& path) {
   return Input(YAML::Load(text), std::make_shared<InputSource>(InputSource{"<test>", {}}), path);
 }
@@ -28,9 +36,8 @@ Input yaml(const std::string& text, const std::string& path) {
 std::unique_ptr<Body> slab(int nx, int layers, Real stretch = 1.0) {
   const Real dr = kL / nx;
   auto box = GeometryRegistry::instance().create(
-      yaml("{type: box, min: [" + std::to_string(-dr / 2) + ", 0, 0], max: [" +
-               std::to_string(kL + dr / 2) + ", " + std::to_string(layers * dr) + ", " +
-               std::to_string(layers * dr) + "]}",
+      yaml("{type: box, min: [" + num(-dr / 2) + ", 0, 0], max: [" + num(kL + dr / 2) + ", " +
+               num(layers * dr) + ", " + num(layers * dr) + "]}",
            "geometry"));
   Input material = yaml("{name: steel, density: " + std::to_string(kRho) +
                             ", thermal: {conductivity: " + std::to_string(kK) +
@@ -116,62 +123,66 @@ SlabRun runSlab(int nx, const std::string& integrator, Real tEnd, int windows,
 const std::string kTightDirk = "{type: arkode-dirk, rtol: 1e-9, atol: 1e-9}";
 const Real kTEnd = 0.05 * kL * kL / kAlpha;  // Fourier number 0.05: all modes still visible
 
-// Requirement: the slab with fixed-temperature faces (uniform initial temperature) matches the
-// Fourier-series solution. Measured (rtol 1e-9, so the error is spatial): 5.1 %, 3.1 %, 1.7 %
-// at 10, 20, 40 layers, i.e. first order (the surface band, see conduction_operator.hpp).
-// Tolerance: 2 % at 40 layers, and the error must fall at least at first order (>= 0.7 per
-// doubling, the measured 0.73 and 0.87 rounded down).
-TEST(ThermalSlab, FourierSeriesSolution) {
+// Requirement (issue #4): the slab with fixed-temperature faces (uniform initial temperature,
+// sides adiabatic) matches the Fourier-series solution (Carslaw & Jaeger §3.3, 400 terms:
+// truncation < 1e-6 of the range at Fourier number 0.05) within 1 % (L2 over particles,
+// relative to the range) at the finest of three resolutions, with observed order >= 1.8.
+// rtol 1e-9, so the error is spatial. Measured with the Galerkin operator
+// (conduction_operator.hpp): 0.834 %, 0.194 %, 0.0478 % at 10, 20, 40 layers, orders 2.11 and
+// 2.02 (80 layers: DISABLED_FourierSolutionAtEightyLayers). Tolerances: the requirement.
+TEST(ThermalSlab, FourierSolutionSecondOrder) {
   const int n[3] = {10, 20, 40};
   Real e[3];
   for (int r = 0; r < 3; ++r) {
     e[r] = runSlab(n[r], kTightDirk, kTEnd, 4).error;
     std::printf("nx = %d: L2 error / range = %.3e\n", n[r], e[r]);
   }
-  EXPECT_LT(e[2], 0.02);
-  EXPECT_GE(std::log2(e[0] / e[1]), 0.7);
-  EXPECT_GE(std::log2(e[1] / e[2]), 0.7);
+  std::printf("orders %.2f %.2f\n", std::log2(e[0] / e[1]), std::log2(e[1] / e[2]));
+  EXPECT_LT(e[2], 0.01);
+  EXPECT_GE(std::log2(e[0] / e[1]), 1.8);
+  EXPECT_GE(std::log2(e[1] / e[2]), 1.8);
 }
 
-// The requirement of the issue (#4): within 1 % and observed order >= 1.8 over three
-// resolutions. NOT MET yet (first order, see above and conduction_operator.hpp): kept here,
-// disabled, so that the fix has its acceptance test ready (--gtest_also_run_disabled_tests).
-TEST(ThermalSlab, DISABLED_FourierSolutionSecondOrder) {
-  const Real e10 = runSlab(10, kTightDirk, kTEnd, 4).error;
-  const Real e20 = runSlab(20, kTightDirk, kTEnd, 4).error;
+// The fourth resolution, for the record (about 10x the cost of the 40-layer run, so not in the
+// default suite; run with --gtest_also_run_disabled_tests). Measured: 0.0119 %, order 2.00
+// from 40 layers. Tolerance: second order continues (>= 1.8 from the 40-layer 0.0478 %).
+TEST(ThermalSlab, DISABLED_FourierSolutionAtEightyLayers) {
   const Real e40 = runSlab(40, kTightDirk, kTEnd, 4).error;
-  EXPECT_LT(e20, 0.01);
-  EXPECT_GE(std::log2(e20 / e40), 1.8);
-  EXPECT_GE(std::log(e10 / e40) / std::log(4.0), 1.8);
+  const Real e80 = runSlab(80, kTightDirk, kTEnd, 4).error;
+  std::printf("nx = 40: %.3e, nx = 80: %.3e, order %.2f\n", e40, e80, std::log2(e40 / e80));
+  EXPECT_GE(std::log2(e40 / e80), 1.8);
 }
 
 // Requirement: the slab pre-stretched uniformly by 50 % along its thickness (F = diag(1.5, 1,
 // 1), x = F X, as a mechanics module would set them) conducts as the stretched slab: in the
 // reference coordinate the diffusivity is alpha J / F_xx^2 = alpha / 1.5 (a slab of length
-// 1.5 L with density rho0 / 1.5). Inside, the fourth-moment pair weights reproduce the
-// pulled-back conductivity exactly; the surface band does not (conduction_operator.hpp).
-// Measured at 20 / 40 layers: see the output (6.1 % at 20 layers, 3x the unstretched error).
-// Tolerance: 7 % at 20 layers, the error falls with resolution, and the answer is much
-// closer to the stretched solution than to the unstretched one (a test that sees a wrong
-// pull-back: the pair factor J|X|^2/|x|^2 alone is 27-33 % off in diffusivity here).
+// 1.5 L with density rho0 / 1.5). Reference: the single-mode solution with that diffusivity
+// (smooth initial data). The operator uses K0 = J k F^-1 F^-T exactly, so the stretched slab
+// has the same discretisation error as the unstretched one. Measured: 0.192 % (20 layers),
+// 0.0487 % (40 layers), order 1.98; against the unstretched diffusivity the error is 9.4 %.
+// Tolerances: within 1 % at 20 layers and at 40 layers (the slab standard), order >= 1.8,
+// and at least 10x closer to the stretched than to the unstretched solution (a wrong
+// pull-back, e.g. the pair factor J|X|^2/|x|^2 alone, is 27-33 % off in diffusivity).
 TEST(ThermalSlab, PreStretchedSlab) {
   const Real alphaStretched = kAlpha / 1.5;
   const Real tEnd = 0.05 * kL * kL / alphaStretched;
   const Real e20 = runSlab(20, kTightDirk, tEnd, 4, 1.5, alphaStretched, true).error;
   const Real e40 = runSlab(40, kTightDirk, tEnd, 4, 1.5, alphaStretched, true).error;
   const Real wrong = runSlab(20, kTightDirk, tEnd, 4, 1.5, kAlpha, true).error;
-  std::printf("stretched: %.3e (20 layers), %.3e (40 layers); vs the unstretched alpha %.3e\n",
-              e20, e40, wrong);
-  EXPECT_LT(e20, 0.07);
-  EXPECT_LT(e40, 0.75 * e20);
-  EXPECT_GT(wrong, 2.0 * e20);
+  std::printf("stretched: %.3e (20 layers), %.3e (40 layers), order %.2f; vs the unstretched "
+              "alpha %.3e\n", e20, e40, std::log2(e20 / e40), wrong);
+  EXPECT_LT(e20, 0.01);
+  EXPECT_LT(e40, 0.01);
+  EXPECT_GE(std::log2(e20 / e40), 1.8);
+  EXPECT_GT(wrong, 10.0 * e20);
 }
 
 // Requirement: every integrator agrees with the analytic solution to its tolerance. The
 // reference is the tight arkode-dirk run on the same particles (same spatial error), so the
 // difference is the time-integration error alone; each integrator must be within 20x its
 // rtol (a local tolerance accumulates over the steps) of it in the L2 norm relative to the
-// range, and all must be within the spatial error (3.5 % at 20 layers) of the analytic mode.
+// range, and all must be within 0.5 % of the analytic mode (the spatial error at 20 layers
+// is 0.193 %).
 TEST(ThermalSlab, AllIntegratorsAgree) {
   const Real reference = runSlab(20, kTightDirk, kTEnd, 4, 1.0, kAlpha, true).error;
   struct Case {
@@ -188,49 +199,86 @@ TEST(ThermalSlab, AllIntegratorsAgree) {
     const SlabRun run = runSlab(20, c.spec, kTEnd, 4, 1.0, kAlpha, true);
     std::printf("%s: error %.4e (reference %.4e), %ld steps\n", c.spec.c_str(), run.error,
                 reference, run.steps);
-    EXPECT_LT(run.error, 0.035) << c.spec;
-    // Forward Euler at ~the stability limit: first order in time with dt ~ 1.4e-2 s over
-    // 0.39 s, error O(dt alpha pi^2/L^2) ~ 1e-3 of the range.
+    EXPECT_LT(run.error, 0.005) << c.spec;
+    // Forward Euler at 0.9 x the stability limit: first order in time, dt ~ 1.1e-2 s over
+    // 0.39 s: global error ~ dt/2 lambda_1 t exp(-lambda_1 t) ~ 1.6e-3 of the range
+    // (lambda_1 = pi^2 alpha/L^2 = 1.27/s); measured 1.2e-3 from the reference.
     const Real allowed = c.tol > 0.0 ? 20.0 * c.tol + 1e-6 : 2e-3;
     EXPECT_NEAR(run.error, reference, allowed) << c.spec;
   }
 }
 
-// Requirement: the implicit integrator is stable at 100x the explicit limit: one window of
-// 100 explicit limits stays bounded and accurate, where forward Euler at that step would
-// blow up (next test). Tolerance: the same spatial-error bound as above plus 1 %.
-TEST(ThermalSlab, ImplicitStableAtHundredTimesExplicitLimit) {
+struct ImplicitRun {
+  Real error;      // L2 over particles / (T1 - T0)
+  Real amplitude;  // max |T_exact - T0| at the end (what is left of the solution)
+  long steps;
+  Real limit, window;
+};
+
+// One window of `factor` explicit stability limits (the module's own estimate: Lanczos on
+// the operator, see ThermalModule::explicitStableStep) with arkode-dirk, against the Fourier
+// series. The limit is measured on a probe scene without boundary conditions (the largest
+// eigenvalue hardly depends on them).
+ImplicitRun runImplicit(int nx, Real factor, const std::string& integrator) {
+  Scene probeScene;
+  probeScene.bodies.push_back(slab(nx, 4));
+  ThermalModule probe(yaml("{}", "m").validated(ThermalModule::schema()), probeScene);
+  probe.initialize(probeScene);
+  const Real limit = probe.stableStep(probeScene);
   Scene scene;
-  scene.bodies.push_back(slab(20, 4));
-  ThermalModule probe(yaml("{}", "m").validated(ThermalModule::schema()), scene);
-  probe.initialize(scene);
-  const Real limit = probe.stableStep(scene);
-  Scene scene2;
-  scene2.bodies.push_back(slab(20, 4));
+  scene.bodies.push_back(slab(nx, 4));
   ThermalModule thermal(
-      yaml("{integrator: {type: arkode-dirk, rtol: 1e-6, atol: 1e-6}, boundary_conditions: "
+      yaml("{integrator: " + integrator + ", boundary_conditions: "
            "[{type: temperature, set: left, value: 300}, {type: temperature, set: right, "
            "value: 300}]}",
            "m")
           .validated(ThermalModule::schema()),
-      scene2);
-  thermal.initialize(scene2);
-  const Real window = 100.0 * limit;
-  thermal.advance(scene2, 0.0, window);
-  const Body& body = *scene2.bodies[0];
+      scene);
+  thermal.initialize(scene);
+  const Real window = factor * limit;
+  thermal.advance(scene, 0.0, window);
+  const Body& body = *scene.bodies[0];
   const auto& T = *body.fields.find<Real>("temperature");
-  Real e2 = 0.0;
+  Real e2 = 0.0, amplitude = 0.0, lo = 1e300, hi = -1e300;
   for (std::size_t i = 0; i < body.size(); ++i) {
-    EXPECT_GE(T[i], kT0 - 1e-6);
-    EXPECT_LE(T[i], kT1 + 1e-6);
-    const Real d = T[i] - fourier(body.X()[i].x(), window);
-    e2 += d * d;
+    const Real exact = fourier(body.X()[i].x(), window);
+    e2 += (T[i] - exact) * (T[i] - exact);
+    amplitude = std::max(amplitude, std::abs(exact - kT0));
+    lo = std::min(lo, T[i]);
+    hi = std::max(hi, T[i]);
   }
-  const Real err = std::sqrt(e2 / body.size()) / (kT1 - kT0);
-  std::printf("window %.3g s = 100 x limit %.3g s: error %.3e, %ld steps\n", window, limit,
-              err, thermal.integrator().stats().steps);
-  EXPECT_LT(err, 0.045);
-  EXPECT_LT(thermal.integrator().stats().steps, 100);  // far fewer steps than explicit
+  EXPECT_GE(lo, kT0 - 1e-6 * (kT1 - kT0));  // bounded: no overshoot of the data
+  EXPECT_LE(hi, kT1 + 1e-6 * (kT1 - kT0));
+  const ImplicitRun run{std::sqrt(e2 / body.size()) / (kT1 - kT0), amplitude,
+                        thermal.integrator().stats().steps, limit, window};
+  std::printf("%d layers, window %.3g s = %.0f x limit %.3g s: error %.3e of the range, %.3e "
+              "of the remaining amplitude %.3g K, %ld steps\n",
+              nx, window, factor, limit, run.error, run.error * (kT1 - kT0) / amplitude,
+              amplitude, run.steps);
+  return run;
+}
+
+// Requirement: the implicit integrator is stable at 100x the explicit limit: one window of
+// 100 explicit limits stays bounded and accurate, where forward Euler at that step blows up
+// (test_thermal_units: BeyondLimitThrowsInstabilityError). Reference: the Fourier series.
+// Tolerance: the spatial error at 20 layers (0.19 %, FourierSolutionSecondOrder) plus the
+// time error of rtol 1e-6, rounded up to 0.5 %; far fewer steps than the 100 of an explicit
+// method at its limit.
+TEST(ThermalSlab, ImplicitStableAtHundredTimesExplicitLimit) {
+  const ImplicitRun run = runImplicit(20, 100.0, "{type: arkode-dirk, rtol: 1e-6, atol: 1e-6}");
+  EXPECT_LT(run.error, 0.005);
+  EXPECT_LT(run.steps, 100);
+}
+
+// Requirement (issue #7): arkode-dirk within 1 % of the reference at 1000x the explicit limit.
+// 40 layers (limit ~3 ms: the window is 3 s, Fourier number 0.38, so a good part of the
+// solution is left). Reference: the Fourier series. Tolerance: 1 % of the range, and also
+// 1 % of the amplitude that is left at the end (the stricter measure here).
+TEST(ThermalSlab, ImplicitAccurateAtThousandTimesExplicitLimit) {
+  const ImplicitRun run = runImplicit(40, 1000.0, "{type: arkode-dirk, rtol: 1e-6, atol: 1e-6}");
+  EXPECT_LT(run.error, 0.01);
+  EXPECT_LT(run.error * (kT1 - kT0), 0.01 * run.amplitude);
+  EXPECT_LT(run.steps, 1000);
 }
 
 }  // namespace
