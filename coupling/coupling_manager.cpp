@@ -74,6 +74,9 @@ Real CouplingManager::proposeStep(const Scene& scene) const {
 }
 
 void CouplingManager::advance(Scene& scene, Real dt, bool last) {
+  // Rigid tools follow their prescribed motion whatever the modules: to t + dt before the
+  // step, so that contact within the step sees them where they are at its end.
+  for (auto& tool : scene.tools) tool->move(dt);
   if (stepped_.empty()) {
     for (auto& e : exchanges_) e->beforeWindow(scene, scene.time, dt);
     for (auto* m : windowed_) m->advance(scene, scene.time, dt);

@@ -4,6 +4,7 @@
 //
 //   window of k steps (k = coupling.thermal_every_steps, or chosen from the stable steps):
 //     repeat k times:
+//       0. rigid tools move to t + dt (prescribed motion)
 //       1. stepped modules (mechanics) advance over dt with the current material temperature
 //       2. exchanges.afterStep(dt)      e.g. plastic heating accumulates the heat of the step
 //                                        (adiabatic scenes: heats the material locally, no ODE)

@@ -33,7 +33,7 @@ bodies:
     material: armco-iron
     geometry: {type: cylinder, base: [0, 0, 0], axis: [0, 0, 1], radius: 3.8e-3, length: 25.4e-3}
     spacing: 0.51e-3              # m; 8600 particles (the paper: 8608)
-    smoothing_ratio: 1.5          # h / spacing
+    smoothing_ratio: 1.2          # h / spacing (support 2h = 2.4 spacings)
     kernel: wendland-c2
     initial_velocity: [0, 0, -221.0]   # m/s
     initial_temperature: 293.0         # K
@@ -45,7 +45,7 @@ tools:
 # ---- PHYSICS: mechanics with adiabatic plastic heating and thermal softening -------------------
 modules:
   mechanics:
-    cfl: 0.3
+    cfl: 0.5                      # the step also scales with sqrt(smallest stretch)
 coupling:
   exchanges:
     - {type: plastic-heating}     # no thermal module: local adiabatic heating

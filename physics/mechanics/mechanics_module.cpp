@@ -162,7 +162,8 @@ MechanicsModule::MechanicsModule(const Input& in, Scene& scene)
     if (body->graph().numParticles() != body->size()) body->buildReference();
     const std::size_t n = body->size();
     FieldStore& f = body->fields;
-    b->v = &f.declare<Vec3>(field::kVelocity, owner, "m/s", Vec3::Zero());
+    // The body section's initial_velocity; the module's initial_velocity list refines it per set.
+    b->v = &f.declare<Vec3>(field::kVelocity, owner, "m/s", body->initialVelocity);
     b->F = &f.declare<Mat3>(field::kDeformationGradient, owner, "1", Mat3::Identity());
     b->sigma = &f.declare<Mat3>(field::kCauchyStress, owner, "Pa", Mat3::Zero());
     b->ep = &f.declare<Real>(field::kPlasticStrain, owner, "1", 0.0);
@@ -349,7 +350,7 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) x[i] += dt * v[i];
   }
-  for (auto& tool : scene.tools) tool->move(dt);
+  // The tools are already at t + dt: the coupling manager moves them before the step.
 
   // 3. kinematics and stress.
   for (auto& bp : bodies_) {

@@ -1,6 +1,9 @@
 // The Taylor impact's metric for summary.json: final length H, impact-face diameter D and
 // diameter W at 20 % of the initial length, their error against the experiment by the paper's
-// eq. 73, and a table beside the paper's two rows (Ba & Gakwaya 2018, Table 1).
+// eq. 73, and a table beside the paper's two rows (Ba & Gakwaya 2018, Table 1). The default
+// measure treats each material cross-section as a filled disc (taylor_metrics.hpp): the
+// "centres plus half a spacing" envelope reads the undeformed 7.6 mm rod as 8.0 mm at this
+// lattice, a 5 % bias larger than the errors being compared; it is reported beside it.
 #include <cstdio>
 #include <sstream>
 
@@ -9,6 +12,20 @@
 
 namespace tlsph {
 namespace {
+
+TaylorExtent extentOf(const std::string& name) {
+  if (name == "deformed") return TaylorExtent::Deformed;
+  if (name == "half-spacing") return TaylorExtent::HalfSpacing;
+  return TaylorExtent::Section;
+}
+const char* conventionOf(TaylorExtent e) {
+  switch (e) {
+    case TaylorExtent::Deformed: return "envelope of the half-cubes of the reference spacing mapped by F";
+    case TaylorExtent::HalfSpacing: return "envelope of particle centres plus half the reference spacing";
+    case TaylorExtent::Section: return "each reference layer of particles as a filled disc (second moment of the centres)";
+  }
+  return "";
+}
 
 class TaylorImpactMetric : public Metric {
  public:
@@ -25,9 +42,10 @@ class TaylorImpactMetric : public Metric {
     s.real("experiment_face_diameter", "m", "measured impact-face diameter D").defaultValue(13.7e-3)
         .positive();
     s.real("experiment_diameter", "m", "measured diameter W").defaultValue(8.8e-3).positive();
-    s.string("extent", "particle extent: half-spacing (the paper's convention) or deformed "
-                       "(half-cube mapped by F)")
-        .defaultValue("half-spacing").oneOf({"half-spacing", "deformed"});
+    s.string("extent", "measure: section (each reference layer as a filled disc), half-spacing "
+                       "(envelope of centres plus half a spacing) or deformed (half-cube mapped "
+                       "by F)")
+        .defaultValue("section").oneOf({"section", "half-spacing", "deformed"});
     return s;
   }
   TaylorImpactMetric(const Input& in, const Scene& scene)
@@ -35,8 +53,7 @@ class TaylorImpactMetric : public Metric {
         length_(in.real("initial_length")), fraction_(in.real("fraction")),
         experiment_{in.real("experiment_length"), in.real("experiment_face_diameter"),
                     in.real("experiment_diameter")},
-        extent_(in.string("extent") == "deformed" ? TaylorExtent::Deformed
-                                                  : TaylorExtent::HalfSpacing) {
+        extent_(extentOf(in.string("extent"))) {
     const_cast<Scene&>(scene).body(body_, in, "body");  // validates the name now
   }
 
@@ -54,9 +71,14 @@ class TaylorImpactMetric : public Metric {
                        {"D_mm", 1e3 * experiment_.faceDiameter},
                        {"W_mm", 1e3 * experiment_.diameterAt}};
     j["error_formula"] = "(|dW|/W + |dD|/D + |dH|/H) / 3 (Ba & Gakwaya 2018, eq. 73)";
-    j["convention"] = extent_ == TaylorExtent::Deformed
-                          ? "particle extent: half-cube of the reference spacing mapped by F"
-                          : "particle centres plus half the reference spacing";
+    j["convention"] = conventionOf(extent_);
+    if (extent_ != TaylorExtent::HalfSpacing) {
+      const TaylorMetrics e = measureTaylorSpecimen(*body, axis_, length_, fraction_,
+                                                    TaylorExtent::HalfSpacing);
+      j["half_spacing_envelope"] = {{"H_mm", 1e3 * e.length}, {"D_mm", 1e3 * e.faceDiameter},
+                                    {"W_mm", 1e3 * e.diameterAt},
+                                    {"error_percent", 100.0 * e.error(experiment_)}};
+    }
     j["wall_time_s"] = wallTime;
     j["particles"] = body->size();
     j["paper"] = {{{"row", "VUEL total Lagrangian"}, {"H_mm", 19.35}, {"D_mm", 13.71},

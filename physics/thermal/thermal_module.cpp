@@ -25,15 +25,10 @@ Schema ThermalModule::schema() {
   s.sectionList("boundary_conditions",
                 "list of {type: temperature | flux | convection | contact, body, set, ...}")
       .defaultValue("[]").documentedBy("thermal-bc-temperature");
-  s.real("window", "s",
-         "coupling window when the thermal module runs alone (no mechanics); the integrator "
-         "sub-steps inside it")
-      .optional().positive();
   return s;
 }
 
 ThermalModule::ThermalModule(const Input& in, Scene& scene) {
-  if (in.has("window")) window_ = in.real("window");
   integrator_ = ThermalIntegratorRegistry::instance().create(in.section("integrator"));
   for (auto& b : scene.bodies) {
     if (!b->material().has("thermal")) continue;

@@ -50,8 +50,6 @@ class ThermalModule : public Module, public ThermalRhs {
   void recordHistory(const Scene& scene, HistoryRow& row) const override;
   void writeSummary(nlohmann::json& summary) const override;
 
-  // The window the case asks for when the thermal module runs alone (key `window`).
-  std::optional<Real> window() const { return window_; }
   const ThermalIntegrator& integrator() const { return *integrator_; }
   // Total heat content sum_i m_i c(T_i) T_i of all thermal bodies (J).
   Real heatContent() const;
@@ -100,7 +98,6 @@ class ThermalModule : public Module, public ThermalRhs {
   std::vector<Input> bcInputs_;
   std::vector<ThermalBoundaryCondition> bcs_;
   std::unique_ptr<ThermalIntegrator> integrator_;
-  std::optional<Real> window_;
   std::size_t size_ = 0;
   bool linear_ = true;
   bool hasContact_ = false;
