@@ -154,9 +154,27 @@ TEST(CouplingScene, PluggedInHeatSourceDeliversItsPower) {
   // Tolerance: the DIRK integrator at rtol 1e-8 integrates a constant source exactly up to its
   // tolerance; 1e-6 relative leaves room for the error control.
   EXPECT_NEAR(heat, 10.0 * 2.0e-3, 1e-6 * 10.0 * 2.0e-3);
-  // The source followed the tool: the hottest particle lies near x = 1 m/s * t_end = 2 mm.
-  Index hottest = 0;
-  for (Index i = 0; i < static_cast<Index>(b.size()); ++i)
-    if (T[i] > T[hottest]) hottest = i;
-  EXPECT_GT(b.X()[hottest].x(), 1.0e-3);
+  // The source followed the tool: the centroid of the heat is the mean over the windows of the
+  // centroid of the (boundary-truncated) Gaussian, centred at the tool's position at the end of
+  // each window (tools move before the window). Conduction moves the heat centroid only by
+  // k (T(0) - T(L)) t / (rho c ...), under 1 % here; tolerance 2 %.
+  Real expected = 0;
+  const int windows = 20;
+  for (int k = 1; k <= windows; ++k) {
+    const Vec3 c(k * 1.0e-4 * 1.0, 1.0e-3, 1.0e-3);
+    Real w = 0, wx = 0;
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      const Real g = std::exp(-(b.X()[i] - c).squaredNorm() / 1.0e-6) * b.V()[i];
+      w += g;
+      wx += g * b.X()[i].x();
+    }
+    expected += wx / w / windows;
+  }
+  Real q = 0, qx = 0;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    q += b.m()[i] * (T[i] - 293.15);
+    qx += b.m()[i] * (T[i] - 293.15) * b.X()[i].x();
+  }
+  EXPECT_NEAR(qx / q, expected, 0.02 * expected);
+  EXPECT_GT(expected, 0.8e-3);  // it did move: a tool at rest would give about 0.4 mm
 }

@@ -90,6 +90,7 @@ TEST(Geometry, BadCsvNamesLineAndColumn) {
 TEST(Geometry, VtuParticleFileReadsBack) {
   const auto path = std::filesystem::temp_directory_path() / "tlsph_particles.vtu";
   vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
   pts->InsertNextPoint(0, 0, 0);
   pts->InsertNextPoint(1e-3, 0, 0);
   vtkNew<vtkDoubleArray> vol;
