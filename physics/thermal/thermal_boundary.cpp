@@ -33,6 +33,14 @@ Schema ThermalBoundaryCondition::schema(const std::string& type) {
         .defaultValue("surface");
     s.real("h", "W/(m^2 K)", "heat transfer coefficient").nonNegative();
     s.real("ambient", "K", "ambient (fluid) temperature").positive();
+  } else if (type == "source") {
+    s = Schema("thermal-bc-source",
+               "Volumetric heat source at every particle of a set, per unit reference volume.");
+    s.string("type", "kind of boundary condition").oneOf(types());
+    s.string("body", "the body it acts on (may be left out when the scene has one body)")
+        .optional();
+    s.string("set", "particle set that is heated").defaultValue("all");
+    s.real("value", "W/m^3", "power density, positive heats");
   } else {
     s = Schema("thermal-bc-contact",
                "Contact conductance to a rigid tool: h (T_tool - T) through the surface "

@@ -6,7 +6,9 @@
 //  flux         q = value (W/m^2, > 0 into the body) through the surface particles of the set;
 //  convection   q = h (ambient - T) through the surface particles of the set;
 //  contact      q = conductance (T_tool - T) through the surface particles of the set that are
-//               within `gap` of the tool's surface (signed distance, current configuration).
+//               within `gap` of the tool's surface (signed distance, current configuration);
+//  source       a volumetric heat source of `value` W/m^3 (per unit reference volume) at every
+//               particle of the set (not only its surface), e.g. induction or laser heating.
 // The set "surface" (the default of the surface conditions) is the body's automatically
 // detected surface (framework/surface.hpp) unless the case defines a set of that name.
 #include <string>
@@ -17,12 +19,12 @@
 namespace tlsph {
 
 struct ThermalBoundaryCondition {
-  enum class Kind { Temperature, Flux, Convection, Contact };
+  enum class Kind { Temperature, Flux, Convection, Contact, Source };
   Kind kind = Kind::Temperature;
   std::string type;            // as written in the case file
   std::size_t body = 0;        // index into the thermal module's bodies
   std::vector<Index> particles;
-  Real value = 0.0;            // K (temperature), W/m^2 (flux)
+  Real value = 0.0;            // K (temperature), W/m^2 (flux), W/m^3 (source)
   Real h = 0.0;                // W/(m^2 K) (convection, contact)
   Real ambient = 0.0;          // K (convection)
   Real gap = 0.0;              // m (contact)
@@ -30,7 +32,7 @@ struct ThermalBoundaryCondition {
 
   static Schema schema(const std::string& type);
   static std::vector<std::string> types() {
-    return {"temperature", "flux", "convection", "contact"};
+    return {"temperature", "flux", "convection", "contact", "source"};
   }
 };
 

@@ -79,6 +79,9 @@ ThermalModule::ThermalModule(const Input& in, Scene& scene) {
     } else if (type == "flux") {
       c.kind = ThermalBoundaryCondition::Kind::Flux;
       c.value = bc.real("value");
+    } else if (type == "source") {
+      c.kind = ThermalBoundaryCondition::Kind::Source;
+      c.value = bc.real("value");
     } else if (type == "convection") {
       c.kind = ThermalBoundaryCondition::Kind::Convection;
       c.h = bc.real("h");
@@ -126,6 +129,10 @@ void ThermalModule::initialize(Scene& scene) {
     const Input& in = bcInputs_[c];
     ThermalBody& tb = bodies_[bc.body];
     const std::string set = in.string("set");
+    if (bc.kind == ThermalBoundaryCondition::Kind::Source) {
+      bc.particles = tb.body->set(set, in, "set");  // the whole set: a volume source
+      continue;
+    }
     if (bc.kind == ThermalBoundaryCondition::Kind::Temperature) {
       bc.particles = tb.body->set(set, in, "set");
       for (Index i : bc.particles) {
@@ -184,6 +191,7 @@ void ThermalModule::updateBoundaryTerms(const Scene&) {
       switch (bc.kind) {
         case ThermalBoundaryCondition::Kind::Temperature: break;
         case ThermalBoundaryCondition::Kind::Flux: tb.flux[i] += bc.value * area[i]; break;
+        case ThermalBoundaryCondition::Kind::Source: tb.flux[i] += bc.value * tb.body->V()[i]; break;
         case ThermalBoundaryCondition::Kind::Convection:
           tb.linearCoefficient[i] += bc.h * area[i];
           tb.linearTarget[i] += bc.h * area[i] * bc.ambient;

@@ -178,3 +178,26 @@ TEST(CouplingScene, PluggedInHeatSourceDeliversItsPower) {
   EXPECT_NEAR(qx / q, expected, 0.02 * expected);
   EXPECT_GT(expected, 0.8e-3);  // it did move: a tool at rest would give about 0.4 mm
 }
+
+// A volumetric source from the case file (thermal boundary condition `source`): the heat
+// content after time t is value * volume * t exactly (adiabatic surfaces, energy balance).
+TEST(CouplingScene, VolumetricSourceFromTheCaseFile) {
+  const std::string c = std::string(kMaterials) +
+                        "modules:\n  thermal:\n    integrator: {type: arkode-dirk, rtol: 1.0e-8}\n"
+                        "    boundary_conditions: [{type: source, set: all, value: 1.0e+9}]\n"
+                        "coupling: {window: 1.0e-3}\n"
+                        "time: {end: 1.0e-2}\n"
+                        "output: {frames: false, checkpoint: false}\n";
+  Simulation sim(Input::loadString(c, "source.yaml"));
+  RunOptions opt;
+  opt.outDir = outDir("source");
+  opt.overwrite = true;
+  opt.showProgress = false;
+  sim.run(opt);
+  const Body& b = *sim.scene().bodies[0];
+  const auto& T = b.fields.require<Real>("temperature", "test");
+  Real heat = 0;
+  for (std::size_t i = 0; i < b.size(); ++i) heat += b.m()[i] * 500.0 * (T[i] - 293.15);
+  const Real expected = 1.0e9 * 4.0e-3 * 2.0e-3 * 2.0e-3 * 1.0e-2;  // W/m^3 * m^3 * s
+  EXPECT_NEAR(heat, expected, 1e-6 * expected);
+}
