@@ -174,6 +174,32 @@ TEST(CaseErrors, ParticleFileWithDuplicates) {
   expectError(r, {"dup_file.yaml:", "bodies[0].geometry", "duplicate or overlapping"});
 }
 
+TEST(CaseErrors, EndTimeBeforeStart) {
+  std::string c = validCase("7800\n    elastic: {youngs_modulus: 200.0e+9, poisson_ratio: 0.3}",
+                            "", "time: {start: 2.0e-6, end: 1.0e-6}\n");
+  c.replace(c.find("not-a-module-yet"), 16, "mechanics");
+  auto r = runCase("end_before_start", c);
+  expectError(r, {"end_before_start.yaml:", "time.end", "an end time after the start time"});
+}
+
+TEST(CaseErrors, ExistingOutputFolderIsNotOverwritten) {
+  std::string c = validCase("7800\n    elastic: {youngs_modulus: 200.0e+9, poisson_ratio: 0.3}");
+  c.replace(c.find("not-a-module-yet"), 16, "mechanics");
+  const fs::path dir = scratch();
+  const fs::path out = dir / "occupied_out";
+  fs::create_directories(out);
+  std::ofstream(out / "keep.txt") << "a previous run";
+  std::ofstream(dir / "occupied.yaml") << c;
+  const std::string cmd = std::string(TLSPH_BINARY) + " run " + (dir / "occupied.yaml").string() +
+                          " -o " + out.string() + " -q 2> " + (dir / "occupied.err").string();
+  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2);
+  std::stringstream err;
+  err << std::ifstream(dir / "occupied.err").rdbuf();
+  EXPECT_NE(err.str().find("--overwrite"), std::string::npos) << err.str();
+  EXPECT_TRUE(fs::exists(out / "keep.txt"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator{}), 1);
+}
+
 TEST(CaseErrors, MissingCaseFile) {
   const std::string cmd = std::string(TLSPH_BINARY) + " run /nonexistent/case.yaml -q 2>/dev/null";
   EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2);
