@@ -5,12 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
 #include <sstream>
 
 #include "coupling/coupling_manager.hpp"
 #include "coupling/exchange.hpp"
 #include "framework/simulation.hpp"
+#include "run_quietly.hpp"
 
 using namespace tlsph;
 
@@ -72,10 +72,6 @@ const char* kMaterials =
     "    material: steel\n"
     "    geometry: {type: box, min: [0, 0, 0], max: [4.0e-3, 2.0e-3, 2.0e-3]}\n"
     "    spacing: 0.5e-3\n";
-
-std::string outDir(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("tlsph_coupling_scene_" + name)).string();
-}
 
 }  // namespace
 
@@ -142,11 +138,7 @@ TEST(CouplingScene, PluggedInHeatSourceDeliversItsPower) {
                         "output: {frames: false, checkpoint: false}\n";
   Simulation sim(Input::loadString(c, "plugin.yaml"));
   EXPECT_EQ(sim.coupling().exchangeNames(), std::vector<std::string>{"tool-heat-source"});
-  RunOptions opt;
-  opt.outDir = outDir("plugin");
-  opt.overwrite = true;
-  opt.showProgress = false;
-  sim.run(opt);
+  tlsph::testing::runQuietly(sim, "coupling_scene_plugin");
   const Body& b = *sim.scene().bodies[0];
   const auto& T = b.fields.require<Real>("temperature", "test");
   Real heat = 0;
@@ -189,11 +181,7 @@ TEST(CouplingScene, VolumetricSourceFromTheCaseFile) {
                         "time: {end: 1.0e-2}\n"
                         "output: {frames: false, checkpoint: false}\n";
   Simulation sim(Input::loadString(c, "source.yaml"));
-  RunOptions opt;
-  opt.outDir = outDir("source");
-  opt.overwrite = true;
-  opt.showProgress = false;
-  sim.run(opt);
+  tlsph::testing::runQuietly(sim, "coupling_scene_source");
   const Body& b = *sim.scene().bodies[0];
   const auto& T = b.fields.require<Real>("temperature", "test");
   Real heat = 0;

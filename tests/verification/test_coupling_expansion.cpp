@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "framework/simulation.hpp"
+#include "run_quietly.hpp"
 
 using namespace tlsph;
 
@@ -43,11 +44,7 @@ std::string expansionCase(const std::string& bc) {
 Simulation& runHeated(Simulation& sim, const std::string& name) {
   auto& q = sim.scene().bodies[0]->fields.require<Real>("heat_source", "test");
   for (auto& v : q) v = kRho * kC * kRise / kEnd;  // W/m^3
-  RunOptions o;
-  o.outDir = (std::filesystem::temp_directory_path() / ("tlsph_expansion_" + name)).string();
-  o.overwrite = true;
-  o.showProgress = false;
-  sim.run(o);
+  tlsph::testing::runQuietly(sim, "tlsph_expansion_" + name);
   return sim;
 }
 

@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "framework/simulation.hpp"
+#include "run_quietly.hpp"
 
 using namespace tlsph;
 
@@ -53,11 +54,7 @@ struct Result {
 
 Result run(const std::string& integrator, const std::string& name) {
   Simulation sim(Input::loadString(compressionCase(integrator), name + ".yaml"));
-  RunOptions o;
-  o.outDir = (std::filesystem::temp_directory_path() / ("tlsph_integrators_" + name)).string();
-  o.overwrite = true;
-  o.showProgress = false;
-  sim.run(o);
+  tlsph::testing::runQuietly(sim, "tlsph_integrators_" + name);
   const Body& b = *sim.scene().bodies[0];
   Result r;
   r.T = b.fields.require<Real>("temperature", "test");
