@@ -1,8 +1,10 @@
 // The tlsph command line: run, check, help, study.
 //   tlsph run CASE [-o OUT] [--set key.path=value]... [--overwrite]
+//   tlsph run CASE --restart OUT/checkpoint.h5    continue a run in OUT/ from its checkpoint
 //   tlsph check CASE [--set ...]      validate and print the plan; runs nothing
 //   tlsph help [NAME]                 the case-file reference, from the objects' own schemas
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <iostream>
 #include <map>
 
@@ -29,6 +31,13 @@ int printHelp(const std::string& name) {
     return kExitOk;
   }
   int found = 0;
+  // A category name lists its entries with their one-line documentation.
+  for (const auto& e : entries)
+    if (e.category == name) {
+      if (!found++) std::cout << name << ":\n";
+      std::cout << "  " << e.name << ": " << e.schema().doc() << "\n";
+    }
+  if (found) return kExitOk;
   for (const auto& e : entries) {
     const Schema s = e.schema();
     if (e.name != name && s.name() != name) continue;
@@ -48,7 +57,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("tlsph ") + TLSPH_VERSION);
   app.require_subcommand(1);
 
-  std::string caseFile, outDir = "out", helpName;
+  std::string caseFile, outDir = "out", helpName, restartFrom;
   std::vector<std::string> overrides;
   bool overwrite = false, quiet = false;
 
@@ -58,6 +67,11 @@ int main(int argc, char** argv) {
   run->add_option("--set", overrides, "override a case-file key: key.path=value (repeatable)");
   run->add_flag("--overwrite", overwrite, "replace an existing output folder");
   run->add_flag("-q,--quiet", quiet, "no progress lines");
+  auto* restartOpt = run->add_option(
+      "--restart", restartFrom,
+      "continue the run from this checkpoint (OUT/checkpoint.h5 of an earlier run of the same "
+      "case), in its folder OUT: history.csv, frames and summary.json are continued");
+  restartOpt->excludes("--overwrite");
 
   auto* check = app.add_subcommand("check", "validate a case and print its plan; runs nothing");
   check->add_option("case", caseFile, "case file (YAML)")->required();
@@ -90,6 +104,15 @@ int main(int argc, char** argv) {
       return kExitOk;
     }
     RunOptions options;
+    if (!restartFrom.empty()) {
+      namespace fs = std::filesystem;
+      const fs::path folder = fs::absolute(restartFrom).parent_path();
+      if (run->count("--output") && fs::weakly_canonical(outDir) != fs::weakly_canonical(folder))
+        throw InputError("--restart continues the run in the checkpoint's folder '" +
+                         folder.string() + "'; -o " + outDir + " names another one (drop -o)");
+      outDir = folder.string();
+      options.restartFrom = restartFrom;
+    }
     options.outDir = outDir;
     options.overwrite = overwrite;
     options.showProgress = !quiet;

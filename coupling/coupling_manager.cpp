@@ -1,12 +1,20 @@
 #include "coupling/coupling_manager.hpp"
 
 #include "coupling/exchange_order.hpp"
+#include "framework/errors.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <ostream>
 
 namespace tlsph {
+
+namespace {
+[[maybe_unused]] const bool registeredHelp = [] {
+  HelpIndex::instance().add({"case", "coupling", &CouplingManager::schema});
+  return true;
+}();
+}  // namespace
 
 Schema CouplingManager::schema() {
   Schema s("coupling",
@@ -147,6 +155,37 @@ void CouplingManager::printPlan(std::ostream& os) const {
 
 void CouplingManager::recordHistory(const Scene& scene, HistoryRow& row) const {
   for (const auto& e : exchanges_) e->recordHistory(scene, row);
+}
+
+void CouplingManager::saveState(ModuleArrays& state) const {
+  StateWriter w(state);
+  w.put("steps_per_window", stepsPerWindow_);  // changes in automatic mode
+  w.put("step_in_window", stepInWindow_);
+  w.put("window_start", windowStart_);
+  w.put("window_length", windowLength_);
+  w.put("windows", windows_);
+  w.put("exchanges", static_cast<long>(exchanges_.size()));
+  for (std::size_t i = 0; i < exchanges_.size(); ++i) {
+    ModuleArrays own;
+    exchanges_[i]->saveState(own);
+    for (auto& [name, values] : own)
+      state["exchange_" + std::to_string(i) + "." + name] = std::move(values);
+  }
+}
+
+void CouplingManager::restoreState(const ModuleArrays& state) {
+  const StateReader r(state, "the coupling manager");
+  if (r.integer("exchanges") != static_cast<long>(exchanges_.size()))
+    throw InputError("checkpoint: it was written with " + std::to_string(r.integer("exchanges")) +
+                     " coupling exchanges, the case has " + std::to_string(exchanges_.size()) +
+                     " (was the case changed?)");
+  stepsPerWindow_ = r.integer("steps_per_window");
+  stepInWindow_ = r.integer("step_in_window");
+  windowStart_ = r.real("window_start");
+  windowLength_ = r.real("window_length");
+  windows_ = r.integer("windows");
+  for (std::size_t i = 0; i < exchanges_.size(); ++i)
+    exchanges_[i]->restoreState(withPrefix(state, "exchange_" + std::to_string(i) + "."));
 }
 
 void CouplingManager::writeSummary(nlohmann::json& summary) const {

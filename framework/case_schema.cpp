@@ -2,6 +2,7 @@
 
 #include "framework/body.hpp"
 #include "framework/module.hpp"
+#include "framework/output/output_manager.hpp"
 
 namespace tlsph {
 
@@ -88,6 +89,7 @@ namespace {
   h.add({"case", "set", &particleSetSchema});
   h.add({"case", "time", &timeSchema});
   h.add({"case", "modules", &modulesSchema});
+  h.add({"case", "output", &OutputManager::schema});
   return true;
 }();
 }  // namespace

@@ -7,12 +7,21 @@
 // Lifecycle: constructor (validated section, scene: declare fields) -> initialize(scene) (look
 // up fields other modules declared, precompute) -> per step/window: stableStep, advance ->
 // recordHistory at history outputs -> writeSummary at the end.
+//
+// Restart: saveState is called at every checkpoint; it adds everything the next step depends on
+// beyond the fields (which the checkpoint saves anyway): integrator history, accumulators,
+// counters. A restart constructs and initialises the modules from the case as usual, restores
+// fields, tools, time and step from the checkpoint, then calls restoreState with what saveState
+// wrote; the run must then continue exactly as the uninterrupted one (bit for bit, with the same
+// build and thread count). restoreState throws InputError when an array is missing or mis-sized
+// (StateReader does).
 #include <limits>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "framework/history.hpp"
+#include "framework/output/module_state.hpp"
 #include "framework/registry.hpp"
 #include "framework/scene.hpp"
 
@@ -40,6 +49,9 @@ class Module {
   virtual void checkState(const Scene& scene) const {}
   virtual void recordHistory(const Scene& scene, HistoryRow& row) const {}
   virtual void writeSummary(nlohmann::json& summary) const {}
+  // Restart state, saved under /modules/<name()> of checkpoint.h5 (module_state.hpp).
+  virtual void saveState(ModuleArrays& state) const {}
+  virtual void restoreState(const ModuleArrays& state) {}
 };
 
 using ModuleRegistry = Registry<Module, Scene&>;

@@ -13,4 +13,10 @@ const HelpEntry* HelpIndex::find(const std::string& name) const {
   return nullptr;
 }
 
+bool HelpIndex::resolves(const std::string& name) const {
+  for (const auto& e : entries_)
+    if (e.name == name || e.category == name || e.schema().name() == name) return true;
+  return false;
+}
+
 }  // namespace tlsph

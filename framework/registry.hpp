@@ -29,6 +29,9 @@ class HelpIndex {
   void add(HelpEntry e) { entries_.push_back(std::move(e)); }
   const std::vector<HelpEntry>& entries() const { return entries_; }
   const HelpEntry* find(const std::string& name) const;
+  // Whether `tlsph help name` has something to show: an entry (by name or schema name) or a
+  // category of entries.
+  bool resolves(const std::string& name) const;
 
  private:
   std::vector<HelpEntry> entries_;

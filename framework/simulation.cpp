@@ -15,6 +15,7 @@
 
 #include "coupling/coupling_manager.hpp"
 #include "framework/case_schema.hpp"
+#include "framework/output/checkpoint.hpp"
 #include "framework/output/output_manager.hpp"
 
 namespace tlsph {
@@ -23,6 +24,8 @@ namespace {
 
 std::atomic<int> interruptSignal{0};
 extern "C" void onInterrupt(int sig) { interruptSignal = sig; }
+std::atomic<int> checkpointRequest{0};
+extern "C" void onCheckpointRequest(int) { checkpointRequest = 1; }
 
 // Rejects particle files with coincident or overlapping particles: two particles closer than
 // half a spacing would have nearly identical kernel sums and a meaningless volume.
@@ -210,7 +213,11 @@ nlohmann::json Simulation::baseSummary() const {
 nlohmann::json Simulation::run(const RunOptions& options) {
   namespace fs = std::filesystem;
   const fs::path dir(options.outDir);
-  if (fs::exists(dir) && !fs::is_empty(dir)) {
+  const bool restart = !options.restartFrom.empty();
+  if (restart) {
+    if (!fs::is_regular_file(options.restartFrom))
+      throw InputError("--restart: no checkpoint file '" + options.restartFrom + "'");
+  } else if (fs::exists(dir) && !fs::is_empty(dir)) {
     if (!options.overwrite)
       throw InputError("output folder '" + options.outDir +
                        "' exists and is not empty: choose another with -o, replace it with "
@@ -220,27 +227,74 @@ nlohmann::json Simulation::run(const RunOptions& options) {
   fs::create_directories(dir);
   OutputManager out(output_, options.outDir);
 
-  interruptSignal = 0;
-  auto previousInt = std::signal(SIGINT, onInterrupt);
-  auto previousTerm = std::signal(SIGTERM, onInterrupt);
-  struct RestoreSignals {
-    decltype(previousInt) i, t;
-    ~RestoreSignals() {
-      std::signal(SIGINT, i);
-      std::signal(SIGTERM, t);
-    }
-  } restore{previousInt, previousTerm};
-
+  // Restart: the scene, then every module's state, then the outputs, from the checkpoint.
+  double previousWall = 0.0;     // wall time of the earlier parts of the run (s)
+  std::vector<Real> restarts;    // the steps the run was restarted from
+  if (restart) {
+    ModuleState state = readCheckpoint(options.restartFrom, scene_);
+    static const ModuleArrays none;
+    auto of = [&](const std::string& owner) -> const ModuleArrays& {
+      auto it = state.find(owner);
+      return it == state.end() ? none : it->second;
+    };
+    for (auto& m : modules_) m->restoreState(of(m->name()));
+    coupling_->restoreState(of("coupling"));
+    const StateReader r(of("simulation"), "the simulation");
+    previousWall = r.real("wall_time_s");
+    if (r.has("restarts")) restarts = r.array("restarts");
+    restarts.push_back(static_cast<Real>(scene_.step));
+    out.resume(of("output"), scene_);
+  }
   const auto wallStart = std::chrono::steady_clock::now();
   auto wall = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
   };
+  for (const auto& m : modules_)
+    out.addModuleState(m->name(), [&m] {
+      ModuleArrays a;
+      m->saveState(a);
+      return a;
+    });
+  out.addModuleState("coupling", [this] {
+    ModuleArrays a;
+    coupling_->saveState(a);
+    return a;
+  });
+  out.addModuleState("simulation", [&] {
+    ModuleArrays a;
+    StateWriter w(a);
+    w.put("wall_time_s", previousWall + wall());
+    if (!restarts.empty()) w.put("restarts", restarts);
+    return a;
+  });
+
+  interruptSignal = 0;
+  checkpointRequest = 0;
+  auto previousInt = std::signal(SIGINT, onInterrupt);
+  auto previousTerm = std::signal(SIGTERM, onInterrupt);
+  auto previousUsr1 = std::signal(SIGUSR1, onCheckpointRequest);
+  struct RestoreSignals {
+    decltype(previousInt) i, t, u;
+    ~RestoreSignals() {
+      std::signal(SIGINT, i);
+      std::signal(SIGTERM, t);
+      std::signal(SIGUSR1, u);
+    }
+  } restore{previousInt, previousTerm, previousUsr1};
+
   nlohmann::json summary = baseSummary();
   auto finish = [&](const std::string& status) {
     summary["status"] = status;
     summary["steps"] = scene_.step;
     summary["simulated_time_s"] = scene_.time;
-    summary["wall_time_s"] = wall();
+    summary["wall_time_s"] = previousWall + wall();
+    if (restart) {
+      summary["restarted_from_step"] = static_cast<long>(restarts.back());
+      std::vector<long> steps;
+      for (Real s : restarts) steps.push_back(static_cast<long>(s));
+      summary["restarts"] = steps;
+      summary["wall_time_since_restart_s"] = wall();
+    }
     for (const auto& m : modules_) m->writeSummary(summary);
     coupling_->writeSummary(summary);
   };
@@ -251,7 +305,7 @@ nlohmann::json Simulation::run(const RunOptions& options) {
   // A step this small relative to the run means the explicit step has collapsed.
   const Real minStep = 1e-12 * duration;
   try {
-    out.afterStep(scene_, modules_, true);
+    if (!restart) out.afterStep(scene_, modules_, true);  // a restart's step is on disk already
     while (scene_.time < endTime_ - 1e-12 * duration &&
            (maxSteps_ == 0 || scene_.step < maxSteps_)) {
       Real dt = coupling_->proposeStep(scene_);
@@ -270,6 +324,12 @@ nlohmann::json Simulation::run(const RunOptions& options) {
       coupling_->checkState(scene_);
       const bool stopping = interruptSignal != 0;
       out.afterStep(scene_, modules_, stopping);
+      if (checkpointRequest.exchange(0) && !stopping) {
+        out.writeCheckpoint(scene_);
+        if (options.showProgress)
+          std::fprintf(stderr, "%scheckpoint written at step %ld (t = %.6g s) on request\n",
+                       progress ? "\n" : "", scene_.step, scene_.time);
+      }
       if (progress && (wall() - lastProgress > progressInterval_)) {
         lastProgress = wall();
         const double done = (scene_.time - startTime_) / duration;
@@ -297,8 +357,9 @@ nlohmann::json Simulation::run(const RunOptions& options) {
   if (progress) std::fprintf(stderr, "\n");
   out.afterStep(scene_, modules_, true);
   finish("completed");
-  for (const auto& m : metrics_) m->evaluate(scene_, wall(), summary["metrics"]);
-  summary["wall_time_s"] = wall();
+  for (const auto& m : metrics_) m->evaluate(scene_, previousWall + wall(), summary["metrics"]);
+  summary["wall_time_s"] = previousWall + wall();
+  if (restart) summary["wall_time_since_restart_s"] = wall();
   out.writeSummary(summary);
   for (const auto& m : metrics_) {
     const std::string r = m->report(summary["metrics"]);

@@ -23,6 +23,10 @@ struct RunOptions {
   std::string outDir = "out";
   bool overwrite = false;       // replace an existing output folder
   bool showProgress = true;     // progress lines (only on a terminal)
+  // Continue the run from this checkpoint.h5 (written by a run of the same case) instead of
+  // starting at t = start: fields, tools, time, step and every module's state are restored, and
+  // the outputs in `outDir` (the checkpoint's folder) are continued, not replaced.
+  std::string restartFrom;
 };
 
 class Simulation {
@@ -36,6 +40,12 @@ class Simulation {
   void printPlan(std::ostream& os) const;
   // Runs to the end time. Returns the summary that was written to <out>/summary.json. Throws
   // InstabilityError after writing summary.json with status "unstable".
+  // Signals while running: SIGINT/SIGTERM finish the step, write checkpoint.h5 and summary.json
+  // (status "interrupted") and throw InterruptedError; SIGUSR1 writes checkpoint.h5 after the
+  // current step and continues.
+  // Restart (options.restartFrom): continues bit for bit where the checkpoint's run was (same
+  // build and thread count; the ARKODE integrators only with reset_every_window, see
+  // arkode_integrators.cpp); summary.json then covers the whole run, with restarted_from_step.
   nlohmann::json run(const RunOptions& options);
 
   Scene& scene() { return scene_; }

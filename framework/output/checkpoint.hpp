@@ -11,16 +11,12 @@
 #include <string>
 #include <vector>
 
+#include "framework/output/module_state.hpp"
 #include "framework/scene.hpp"
 
 namespace tlsph {
 
 inline constexpr int kCheckpointFormatVersion = 1;
-
-// Extra state of one module: named 1-D arrays.
-using ModuleArrays = std::map<std::string, std::vector<Real>>;
-// Extra state of every module that has some, by module name.
-using ModuleState = std::map<std::string, ModuleArrays>;
 
 // Writes the scene (and `modules`) to `path`, atomically. std::runtime_error naming the file and
 // the failed operation if the file cannot be written.

@@ -1,6 +1,8 @@
 #include "framework/output/history_writer.hpp"
 
+#include <fstream>
 #include <map>
+#include <sstream>
 
 #include "framework/errors.hpp"
 #include "framework/output/atomic_file.hpp"
@@ -65,6 +67,50 @@ void HistoryWriter::write(Real time, long step, const HistoryRow& row) {
     appendRecord(path_, line);
   }
   ++rows_;
+}
+
+void HistoryWriter::resume(long step) {
+  std::ifstream in(path_);
+  if (!in) return;
+  std::string head, line;
+  if (!std::getline(in, head) || head.empty())
+    throw SetupError(path_ + ": cannot continue it: no header line");
+  std::vector<std::string> header;
+  std::vector<HistoryRow::Column> columns;
+  std::stringstream cells(head);
+  std::string c;
+  while (std::getline(cells, c, ',')) {
+    const auto open = c.rfind(" [");
+    if (open == std::string::npos || c.back() != ']')
+      throw SetupError(path_ + ": cannot continue it: header cell '" + c +
+                       "' is not of the form 'name [unit]'");
+    header.push_back(c);
+    if (header.size() > 2)
+      columns.push_back({c.substr(0, open), c.substr(open + 2, c.size() - open - 3), 0.0});
+  }
+  if (header.size() < 2 || header[0] != cell("time", "s") || header[1] != cell("step", "1"))
+    throw SetupError(path_ + ": cannot continue it: the header does not start with time, step");
+  std::string kept = head + "\n";
+  std::size_t rows = 0;
+  while (std::getline(in, line)) {
+    const auto a = line.find(',');
+    if (a == std::string::npos) continue;  // not a complete row
+    const auto b = line.find(',', a + 1);
+    long rowStep = 0;
+    try {
+      rowStep = std::stol(line.substr(a + 1, b == std::string::npos ? b : b - a - 1));
+    } catch (const std::exception&) {
+      continue;
+    }
+    if (rowStep > step) break;  // rows are in step order
+    kept += line + "\n";
+    ++rows;
+  }
+  in.close();
+  writeTextAtomically(path_, kept);
+  header_ = std::move(header);
+  columns_ = std::move(columns);
+  rows_ = rows;
 }
 
 }  // namespace tlsph

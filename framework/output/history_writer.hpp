@@ -18,6 +18,11 @@ class HistoryWriter {
   // extra column, or a column whose unit changed is a SetupError naming the column (a CSV whose
   // columns shift half-way through would be silently misread).
   void write(Real time, long step, const HistoryRow& row);
+  // Continues an existing history.csv (a restart from a checkpoint at `step`): takes the column
+  // set from its header, drops the rows after `step` (written after the checkpoint by the run
+  // that stopped) and rewrites the file atomically; later write()s append. A missing file is
+  // not an error (the next write creates it). SetupError if the header cannot be read.
+  void resume(long step);
 
   const std::string& path() const { return path_; }
   // Header cells, e.g. {"time [s]", "step [1]", "kinetic_energy [J]"}; empty before the first row.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 #include "framework/errors.hpp"
@@ -149,8 +150,46 @@ void OutputManager::writeHistory(const Scene& scene,
   impl_->lastHistoryStep = scene.step;
 }
 
+void OutputManager::saveState(ModuleArrays& state) const {
+  StateWriter w(state);
+  w.put("frame_index", impl_->frameIndex);
+  w.put("next_frame_time", impl_->nextFrameTime);
+  w.put("last_frame_step", impl_->lastFrameStep);
+  w.put("last_history_step", impl_->lastHistoryStep);
+}
+
+void OutputManager::resume(const ModuleArrays& state, const Scene& scene) {
+  Impl& o = *impl_;
+  const StateReader r(state, "the outputs");
+  o.frameIndex = r.integer("frame_index");
+  o.nextFrameTime = r.real("next_frame_time");
+  o.lastFrameStep = r.integer("last_frame_step");
+  o.lastHistoryStep = r.integer("last_history_step");
+  o.lastCheckpointStep = scene.step;
+  o.history.resume(scene.step);
+  // Frames are numbered <body>_<frame>.vtu: keep those before the checkpoint's frame index.
+  const std::string pvd = (fs::path(o.framesDir) / "series.pvd").string();
+  const PvdSeries old = PvdSeries::read(pvd);
+  PvdSeries kept;
+  for (const auto& d : old.dataSets()) {
+    const auto us = d.file.rfind('_'), dot = d.file.rfind(".vtu");
+    long number = -1;
+    if (us != std::string::npos && dot != std::string::npos && dot > us + 1)
+      number = std::strtol(d.file.substr(us + 1, dot - us - 1).c_str(), nullptr, 10);
+    if (number >= 0 && number < o.frameIndex) {
+      kept.add(d);
+    } else {
+      std::error_code ec;
+      fs::remove(fs::path(o.framesDir) / d.file, ec);  // written after the checkpoint
+    }
+  }
+  o.series = kept;
+  if (fs::exists(pvd)) o.series.write(pvd);
+}
+
 void OutputManager::writeCheckpoint(const Scene& scene) {
   ModuleState state;
+  saveState(state["output"]);
   for (const auto& [module, provider] : impl_->stateProviders) {
     ModuleArrays arrays = provider();
     state[module].merge(arrays);

@@ -55,6 +55,13 @@ class OutputManager {
   // (read back by readCheckpoint). `provider` is called at each checkpoint.
   void addModuleState(std::string module, std::function<ModuleArrays()> provider);
 
+  // Restart: the output counters (frame index, next frame time, last output steps), saved by
+  // every checkpoint as the module state "output". resume() continues the outputs of the run
+  // that wrote the checkpoint at scene.step: history.csv loses its rows after that step,
+  // series.pvd (and frames/) its frames after it; later outputs append.
+  void saveState(ModuleArrays& state) const;
+  void resume(const ModuleArrays& state, const Scene& scene);
+
   const std::string& directory() const { return dir_; }
   std::string checkpointPath() const;
   long framesWritten() const;

@@ -17,6 +17,10 @@ class PvdSeries {
     std::string file;  // relative to the .pvd's directory
   };
 
+  // The data sets of a series.pvd written by write() (empty if the file does not exist), for a
+  // restart that continues the series. std::runtime_error if a DataSet line cannot be parsed.
+  static PvdSeries read(const std::string& path);
+
   void add(DataSet d) { dataSets_.push_back(std::move(d)); }
   const std::vector<DataSet>& dataSets() const { return dataSets_; }
   std::string xml() const;

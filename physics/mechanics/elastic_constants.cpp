@@ -1,6 +1,15 @@
 #include "physics/mechanics/elastic_constants.hpp"
 
+#include "framework/registry.hpp"
+
 namespace tlsph {
+
+namespace {
+[[maybe_unused]] const bool registeredHelp = [] {
+  HelpIndex::instance().add({"material-section", "elastic", &ElasticConstants::schema});
+  return true;
+}();
+}  // namespace
 
 Schema ElasticConstants::schema() {
   Schema s("elastic", "Isotropic linear elasticity (hypoelastic, Jaumann rate) of a material.");

@@ -2,7 +2,16 @@
 
 #include <algorithm>
 
+#include "framework/registry.hpp"
+
 namespace tlsph {
+
+namespace {
+[[maybe_unused]] const bool registeredHelp = [] {
+  HelpIndex::instance().add({"mechanics-section", "velocity-bc", &VelocityConstraints::schema});
+  return true;
+}();
+}  // namespace
 
 Schema VelocityConstraints::schema() {
   Schema s("velocity-bc",

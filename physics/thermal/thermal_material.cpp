@@ -12,6 +12,8 @@ namespace {
 [[maybe_unused]] const bool registeredHelp = [] {
   HelpIndex::instance().add(HelpEntry{"material-section", "thermal-material",
                                       &ThermalMaterial::schema});
+  HelpIndex::instance().add(HelpEntry{"material-section", "thermal-table",
+                                      [] { return ThermalMaterial::tableSchema("unit"); }});
   return true;
 }();
 }  // namespace
