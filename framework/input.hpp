@@ -5,6 +5,7 @@
 //
 // An error names file:line:column, the key path, what was found and what was expected, e.g.
 //   cases/taylor.yaml:12:14: materials[0].density: found -7870, expected a number > 0 (kg/m^3)
+#include <concepts>
 #include <deque>
 #include <functional>
 #include <memory>
@@ -42,6 +43,12 @@ struct ParamSpec {
     return *this;
   }
   ParamSpec& defaultValue(Real v);
+  // A boolean default (without this, `true` would silently become the number 1).
+  template <class B>
+    requires std::same_as<B, bool>
+  ParamSpec& defaultValue(B v) {
+    return defaultValue(std::string(v ? "true" : "false"));
+  }
   ParamSpec& optional() {
     required = false;
     return *this;

@@ -20,7 +20,7 @@ Schema studySchema() {
   s.string("error_metric", "the metric plotted against wall time (a key of summary metrics)");
   s.string("error_label", "axis label of the error").defaultValue("\"error\"");
   s.string("metrics", "further metrics to record, comma separated").defaultValue("\"\"");
-  s.boolean("keep_frames", "keep the runs' frames (large)").defaultValue(false);
+  s.boolean("keep_frames", "keep the runs' frames (large)").defaultValue("false");
   s.sectionList("families", "families of settings, each a line in the plot").documentedBy("study-family");
   s.sectionList("reference_points", "published points {label, wall_time_s, error}")
       .defaultValue("[]").documentedBy("study-point");
@@ -128,7 +128,10 @@ std::string runStudy(const std::string& studyFile, const std::string& only) {
         << "," << summary["steps"].get<long>() << ","
         << exactNumber(summary["wall_time_s"].get<double>());
     for (const auto& m : metrics) {
+      // A metric key is looked up in summary.metrics first, then in the whole summary
+      // (e.g. mechanics.energy_balance_error).
       const nlohmann::json* v = metricAt(summary["metrics"], m);
+      if (!v) v = metricAt(summary, m);
       csv << "," << (v ? exactNumber(v->get<double>()) : "");
     }
     csv << "\n";

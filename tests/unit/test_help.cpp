@@ -20,6 +20,27 @@ TEST(Help, EveryReferenceResolves) {
   }
 }
 
+// Defaults are YAML text read only when a key is absent: each must parse as its key's type, or a
+// case that leaves the key out would fail at run time.
+TEST(Help, EveryDefaultParsesAsItsType) {
+  for (const auto& e : HelpIndex::instance().entries())
+    for (const auto& p : e.schema().params()) {
+      if (!p.defaultText) continue;
+      const YAML::Node n = YAML::Load(*p.defaultText);
+      const std::string where = e.name + "." + p.key + " default '" + *p.defaultText + "'";
+      switch (p.type) {
+        case ParamType::Real: EXPECT_NO_THROW(n.as<double>()) << where; break;
+        case ParamType::Integer: EXPECT_NO_THROW(n.as<long>()) << where; break;
+        case ParamType::Bool: EXPECT_NO_THROW(n.as<bool>()) << where; break;
+        case ParamType::String: EXPECT_TRUE(n.IsScalar()) << where; break;
+        case ParamType::Vec3: EXPECT_TRUE(n.IsSequence() && n.size() == 3) << where; break;
+        case ParamType::RealList:
+        case ParamType::SectionList: EXPECT_TRUE(n.IsSequence()) << where; break;
+        case ParamType::Section: EXPECT_TRUE(n.IsMap()) << where; break;
+      }
+    }
+}
+
 TEST(Help, EveryKeyIsDocumented) {
   for (const auto& e : HelpIndex::instance().entries())
     for (const auto& p : e.schema().params())
