@@ -146,7 +146,8 @@ std::string runStudy(const std::string& studyFile, const std::string& only) {
            << exactNumber(p.real("error")) << "\n";
   }
   writeTextAtomically((outDir / "reference_points.csv").string(), points.str());
-  const std::string plot = std::string("python3 ") + TLSPH_SOURCE_DIR + "/tools/plot_study.py '" +
+  // Debian's interpreter, which has python3-matplotlib (a pyenv python on PATH may not).
+  const std::string plot = std::string("/usr/bin/python3 ") + TLSPH_SOURCE_DIR + "/tools/plot_study.py '" +
                            (outDir / "study.csv").string() + "' '" +
                            (outDir / "reference_points.csv").string() + "' '" +
                            (outDir / "study.png").string() + "' '" + study.string("error_metric") +

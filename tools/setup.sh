@@ -2,6 +2,7 @@
 # One idempotent set-up for a fresh Debian 12 machine (as root): installs the Debian packages
 # tlsph needs if any is missing, configures the Release build once and builds incrementally.
 # When everything is already there it only runs an up-to-date `cmake --build` (a few seconds).
+# Arguments, if any, are the build targets (e.g. `tlsph` for the command line alone).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build="${TLSPH_BUILD_DIR:-$root/build}"
@@ -27,6 +28,9 @@ fi
 if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 fi
-cmake --build "$build" -j"$(nproc)" 2>&1 | grep -vE '^\[ *[0-9]+%\]|^Consolidate|^Scanning|^Built target' || true
-# The grep above only quiets progress lines; the build's own status decides.
-cmake --build "$build" -j"$(nproc)" >/dev/null
+targets=()
+for t in "$@"; do targets+=(--target "$t"); done
+# Progress lines are dropped; compiler messages and the build's own status are kept.
+set -o pipefail
+cmake --build "$build" -j"$(nproc)" "${targets[@]}" 2>&1 |
+  { grep -vE '^\[ *[0-9]+%\]|^Consolidate|^Scanning|^Built target|^gmake' || true; }
