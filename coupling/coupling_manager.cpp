@@ -192,6 +192,7 @@ void CouplingManager::writeSummary(nlohmann::json& summary) const {
   summary["coupling"]["windows"] = windows_;
   summary["coupling"]["exchanges"] = exchangeNames();
   summary["coupling"]["left_out"] = leftOut_;
+  for (const auto& e : exchanges_) e->writeSummary(summary);
 }
 
 }  // namespace tlsph

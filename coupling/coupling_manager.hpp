@@ -46,6 +46,10 @@ class CouplingManager {
   void printPlan(std::ostream& os) const;
   void recordHistory(const Scene& scene, HistoryRow& row) const;
   void writeSummary(nlohmann::json& summary) const;
+  // Restart state: the position in the current window (a checkpoint may fall inside one), the
+  // window count and every exchange's own state (as exchange_<i>.<name>, in data-flow order).
+  void saveState(ModuleArrays& state) const;
+  void restoreState(const ModuleArrays& state);
   std::vector<std::string> exchangeNames() const;
   const std::vector<std::unique_ptr<Exchange>>& exchanges() const { return exchanges_; }
 

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "framework/history.hpp"
+#include "framework/output/module_state.hpp"
 #include "framework/registry.hpp"
 #include "framework/scene.hpp"
 
@@ -33,6 +34,11 @@ class Exchange {
   virtual void afterWindow(Scene& scene, Real window) {}
   virtual void recordHistory(const Scene& scene, HistoryRow& row) const {}
   virtual void writeSummary(nlohmann::json& summary) const {}
+  // Restart state (internal accumulators, previous values), saved by the coupling manager in
+  // checkpoint.h5 under /modules/coupling/exchange_<i>.<name>; see Module::saveState. An
+  // exchange without internal state (reading and writing fields only) keeps the defaults.
+  virtual void saveState(ModuleArrays& state) const {}
+  virtual void restoreState(const ModuleArrays& state) {}
 };
 
 using ExchangeRegistry = Registry<Exchange, Scene&>;

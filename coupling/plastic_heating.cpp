@@ -92,6 +92,19 @@ class PlasticHeating : public Exchange {
   void recordHistory(const Scene&, HistoryRow& row) const override {
     row.set("plastic_heat", "J", heatGenerated_);
   }
+  // The heat accumulated in the current window (a checkpoint may fall inside one) and the total.
+  void saveState(ModuleArrays& state) const override {
+    StateWriter w(state);
+    w.put("heat_generated", heatGenerated_);
+    for (const auto& l : links_)
+      if (!adiabatic_) w.put("heat." + l.body->name(), l.heat);
+  }
+  void restoreState(const ModuleArrays& state) override {
+    StateReader r(state, "exchange '" + name() + "'");
+    heatGenerated_ = r.real("heat_generated");
+    for (auto& l : links_)
+      if (!adiabatic_) r.get("heat." + l.body->name(), l.heat);
+  }
   void writeSummary(nlohmann::json& s) const override {
     s["coupling"]["plastic_heat_J"] = heatGenerated_;
     s["coupling"]["plastic_heating_mode"] = adiabatic_ ? "adiabatic" : "conduction";

@@ -45,6 +45,17 @@ class ThermalExpansion : public Exchange {
   void afterWindow(Scene&, Real window) override {
     if (!perStep_) update(window);
   }
+  // The temperatures of the last update, from which the next rate is taken.
+  void saveState(ModuleArrays& state) const override {
+    StateWriter w(state);
+    for (std::size_t k = 0; k < links_.size(); ++k)
+      w.put("previous_temperature." + std::to_string(k), links_[k].previous);
+  }
+  void restoreState(const ModuleArrays& state) override {
+    StateReader r(state, "exchange '" + name() + "'");
+    for (std::size_t k = 0; k < links_.size(); ++k)
+      r.get("previous_temperature." + std::to_string(k), links_[k].previous);
+  }
 
  private:
   struct Link {

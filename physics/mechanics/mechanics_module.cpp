@@ -68,6 +68,11 @@ Schema initialVelocitySchema() {
   return s;
 }
 
+[[maybe_unused]] const bool registeredHelp = [] {
+  HelpIndex::instance().add({"mechanics-section", "initial-velocity", &initialVelocitySchema});
+  return true;
+}();
+
 }  // namespace
 
 Schema MechanicsModule::schema() {
@@ -478,6 +483,79 @@ void MechanicsModule::recordHistory(const Scene& scene, HistoryRow& row) const {
     row.set(tool->name() + "_force_y", "N", tool->force.y());
     row.set(tool->name() + "_force_z", "N", tool->force.z());
   }
+}
+
+namespace {
+// The energy account as one array, in a fixed order. (A new member must be added here.)
+static_assert(sizeof(EnergyAccount) == 11 * sizeof(Real), "EnergyAccount changed: update energyTerms");
+std::vector<Real*> energyTerms(EnergyAccount& e) {
+  return {&e.kinetic,  &e.initialKinetic, &e.internal, &e.plastic,  &e.hourglass,
+          &e.viscous,  &e.contact,        &e.toolWork, &e.bcWork,   &e.maxInput,
+          &e.integrationDefect};
+}
+}  // namespace
+
+void MechanicsModule::saveState(ModuleArrays& state) const {
+  StateWriter w(state);
+  for (const auto& bp : bodies_) {
+    const BodyState& b = *bp;
+    const std::string p = b.body->name() + ".";
+    w.put(p + "P", b.P);
+    w.put(p + "B", b.B);
+    w.put(p + "sound_speed", b.c);
+    w.put(p + "density", b.rho);
+    w.put(p + "min_stretch", b.minStretch);
+    w.put(p + "hourglass_modulus", b.hourglassModulus);
+    w.put(p + "thermal_jacobian", b.thermalJ);
+    w.put(p + "energy_density", b.energyDensity);
+    w.put(p + "pressure_offset", b.pressureOffset);
+    w.put(p + "force_total", b.forces.total);
+    w.put(p + "force_hourglass", b.forces.hourglass);
+    w.put(p + "force_viscous", b.forces.viscous);
+    w.put(p + "force_contact", b.contactForce);
+    w.put(p + "force_all", b.total);
+    w.put(p + "tool_sum", b.toolSum);
+    w.put(p + "force_norm", b.forceNorm);
+  }
+  EnergyAccount e = energy_;
+  std::vector<Real> terms;
+  for (Real* t : energyTerms(e)) terms.push_back(*t);
+  w.put("energy", terms);
+  w.put("tool_sum_previous", toolSumPrev_);
+  w.put("steps", steps_);
+  w.put("last_time_step", lastDt_);
+  w.put("initialized", initialized_);
+}
+
+void MechanicsModule::restoreState(const ModuleArrays& state) {
+  const StateReader r(state, "module 'mechanics'");
+  for (auto& bp : bodies_) {
+    BodyState& b = *bp;
+    const std::string p = b.body->name() + ".";
+    r.get(p + "P", b.P);
+    r.get(p + "B", b.B);
+    r.get(p + "sound_speed", b.c);
+    r.get(p + "density", b.rho);
+    r.get(p + "min_stretch", b.minStretch);
+    r.get(p + "hourglass_modulus", b.hourglassModulus);
+    r.get(p + "thermal_jacobian", b.thermalJ);
+    r.get(p + "energy_density", b.energyDensity);
+    r.get(p + "pressure_offset", b.pressureOffset);
+    r.get(p + "force_total", b.forces.total);
+    r.get(p + "force_hourglass", b.forces.hourglass);
+    r.get(p + "force_viscous", b.forces.viscous);
+    r.get(p + "force_contact", b.contactForce);
+    r.get(p + "force_all", b.total);
+    r.get(p + "tool_sum", b.toolSum);
+    b.forceNorm = r.real(p + "force_norm");
+  }
+  std::vector<Real*> terms = energyTerms(energy_);
+  const std::vector<Real>& saved = r.array("energy", terms.size());
+  for (std::size_t i = 0; i < terms.size(); ++i) *terms[i] = saved[i];
+  r.get("tool_sum_previous", toolSumPrev_);
+  steps_ = r.integer("steps");
+  lastDt_ = r.real("last_time_step");
+  initialized_ = r.boolean("initialized");
 }
 
 void MechanicsModule::writeSummary(nlohmann::json& summary) const {

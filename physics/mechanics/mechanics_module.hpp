@@ -61,6 +61,11 @@ class MechanicsModule : public Module {
   void checkState(const Scene& scene) const override;
   void recordHistory(const Scene& scene, HistoryRow& row) const override;
   void writeSummary(nlohmann::json& summary) const override;
+  // The private per-particle state of every body (stresses P and B, the forces of the last step
+  // that the next kick uses, sound speeds, densities, stretches, hourglass moduli, thermal
+  // Jacobians, energy densities), the energy account, the tool force sums, the counters.
+  void saveState(ModuleArrays& state) const override;
+  void restoreState(const ModuleArrays& state) override;
 
   const EnergyAccount& energy() const { return energy_; }
   long steps() const { return steps_; }

@@ -42,6 +42,13 @@ void addToleranceKeys(Schema& s) {
   s.real("atol", "K", "absolute tolerance of the local error test").defaultValue(1e-8)
       .positive();
   s.integer("max_steps", "maximum internal steps per window").defaultValue(500000).atLeast(1);
+  s.boolean("reset_every_window",
+            "start every window from a fresh integrator whose first step is the step the "
+            "previous window would have taken next: the run then depends only on the state at "
+            "window boundaries, so a restart from a checkpoint is bit-exact (otherwise the "
+            "step-size controller's error history, which ARKODE does not expose, is lost at a "
+            "restart and the restarted run differs at the level of the tolerances)")
+      .defaultValue("false");
 }
 
 // Owns the SUNContext and one serial N_Vector; frees them in the right order.
@@ -80,7 +87,35 @@ void captureError(int, const char* module, const char* function, char* msg, void
 class ArkodeIntegratorBase : public ThermalIntegrator {
  protected:
   explicit ArkodeIntegratorBase(const Input& in)
-      : rtol_(in.real("rtol")), atol_(in.real("atol")), maxSteps_(in.integer("max_steps")) {}
+      : rtol_(in.real("rtol")),
+        atol_(in.real("atol")),
+        maxSteps_(in.integer("max_steps")),
+        resetEveryWindow_(in.boolean("reset_every_window")) {}
+
+  // Restart state: the restart detection (time and state at the end of the last window), the
+  // step ARKODE would take next, the statistics. Without reset_every_window the controller's
+  // error history is not saved (not reachable through the ARKODE 6.4 API): a restarted run
+  // starts a fresh integrator with the saved next step, which is close but not bit-exact.
+  void saveState(ModuleArrays& state) const override {
+    StateWriter w(state);
+    w.put("started", started_);
+    w.put("last_time", lastTime_);
+    w.put("last_state", lastT_);
+    w.put("next_step", nextStep_);
+    stats_.save(w);
+  }
+  void restoreState(const ModuleArrays& state) override {
+    const StateReader r(state, "integrator '" + name() + "'");
+    started_ = r.boolean("started");
+    lastTime_ = r.real("last_time");
+    r.getResized("last_state", lastT_);
+    nextStep_ = r.real("next_step");
+    stats_.restore(r);
+    restored_ = true;
+  }
+  // Whether this window starts from a fresh integrator (see reset_every_window), and with which
+  // first step (0: ARKODE's own estimate).
+  bool freshWindow() const { return resetEveryWindow_ || restored_; }
 
   // Whether the integrator must restart at (t, T): first call, or the state/time was changed
   // outside since the last window ended.
@@ -107,6 +142,9 @@ class ArkodeIntegratorBase : public ThermalIntegrator {
 
   Real rtol_, atol_;
   long maxSteps_;
+  bool resetEveryWindow_;
+  bool restored_ = false;   // restored from a checkpoint, no window advanced since
+  Real nextStep_ = 0.0;     // the step ARKODE proposed at the end of the last window (s)
   std::string message_;
   IntegratorStats stats_;
   bool started_ = false;
@@ -145,7 +183,11 @@ class ArkodeErkIntegrator : public ArkodeIntegratorBase {
 
   void advance(ThermalRhs& rhs, Real t, Real dt, std::vector<Real>& T) override {
     rhs_ = &rhs;
-    if (!mem_ || T.size() != lastT_.size()) create(rhs, t, T);
+    if (freshWindow()) {
+      create(rhs, t, T);
+      if (nextStep_ > 0.0) ERKStepSetInitStep(mem_, nextStep_);
+      restored_ = false;
+    } else if (!mem_ || T.size() != lastT_.size()) create(rhs, t, T);
     else if (mustRestart(t, T)) {
       std::copy(T.begin(), T.end(), N_VGetArrayPointer(sun_.y));
       ERKStepReset(mem_, t, sun_.y);
@@ -169,12 +211,14 @@ class ArkodeErkIntegrator : public ArkodeIntegratorBase {
     stats_.steps += st1 - st0;
     stats_.rhsEvaluations += nf1 - nf0;
     stats_.failedSteps += ef1 - ef0;
+    ERKStepGetCurrentStep(mem_, &nextStep_);
     remember(t + dt, T);
   }
   IntegratorStats stats() const override { return stats_; }
   nlohmann::json summary() const override {
     nlohmann::json j = ThermalIntegrator::summary();
     j["table"] = table_;
+    j["reset_every_window"] = resetEveryWindow_;
     j["rtol"] = rtol_;
     j["atol"] = atol_;
     return j;
@@ -236,7 +280,11 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
   void advance(ThermalRhs& rhs, Real t, Real dt, std::vector<Real>& T) override {
     rhs_ = &rhs;
     const std::size_t n = T.size();
-    if (!mem_ || n != lastT_.size()) {
+    if (freshWindow()) {
+      create(rhs, t, T);
+      if (nextStep_ > 0.0) ARKStepSetInitStep(mem_, nextStep_);
+      restored_ = false;
+    } else if (!mem_ || n != lastT_.size()) {
       create(rhs, t, T);
     } else {
       bool restart = mustRestart(t, T);
@@ -267,6 +315,7 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
     stats_.linearIterations += li1 - li0;
     stats_.nonlinearIterations += ni1 - ni0;
     stats_.failedSteps += (ef1 - ef0) + (cf1 - cf0);
+    ARKStepGetCurrentStep(mem_, &nextStep_);
     remember(t + dt, T);
   }
   IntegratorStats stats() const override { return stats_; }
@@ -274,6 +323,7 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
     nlohmann::json j = ThermalIntegrator::summary();
     j["linear_solver"] = usePcg_ ? "pcg" : "spgmr";
     j["order"] = order_;
+    j["reset_every_window"] = resetEveryWindow_;
     j["rtol"] = rtol_;
     j["atol"] = atol_;
     return j;

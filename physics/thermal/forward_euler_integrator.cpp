@@ -65,6 +65,15 @@ class ForwardEulerIntegrator : public ThermalIntegrator {
     }
   }
   IntegratorStats stats() const override { return stats_; }
+  // One-step method: rate_, change_ and growth_ are reset at every window, so the statistics
+  // are all there is to restore (a restart is bit-exact).
+  void saveState(ModuleArrays& state) const override {
+    StateWriter w(state);
+    stats_.save(w);
+  }
+  void restoreState(const ModuleArrays& state) override {
+    stats_.restore(StateReader(state, "integrator 'forward-euler'"));
+  }
   nlohmann::json summary() const override {
     nlohmann::json j = ThermalIntegrator::summary();
     j["safety"] = safety_;

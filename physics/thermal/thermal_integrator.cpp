@@ -11,6 +11,24 @@ nlohmann::json IntegratorStats::toJson() const {
                         {"resets", resets}};
 }
 
+void IntegratorStats::save(StateWriter& w) const {
+  w.put("stats.steps", steps);
+  w.put("stats.rhs_evaluations", rhsEvaluations);
+  w.put("stats.linear_iterations", linearIterations);
+  w.put("stats.nonlinear_iterations", nonlinearIterations);
+  w.put("stats.failed_steps", failedSteps);
+  w.put("stats.resets", resets);
+}
+
+void IntegratorStats::restore(const StateReader& r) {
+  steps = r.integer("stats.steps");
+  rhsEvaluations = r.integer("stats.rhs_evaluations");
+  linearIterations = r.integer("stats.linear_iterations");
+  nonlinearIterations = r.integer("stats.nonlinear_iterations");
+  failedSteps = r.integer("stats.failed_steps");
+  resets = r.integer("stats.resets");
+}
+
 nlohmann::json ThermalIntegrator::summary() const {
   nlohmann::json j = stats().toJson();
   j["type"] = name();

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "framework/output/module_state.hpp"
 #include "framework/registry.hpp"
 
 namespace tlsph {
@@ -50,6 +51,9 @@ struct IntegratorStats {
   long failedSteps = 0;  // error-test and convergence failures
   long resets = 0;
   nlohmann::json toJson() const;
+  // As restart state ("stats.steps", ...).
+  void save(StateWriter& w) const;
+  void restore(const StateReader& r);
 };
 
 class ThermalIntegrator {
@@ -65,6 +69,10 @@ class ThermalIntegrator {
   virtual void problemChanged() {}
   virtual IntegratorStats stats() const = 0;
   virtual nlohmann::json summary() const;
+  // Restart state (step size, history, statistics), saved by the thermal module under
+  // "integrator."; see Module::saveState. Called between windows only.
+  virtual void saveState(ModuleArrays& state) const {}
+  virtual void restoreState(const ModuleArrays& state) {}
 };
 
 using ThermalIntegratorRegistry = Registry<ThermalIntegrator>;

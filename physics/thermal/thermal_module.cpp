@@ -454,6 +454,22 @@ void ThermalModule::recordHistory(const Scene&, HistoryRow& row) const {
   row.set("thermal_heat_content", "J", heatContent());
 }
 
+void ThermalModule::saveState(ModuleArrays& state) const {
+  StateWriter w(state);
+  w.put("windows", windows_);
+  w.put("last_stable_step", lastStableStep_);
+  ModuleArrays own;
+  integrator_->saveState(own);
+  for (auto& [name, values] : own) state["integrator." + name] = std::move(values);
+}
+
+void ThermalModule::restoreState(const ModuleArrays& state) {
+  const StateReader r(state, "module 'thermal'");
+  windows_ = r.integer("windows");
+  lastStableStep_ = r.real("last_stable_step");
+  integrator_->restoreState(withPrefix(state, "integrator."));
+}
+
 void ThermalModule::writeSummary(nlohmann::json& summary) const {
   nlohmann::json& j = summary["thermal"];
   j["integrator"] = integrator_->summary();

@@ -49,6 +49,9 @@ class ThermalModule : public Module, public ThermalRhs {
   void checkState(const Scene& scene) const override;
   void recordHistory(const Scene& scene, HistoryRow& row) const override;
   void writeSummary(nlohmann::json& summary) const override;
+  // Window count, last stable step and the integrator's state ("integrator.*").
+  void saveState(ModuleArrays& state) const override;
+  void restoreState(const ModuleArrays& state) override;
 
   const ThermalIntegrator& integrator() const { return *integrator_; }
   // Total heat content sum_i m_i c(T_i) T_i of all thermal bodies (J).
