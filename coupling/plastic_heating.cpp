@@ -83,7 +83,7 @@ class PlasticHeating : public Exchange {
     for (auto& l : links_) {
       auto& source = *l.target;
       for (std::size_t i = 0; i < l.heat.size(); ++i) {
-        source[i] = l.heat[i] / window;  // W/m^3, reference volume
+        source[i] += l.heat[i] / window;  // W/m^3, reference volume; other sources add too
         l.heat[i] = 0.0;
       }
     }

@@ -30,6 +30,7 @@ struct MechanicsModule::BodyState {
   std::vector<Real>* T;
   std::vector<Real>* thermalRate;
   std::vector<Real>* J;
+  std::vector<Real>* frictionPower;
 
   // Private per-particle state.
   std::vector<Mat3> P, B;                 // first Piola-Kirchhoff stress, V P L^{-1}
@@ -179,6 +180,7 @@ MechanicsModule::MechanicsModule(const Input& in, Scene& scene)
                             false);
     b->thermalRate = &f.declare<Real>(field::kThermalStrainRate, owner, "1/s", 0.0, false);
     b->J = &f.declare<Real>(field::kJacobian, owner, "1", 1.0);
+    b->frictionPower = &f.declare<Real>(field::kFrictionPower, owner, "W", 0.0);
 
     const ElasticConstants& el = b->material.elastic;
     b->kinematics = DeformationGradient(*body);
@@ -271,7 +273,8 @@ void MechanicsModule::initialize(Scene& scene) {
 void MechanicsModule::computeForces(BodyState& b, const Scene& scene, Real dt) {
   const Body& body = *b.body;
   b.internal.compute(body, ForceState{body.x(), *b.v, *b.F, b.B, b.mass, b.c, b.rho, b.hourglassModulus}, b.forces);
-  b.contact.compute(scene.tools, body.x(), *b.v, b.mass, dt, b.contactForce, b.toolSum.data());
+  b.contact.compute(scene.tools, body.x(), *b.v, b.mass, dt, b.contactForce, b.toolSum.data(),
+                    *b.frictionPower);
   const std::size_t n = body.size();
   Real norm = 0.0;
 #pragma omp parallel for schedule(static) reduction(+ : norm)

@@ -17,7 +17,8 @@
 //   plastic_strain_increment (1, dep of the last step), plastic_strain_rate (1/s),
 //   flow_stress (Pa), material_temperature (K, read by the flow stress; initial = the body's
 //   initial temperature; the coupling layer writes it), thermal_strain_rate (1/s, alpha dT/dt,
-//   written by the coupling layer, default 0), jacobian (1).
+//   written by the coupling layer, default 0), jacobian (1), friction_power (W per particle,
+//   dissipated by tool friction in the last step).
 // Initial velocity: the module's `initial_velocity` list, or write the velocity field after
 // construction and before initialize() (the cauchy_stress field likewise for a pre-stress).
 #include <memory>
@@ -46,6 +47,7 @@ inline constexpr const char* kFlowStress = "flow_stress";
 inline constexpr const char* kMaterialTemperature = "material_temperature";
 inline constexpr const char* kThermalStrainRate = "thermal_strain_rate";
 inline constexpr const char* kJacobian = "jacobian";
+inline constexpr const char* kFrictionPower = "friction_power";  // W per particle, at tools
 }  // namespace field
 
 class MechanicsModule : public Module {

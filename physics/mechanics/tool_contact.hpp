@@ -32,10 +32,11 @@ class ToolContact {
 
   // Contact forces on the particles against all tools into fContact (overwritten); toolSum
   // (3 per tool) receives the sum of the forces each tool exerts on the particles. Returns the
-  // number of particles in contact.
+  // number of particles in contact. frictionPower receives, per particle, the power dissipated
+  // by friction, |f_t| |v_t| (W), the source of the friction-heating exchange.
   long compute(const std::vector<std::unique_ptr<Tool>>& tools, const std::vector<Vec3>& x,
                const std::vector<Vec3>& v, const std::vector<Real>& mass, Real dt,
-               std::vector<Vec3>& fContact, Real* toolSum) const;
+               std::vector<Vec3>& fContact, Real* toolSum, std::vector<Real>& frictionPower) const;
 
   Real stiffness() const { return k_; }
   Real radius() const { return radius_; }

@@ -235,6 +235,9 @@ void ThermalModule::advance(Scene& scene, Real t, Real dt) {
   lastStableStep_ = explicitStableStep(state_.data());
   integrator_->advance(*this, t, dt, state_);
   scatter(state_);
+  // heat_source is the sum of what the exchanges added for this window: consumed, it starts the
+  // next window at zero, so several sources (plastic, friction, user) can each add their part.
+  for (ThermalBody& tb : bodies_) std::fill(tb.heatSource->begin(), tb.heatSource->end(), 0.0);
   ++windows_;
 }
 

@@ -43,13 +43,15 @@ class ToolHeatSource : public Exchange {
   // The source is normalised on the particles so that exactly `power` enters the body.
   void beforeWindow(Scene&, Real, Real) override {
     const Vec3 c = offset_ + tool_->displacement();
+    std::vector<Real> g(body_->size());
     Real sum = 0;
-    std::vector<Real>& q = *source_;
-    for (std::size_t i = 0; i < q.size(); ++i) {
-      q[i] = std::exp(-(body_->X()[i] - c).squaredNorm() / (radius_ * radius_));
-      sum += q[i] * body_->V()[i];
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      g[i] = std::exp(-(body_->X()[i] - c).squaredNorm() / (radius_ * radius_));
+      sum += g[i] * body_->V()[i];
     }
-    for (auto& v : q) v *= power_ / sum;
+    // heat_source is consumed by each thermal window: every source adds its part.
+    std::vector<Real>& q = *source_;
+    for (std::size_t i = 0; i < q.size(); ++i) q[i] += g[i] * power_ / sum;
   }
 
  private:

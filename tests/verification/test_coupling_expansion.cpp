@@ -2,8 +2,8 @@
 // against the analytic thermoelastic solutions:
 //  - a free block heated uniformly by 300 K expands by the log strain alpha dT, stress-free;
 //  - a fully constrained block develops the hydrostatic stress -E alpha dT / (1 - 2 nu).
-// The block is heated by a uniform volumetric source written into heat_source, so the
-// temperature rises linearly and the thermal module (ARKODE DIRK) integrates it exactly.
+// The block is heated by a uniform volumetric source (thermal boundary condition `source`), so
+// the temperature rises linearly and the thermal module (ARKODE DIRK) integrates it exactly.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,7 +20,9 @@ namespace {
 constexpr Real kE = 200e9, kNu = 0.3, kAlpha = 12e-6, kRho = 7850, kC = 500, kT0 = 293.15;
 constexpr Real kRise = 300.0, kEnd = 200e-6;
 
+// The block is heated by a uniform volumetric source of rho c dT / t_end (W/m^3).
 std::string expansionCase(const std::string& bc) {
+  const std::string source = std::to_string(kRho * kC * kRise / kEnd);
   return "materials:\n"
          "  - name: steel\n"
          "    density: 7850\n"
@@ -34,17 +36,16 @@ std::string expansionCase(const std::string& bc) {
          "    initial_temperature: 293.15\n"
          "modules:\n"
          "  mechanics: {" + bc + "}\n"
-         "  thermal: {integrator: {type: arkode-dirk, rtol: 1.0e-8, atol: 1.0e-8}}\n"
+         "  thermal:\n"
+         "    integrator: {type: arkode-dirk, rtol: 1.0e-8, atol: 1.0e-8}\n"
+         "    boundary_conditions: [{type: source, set: all, value: " + source + "}]\n"
          "coupling: {thermal_every_steps: 5, exchanges: [{type: thermal-expansion}]}\n"
          "time: {end: 2.0e-4}\n"
          "output: {frames: false, checkpoint: false, history_every_steps: 0}\n";
 }
 
-// Runs the case with a uniform source heating the block by kRise over kEnd.
 Simulation& runHeated(Simulation& sim, const std::string& name) {
-  auto& q = sim.scene().bodies[0]->fields.require<Real>("heat_source", "test");
-  for (auto& v : q) v = kRho * kC * kRise / kEnd;  // W/m^3
-  tlsph::testing::runQuietly(sim, "tlsph_expansion_" + name);
+  tlsph::testing::runQuietly(sim, "expansion_" + name);
   return sim;
 }
 
