@@ -23,8 +23,9 @@ TEST(Help, EveryReferenceResolves) {
 // Defaults are YAML text read only when a key is absent: each must parse as its key's type, or a
 // case that leaves the key out would fail at run time.
 TEST(Help, EveryDefaultParsesAsItsType) {
-  for (const auto& e : HelpIndex::instance().entries())
-    for (const auto& p : e.schema().params()) {
+  for (const auto& e : HelpIndex::instance().entries()) {
+    const Schema schema = e.schema();  // a named copy: the loop must not range over a temporary
+    for (const auto& p : schema.params()) {
       if (!p.defaultText) continue;
       const YAML::Node n = YAML::Load(*p.defaultText);
       const std::string where = e.name + "." + p.key + " default '" + *p.defaultText + "'";
@@ -39,10 +40,13 @@ TEST(Help, EveryDefaultParsesAsItsType) {
         case ParamType::Section: EXPECT_TRUE(n.IsMap()) << where; break;
       }
     }
+  }
 }
 
 TEST(Help, EveryKeyIsDocumented) {
-  for (const auto& e : HelpIndex::instance().entries())
-    for (const auto& p : e.schema().params())
+  for (const auto& e : HelpIndex::instance().entries()) {
+    const Schema schema = e.schema();
+    for (const auto& p : schema.params())
       EXPECT_FALSE(p.doc.empty()) << e.name << "." << p.key << " has no documentation";
+  }
 }
