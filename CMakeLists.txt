@@ -69,11 +69,10 @@ endif()
 add_executable(tlsph app/main.cpp)
 target_link_libraries(tlsph PRIVATE tlsph_lib CLI11::CLI11)
 
-if(TLSPH_FUZZ)
+enable_testing()
+if(TLSPH_FUZZ OR TLSPH_ASAN_TESTS)
   add_subdirectory(tools/fuzz)
 endif()
-
-enable_testing()
 add_subdirectory(tests)
 if(TLSPH_BUILD_BENCH)
   find_package(benchmark QUIET)
