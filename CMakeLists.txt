@@ -15,6 +15,14 @@ option(TLSPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(TLSPH_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
 option(TLSPH_FUZZ "Build the libFuzzer targets (clang)" OFF)
 option(TLSPH_ASAN_TESTS "Also build and run the unit tests under ASan + UBSan" ON)
+# The build machine is the machine that runs (a source build): let the compiler use its vector
+# units and FMA. bench/README.md gives the measured gain.
+option(TLSPH_NATIVE "Compile for the build machine's instruction set (-march=native)" ON)
+if(TLSPH_NATIVE)
+  # AVX-512 off: GCC 12 warns falsely (maybe-uninitialized) inside its AVX-512 intrinsics that
+  # Eigen uses, and on this AMD EPYC the 512-bit units are double-pumped 256-bit ones anyway.
+  add_compile_options(-march=native -mno-avx512f)
+endif()
 set(TLSPH_ASAN_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer
     -fno-sanitize-recover=undefined)
 if(TLSPH_FUZZ)

@@ -46,6 +46,7 @@ void checkOverlap(const ParticleCloud& cloud, Real spacing, const Input& where) 
 }  // namespace
 
 Simulation::Simulation(const Input& root) {
+  const auto setupStart = std::chrono::steady_clock::now();
   case_ = root.validated(caseSchema());
   caseName_ = std::filesystem::path(root.file()).stem().string();
   buildMaterialsAndBodies(case_);
@@ -77,6 +78,8 @@ Simulation::Simulation(const Input& root) {
   // Validate the output section now, so that a bad key stops the run before anything is written.
   output_ = case_.section("output");
   output_.validated(OutputManager::schema());
+  setupSeconds_ =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - setupStart).count();
 }
 
 Simulation::~Simulation() = default;
@@ -246,8 +249,11 @@ nlohmann::json Simulation::run(const RunOptions& options) {
     out.resume(of("output"), scene_);
   }
   const auto wallStart = std::chrono::steady_clock::now();
+  // The run's wall time includes this process's set-up (particles, neighbour graph, correction
+  // matrices, modules): it is part of what a user waits for.
   auto wall = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+    return setupSeconds_ +
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
   };
   for (const auto& m : modules_)
     out.addModuleState(m->name(), [&m] {
@@ -288,6 +294,7 @@ nlohmann::json Simulation::run(const RunOptions& options) {
     summary["steps"] = scene_.step;
     summary["simulated_time_s"] = scene_.time;
     summary["wall_time_s"] = previousWall + wall();
+    summary["setup_time_s"] = setupSeconds_;
     if (restart) {
       summary["restarted_from_step"] = static_cast<long>(restarts.back());
       std::vector<long> steps;

@@ -65,6 +65,7 @@ class Simulation {
   std::vector<std::unique_ptr<Metric>> metrics_;
   Input output_;
   Real startTime_, endTime_;
+  double setupSeconds_ = 0.0;  // wall time of the constructor: bodies, graphs, modules (s)
   long maxSteps_;
   Real progressInterval_;
 };

@@ -2,6 +2,8 @@
 //   sigma_y = (A + B ep^n) (1 + C ln(max(epdot/epdot0, 1))) (1 - Tstar^m),
 //   Tstar = clamp((T - Tref)/(Tmelt - Tref), 0, 1).
 #include <algorithm>
+#include <atomic>
+#include <cstdint>
 #include <cmath>
 
 #include "physics/mechanics/flow_stress.hpp"
@@ -49,17 +51,33 @@ class JohnsonCookFlowStress : public FlowStress {
       rate = 1.0 + C_ * std::log(epdot / rate0_);
       dRate = C_ / epdot;
     }
-    // Thermal term.
-    Real thermal = 1.0;
-    if (T > Tref_) {
-      const Real Tstar = std::min(1.0, (T - Tref_) / (Tmelt_ - Tref_));
-      thermal = 1.0 - std::pow(Tstar, m_);
+    // Thermal term. The return mapping evaluates the law several times at one temperature: the
+    // last factor is kept per thread (a pow is ~1/3 of the cost of an evaluation).
+    // Keyed by a per-instance id, not the address: a new law may reuse a freed one's address.
+    struct Memo {
+      std::uint64_t owner;
+      Real T, factor;
+    };
+    thread_local Memo memo{0, 0.0, 1.0};
+    if (memo.owner != id_ || memo.T != T) {
+      Real thermal = 1.0;
+      if (T > Tref_) {
+        const Real Tstar = std::min(1.0, (T - Tref_) / (Tmelt_ - Tref_));
+        thermal = 1.0 - std::pow(Tstar, m_);
+      }
+      memo = Memo{id_, T, thermal};
     }
+    const Real thermal = memo.factor;
     return Value{strain * rate * thermal, dStrain * rate * thermal, strain * dRate * thermal};
   }
 
  private:
+  static std::uint64_t nextId() {
+    static std::atomic<std::uint64_t> counter{0};
+    return ++counter;  // ids start at 1; 0 marks an empty memo
+  }
   Real A_, B_, n_, C_, rate0_, m_, Tref_, Tmelt_;
+  std::uint64_t id_ = nextId();
 };
 
 }  // namespace

@@ -1,0 +1,148 @@
+// Cost of the mechanics per-pair loops on the Taylor impact rod (cylinder of radius 3.8 mm and
+// length 25.4 mm, h = 1.2 dr, Wendland C2): the deformation gradient pass (F and Fdot), the
+// force pass (stress, + hourglass, + artificial viscosity) and the per-particle stress update
+// (Johnson-Cook, radial return), at three resolutions (spacing 0.51 mm: 8600 particles, the
+// default case; 0.24 mm: 85k; 0.11 mm: 0.9M) to show the cost per particle stays flat.
+//   OMP_NUM_THREADS=1 ./build/bench/bench_pair_loops --benchmark_repetitions=5 \
+//       --benchmark_report_aggregates_only
+// Counters: per_particle and per_pair in seconds (directed pairs of the graph).
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+#include <random>
+
+#include "framework/body.hpp"
+#include "framework/geometry.hpp"
+#include "physics/mechanics/deformation_gradient.hpp"
+#include "physics/mechanics/internal_force.hpp"
+#include "physics/mechanics/mechanical_material.hpp"
+#include "physics/mechanics/stress_update.hpp"
+
+using namespace tlsph;
+
+namespace {
+
+Input yaml(const std::string& text, const std::string& path = "bench") {
+  return Input(YAML::Load(text), std::make_shared<InputSource>(InputSource{"<bench>", {}}), path);
+}
+
+// Bodies are cached per spacing: building the 0.9M-particle rod takes seconds.
+Body& rod(int spacingMicrons) {
+  static std::map<int, std::unique_ptr<Body>> cache;
+  auto& body = cache[spacingMicrons];
+  if (!body) {
+    const Real dr = spacingMicrons * 1e-6;
+    auto geometry = GeometryRegistry::instance().create(
+        yaml("{type: cylinder, base: [0, 0, 0], axis: [0, 0, 1], radius: 3.8e-3, "
+             "length: 25.4e-3}"));
+    Input material =
+        yaml("{name: armco-iron, density: 7870, elastic: {youngs_modulus: 207.0e+9, "
+             "poisson_ratio: 0.29}, flow_stress: {type: johnson-cook, A: 175.0e+6, B: 380.0e+6, "
+             "n: 0.32, C: 0.06, m: 0.55, reference_temperature: 293.0, melt_temperature: 1811}}",
+             "material")
+            .validated(Body::materialSchema());
+    body = std::make_unique<Body>("rod", geometry->fill(dr), dr, 1.2, KernelType::WendlandC2,
+                                  material, 293.0);
+    body->buildReference();
+  }
+  return *body;
+}
+
+void counters(benchmark::State& state, const Body& body) {
+  const double n = static_cast<double>(body.size());
+  const double pairs = static_cast<double>(body.graph().numPairs());
+  state.counters["particles"] = n;
+  state.counters["per_particle"] = benchmark::Counter(
+      n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["per_pair"] = benchmark::Counter(
+      pairs, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// A deformed state: a homogeneous compression with a small random perturbation.
+struct State {
+  std::vector<Vec3> x, v;
+  std::vector<Mat3> F, B;
+  std::vector<Real> mass, c, rho, M;
+  explicit State(const Body& body) {
+    const std::size_t n = body.size();
+    std::mt19937 gen(2);
+    std::uniform_real_distribution<Real> u(-1.0, 1.0);
+    x = body.X();
+    v.resize(n);
+    F.assign(n, Mat3::Identity());
+    B.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      x[i] = Vec3(1.05 * x[i].x(), 1.05 * x[i].y(), 0.9 * x[i].z()) +
+             1e-3 * body.spacing() * Vec3(u(gen), u(gen), u(gen));
+      v[i] = Vec3(u(gen), u(gen), -221.0 + u(gen));
+      F[i].diagonal() << 1.05, 1.05, 0.9;
+      B[i] = 1e-3 * Mat3::Random();
+    }
+    mass = body.m();
+    c.assign(n, 5000.0);
+    rho.assign(n, 7870.0);
+    M.assign(n, 2e11);
+  }
+};
+
+void BM_DeformationGradient(benchmark::State& state) {
+  const Body& body = rod(static_cast<int>(state.range(0)));
+  const State s(body);
+  const DeformationGradient kinematics(body);
+  const Index n = static_cast<Index>(body.size());
+  std::vector<Mat3> F(n), Fdot(n);
+  for (auto _ : state) {
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i) kinematics.evaluate(body.graph(), i, s.x, s.v, F[i], Fdot[i]);
+    benchmark::DoNotOptimize(F.data());
+  }
+  counters(state, body);
+}
+BENCHMARK(BM_DeformationGradient)->Arg(510)->Arg(240)->Arg(110)->Unit(benchmark::kMillisecond);
+
+// range(1): 0 stress only, 1 stress + hourglass, 2 stress + hourglass + viscosity (production).
+void BM_ForceLoop(benchmark::State& state) {
+  const Body& body = rod(static_cast<int>(state.range(0)));
+  const State s(body);
+  const int terms = static_cast<int>(state.range(1));
+  const InternalForce force(body, HourglassControl(body, terms >= 1 ? 10.0 : 0.0),
+                            ArtificialViscosity(body, terms >= 2 ? 0.1 : 0.0, 0.0));
+  ParticleForces out;
+  out.resize(body.size());
+  const ForceState fs{s.x, s.v, s.F, s.B, s.mass, s.c, s.rho, s.M};
+  for (auto _ : state) {
+    force.compute(body, fs, out);
+    benchmark::DoNotOptimize(out.total.data());
+  }
+  counters(state, body);
+}
+BENCHMARK(BM_ForceLoop)
+    ->Args({510, 0})->Args({510, 1})->Args({510, 2})->Args({240, 2})->Args({110, 2})
+    ->Unit(benchmark::kMillisecond);
+
+// The stress update of a particle flowing plastically at ~1e5 /s (the Taylor impact face).
+void BM_StressUpdatePlastic(benchmark::State& state) {
+  const Body& body = rod(510);
+  const MechanicalMaterial material = MechanicalMaterial::fromBody(body);
+  const StressUpdate update(material);
+  const Real dt = 2.5e-8;
+  Mat3 Fdot = Mat3::Zero();
+  Fdot.diagonal() << 0.5e5, 0.5e5, -1e5;
+  const Index n = static_cast<Index>(body.size());
+  std::vector<MaterialPoint> points(n, MaterialPoint{Mat3::Zero(), 0.1, 1.0, 0.0, 0.0});
+  Mat3 F0 = Mat3::Identity(), F1 = F0 + dt * Fdot;
+  for (auto _ : state) {
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i) {
+      MaterialPoint mp = points[i];
+      benchmark::DoNotOptimize(update.advance(mp, F0, F1, Fdot, dt, 293.0 + i * 1e-3, 0.0));
+    }
+  }
+  counters(state, body);
+}
+BENCHMARK(BM_StressUpdatePlastic)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
