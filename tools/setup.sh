@@ -12,7 +12,7 @@ packages=(
   libsundials-dev libeigen3-dev libhdf5-dev libvtk9-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3 python3-numpy python3-matplotlib
+  python3 python3-numpy python3-matplotlib python3-yaml
 )
 missing=()
 for p in "${packages[@]}"; do

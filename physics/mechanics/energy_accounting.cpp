@@ -1,6 +1,7 @@
 #include "physics/mechanics/energy_accounting.hpp"
 
 #include <cmath>
+#include <sstream>
 
 namespace tlsph {
 
@@ -39,6 +40,17 @@ nlohmann::json EnergyAccount::summary() const {
   j["integration_defect_J"] = integrationDefect;
   j["balance_error"] = balanceError();
   return j;
+}
+
+std::string EnergyGuard::describe(const EnergyAccount& e) const {
+  std::ostringstream os;
+  os.precision(4);
+  os << "energy balance error " << e.balanceError() << " > bound " << bound
+     << " (mechanics.energy_error_bound): kinetic " << e.kinetic << " J + internal " << e.internal
+     << " J + hourglass " << e.hourglass << " J + viscous " << e.viscous << " J + contact "
+     << e.contact << " J against the input " << e.input() << " J (largest so far " << e.maxInput
+     << " J)";
+  return os.str();
 }
 
 }  // namespace tlsph

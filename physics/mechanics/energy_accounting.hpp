@@ -14,8 +14,15 @@
 // separately, and imbalance() - integrationDefect is zero to round-off exactly when the forces
 // are the derivative of the discrete energy the stress update integrates: the sharp test of
 // the force/stress consistency.
+// The energy guard (EnergyGuard): a stable run keeps the balance error at the level of the
+// O(dt^2) integration defect (the Taylor impact: 0.3 %); an unstable one creates energy from
+// nothing and the error grows without bound. The guard stops the run once the error exceeds
+// `bound` (default 5 %, mechanics.energy_error_bound) after `warmupSteps` steps, when the scale
+// (the largest input so far) may still be round-off (a body at rest that a tool starts to press).
 // Kinetic energy uses the inertial (mass-scaled) masses: with mass scaling the run conserves
 // that energy, and kinetic_internal_ratio shows whether it stays small in quasi-static runs.
+#include <string>
+
 #include <nlohmann/json.hpp>
 
 #include "framework/history.hpp"
@@ -40,6 +47,16 @@ struct EnergyAccount {
 
   void record(HistoryRow& row) const;
   nlohmann::json summary() const;
+};
+
+struct EnergyGuard {
+  Real bound = 0.05;       // largest balance error of a stable run (0: no guard)
+  long warmupSteps = 50;   // steps before the guard applies
+  bool violated(const EnergyAccount& e, long steps) const {
+    return bound > 0.0 && steps >= warmupSteps && e.balanceError() > bound;
+  }
+  // "energy balance error 0.31 > bound 0.05 (kinetic ... J, internal ... J, ...)" for messages.
+  std::string describe(const EnergyAccount& e) const;
 };
 
 }  // namespace tlsph

@@ -109,6 +109,10 @@ Schema MechanicsModule::schema() {
       .defaultValue(0.5).nonNegative();
   s.real("contact_damping", "1", "normal contact damping, as a fraction of critical")
       .defaultValue(0.0).nonNegative().atMost(1.0);
+  s.real("energy_error_bound", "1",
+         "energy balance error (fraction of the largest energy input) beyond which the run "
+         "stops as unstable, checked after the first 50 steps; 0 switches the guard off")
+      .defaultValue(0.05).nonNegative();
   s.sectionList("boundary_conditions",
                 "prescribed velocities of particle sets (body, set, vx/vy/vz, velocity or fixed)")
       .defaultValue("[]").documentedBy("velocity-bc");
@@ -129,6 +133,7 @@ MechanicsModule::MechanicsModule(const Input& in, Scene& scene)
   contact_.penalty = in.real("contact_penalty");
   contact_.gap = in.real("contact_gap");
   contact_.damping = in.real("contact_damping");
+  energyGuard_.bound = in.real("energy_error_bound");
 
   std::vector<Body*> selected;
   const std::string names = in.string("bodies");
@@ -445,6 +450,13 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
 }
 
 void MechanicsModule::checkState(const Scene& scene) const {
+  auto stiffnessHint = [this] {  // built only when a check fails
+    std::ostringstream hint;
+    hint << "the explicit step is probably too large (reduce cfl, now " << cfl_
+         << "), or the hourglass/contact penalty too stiff (hourglass_coefficient "
+         << hourglassAlpha_ << ", contact_penalty " << contact_.penalty << ")";
+    return hint.str();
+  };
   for (const auto& bp : bodies_) {
     const BodyState& b = *bp;
     const Body& body = *b.body;
@@ -469,13 +481,29 @@ void MechanicsModule::checkState(const Scene& scene) const {
       os << "Cauchy stress is not finite";
     else
       os << "the particle is inverted (jacobian J = " << (*b.J)[i] << " <= 0)";
-    os << ". Hint: the explicit step is probably too large (reduce cfl, now " << cfl_
-       << "), or the hourglass/contact penalty too stiff (hourglass_coefficient "
-       << hourglassAlpha_ << ", contact_penalty " << contact_.penalty
-       << "); a very distorted region may need a finer resolution or more artificial "
+    os << ". Hint: " << stiffnessHint()
+       << "; a very distorted region may need a finer resolution or more artificial "
           "viscosity.";
     throw InstabilityError(os.str());
   }
+  if (!energyGuard_.violated(energy_, steps_)) return;
+  // Energy created from nothing shows first where the particles move fastest: name that one.
+  const BodyState* fastest = nullptr;
+  Index at = 0;
+  Real vmax = -1.0;
+  for (const auto& bp : bodies_)
+    for (Index i = 0; i < static_cast<Index>(bp->body->size()); ++i)
+      if ((*bp->v)[i].norm() > vmax) vmax = (*bp->v)[i].norm(), fastest = bp.get(), at = i;
+  std::ostringstream os;
+  os << "step " << scene.step << " (t = " << scene.time << " s): "
+     << energyGuard_.describe(energy_);
+  if (fastest)
+    os << "; fastest particle: body '" << fastest->body->name() << "', particle " << at
+       << " at X = (" << fastest->body->X()[at].transpose() << ") m, quantity speed " << vmax
+       << " m/s";
+  os << ". Hint: energy grows without a source: " << stiffnessHint()
+     << ". Raise energy_error_bound only if the imbalance is understood.";
+  throw InstabilityError(os.str());
 }
 
 void MechanicsModule::recordHistory(const Scene& scene, HistoryRow& row) const {

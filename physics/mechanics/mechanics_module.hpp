@@ -83,6 +83,7 @@ class MechanicsModule : public Module {
   ContactParameters contact_;
   std::vector<std::unique_ptr<BodyState>> bodies_;
   EnergyAccount energy_;
+  EnergyGuard energyGuard_;
   std::vector<Vec3> toolSumPrev_;  // per tool: contact force on the bodies at the last step
   std::vector<Vec3> toolSumNow_;   // per tool: the same at this step
   long steps_ = 0;

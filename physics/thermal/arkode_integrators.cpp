@@ -465,6 +465,7 @@ class ArkodeDirkIntegrator : public ArkStepIntegrator {
   }
   explicit ArkodeDirkIntegrator(const Input& in) : ArkStepIntegrator(in, false) {}
   std::string name() const override { return "arkode-dirk"; }
+  bool unconditionallyStable() const override { return true; }
 };
 
 class ArkodeImexIntegrator : public ArkStepIntegrator {
@@ -479,6 +480,7 @@ class ArkodeImexIntegrator : public ArkStepIntegrator {
   }
   explicit ArkodeImexIntegrator(const Input& in) : ArkStepIntegrator(in, true) {}
   std::string name() const override { return "arkode-imex"; }
+  bool unconditionallyStable() const override { return true; }  // conduction is implicit
 };
 
 }  // namespace

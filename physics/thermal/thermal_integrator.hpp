@@ -69,6 +69,9 @@ class ThermalIntegrator {
   virtual void problemChanged() {}
   virtual IntegratorStats stats() const = 0;
   virtual nlohmann::json summary() const;
+  // True when the method is stable at any step on the stiff (conduction) part: the implicit
+  // integrators. The thermal module's range guard words its hint by it.
+  virtual bool unconditionallyStable() const { return false; }
   // Restart state (step size, history, statistics), saved by the thermal module under
   // "integrator."; see Module::saveState. Called between windows only.
   virtual void saveState(ModuleArrays& state) const {}

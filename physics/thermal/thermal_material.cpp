@@ -70,6 +70,7 @@ Real TemperatureTable::operator()(Real T) const {
 }
 
 Real TemperatureTable::maxValue() const { return *std::max_element(v_.begin(), v_.end()); }
+Real TemperatureTable::minValue() const { return *std::min_element(v_.begin(), v_.end()); }
 
 ThermalMaterial::ThermalMaterial(const Input& in)
     : expansion_(in.real("expansion")), taylorQuinney_(in.real("taylor_quinney")) {

@@ -20,6 +20,7 @@ class TemperatureTable {
   Real operator()(Real T) const;
   bool constant() const { return v_.size() == 1; }
   Real maxValue() const;
+  Real minValue() const;
 
  private:
   std::vector<Real> T_, v_;
@@ -43,6 +44,7 @@ class ThermalMaterial {
     return conductivity_.constant() && specificHeat_.constant();
   }
   Real maxConductivity() const { return conductivity_.maxValue(); }
+  Real minSpecificHeat() const { return specificHeat_.minValue(); }
 
  private:
   TemperatureTable conductivity_, specificHeat_;

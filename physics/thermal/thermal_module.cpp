@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 
@@ -20,15 +21,22 @@ Schema ThermalModule::schema() {
            "condition says otherwise.");
   s.section("integrator",
             "time integrator of the temperature ODE, e.g. {type: arkode-dirk, rtol: 1e-6, "
-            "atol: 1e-8}; one of arkode-dirk, arkode-imex, arkode-erk, forward-euler")
+            "atol: 1e-8}; one of arkode-dirk, arkode-imex, arkode-erk, forward-euler, auto "
+            "(picks arkode-erk or arkode-dirk from the stiffness ratio)")
       .defaultValue("{type: arkode-dirk}").documentedBy("thermal-integrator");
+  s.real("overshoot_tolerance", "1",
+         "a temperature outside the physical range (initial, boundary and tool temperatures "
+         "widened by the heat put in) by more than this fraction of the range stops the run "
+         "as unstable; 0 allows no overshoot")
+      .defaultValue(0.05).nonNegative();
   s.sectionList("boundary_conditions",
                 "list of {type: temperature | flux | convection | contact, body, set, ...}")
       .defaultValue("[]").documentedBy("thermal-bc-temperature");
   return s;
 }
 
-ThermalModule::ThermalModule(const Input& in, Scene& scene) {
+ThermalModule::ThermalModule(const Input& in, Scene& scene)
+    : overshootTolerance_(in.real("overshoot_tolerance")) {
   integrator_ = ThermalIntegratorRegistry::instance().create(in.section("integrator"));
   for (auto& b : scene.bodies) {
     if (!b->material().has("thermal")) continue;
@@ -233,12 +241,56 @@ void ThermalModule::advance(Scene& scene, Real t, Real dt) {
     for (std::size_t i = 0; i < tb.body->size(); ++i)
       if (tb.prescribed[i]) state_[tb.offset + i] = tb.prescribedValue[i];
   lastStableStep_ = explicitStableStep(state_.data());
+  lastWindow_ = dt;
+  if (lastStableStep_ > 0.0) maxRatio_ = std::max(maxRatio_, dt / lastStableStep_);
+  updatePhysicalRange(dt);
   integrator_->advance(*this, t, dt, state_);
   scatter(state_);
   // heat_source is the sum of what the exchanges added for this window: consumed, it starts the
   // next window at zero, so several sources (plastic, friction, user) can each add their part.
   for (ThermalBody& tb : bodies_) std::fill(tb.heatSource->begin(), tb.heatSource->end(), 0.0);
   ++windows_;
+}
+
+void ThermalModule::updatePhysicalRange(Real window) {
+  if (!range_.set) {
+    range_.set = true;
+    initialHeat_ = heatContent();
+    range_.dataLow = std::numeric_limits<Real>::infinity();
+    range_.dataHigh = -range_.dataLow;
+    auto include = [&](Real T) {
+      range_.dataLow = std::min(range_.dataLow, T);
+      range_.dataHigh = std::max(range_.dataHigh, T);
+    };
+    for (Real T : state_) include(T);  // initial and prescribed temperatures
+    for (const ThermalBoundaryCondition& bc : bcs_) {
+      if (bc.kind == ThermalBoundaryCondition::Kind::Convection) include(bc.ambient);
+      if (bc.kind == ThermalBoundaryCondition::Kind::Contact) include(bc.tool->temperature());
+    }
+  } else {
+    // A temperature set from outside between windows (a test, a user exchange) is data; one
+    // that the module itself left outside the band was stopped by checkState already.
+    const Real tol = range_.tolerance(overshootTolerance_);
+    for (Real T : state_) {
+      if (T < range_.low() - tol) range_.dataLow -= range_.low() - T;
+      if (T > range_.high() + tol) range_.dataHigh += T - range_.high();
+    }
+  }
+  // The heat the window puts in: the sources are constant over it (the exchanges set them).
+  Real up = 0.0, down = 0.0;  // K/s
+  for (const ThermalBody& tb : bodies_) {
+    const Real cmin = tb.material.minSpecificHeat();
+    const auto& V = tb.body->V();
+    const auto& m = tb.body->m();
+    const auto& source = *tb.heatSource;
+    for (std::size_t i = 0; i < tb.body->size(); ++i) {
+      const Real rate = (V[i] * source[i] + tb.flux[i]) / (m[i] * cmin);
+      up = std::max(up, rate);
+      down = std::max(down, -rate);
+    }
+  }
+  range_.rise += window * up;
+  range_.drop += window * down;
 }
 
 void ThermalModule::evaluate(const Real* T, Real* dTdt, int parts) {
@@ -423,17 +475,41 @@ std::string ThermalModule::describe(std::size_t k) const {
 }
 
 void ThermalModule::checkState(const Scene& scene) const {
+  const Real tol = range_.tolerance(overshootTolerance_);
   for (const ThermalBody& tb : bodies_)
     for (std::size_t i = 0; i < tb.body->size(); ++i) {
       const Real T = (*tb.temperature)[i];
-      if (!std::isfinite(T) || T <= 0.0) {
-        std::ostringstream os;
-        os << "thermal: at step " << scene.step << " (t = " << scene.time << " s) "
-           << describe(tb.offset + i) << " = " << T
-           << " K is not a positive finite temperature. With forward-euler or arkode-erk, "
-              "the step is probably beyond the stability limit: use arkode-dirk.";
-        throw InstabilityError(os.str());
+      const bool finite = std::isfinite(T) && T > 0.0;
+      if (finite && (!range_.set || (T >= range_.low() - tol && T <= range_.high() + tol)))
+        continue;
+      std::ostringstream os;
+      os << "thermal: at step " << scene.step << " (t = " << scene.time << " s) "
+         << describe(tb.offset + i) << " = " << T << " K ";
+      if (!finite) {
+        os << "is not a positive finite temperature";
+      } else {
+        os << "is outside the physical range [" << range_.low() << ", " << range_.high()
+           << "] K (initial and boundary temperatures [" << range_.dataLow << ", "
+           << range_.dataHigh << "] K, widened by the heat put in: +" << range_.rise << " K, -"
+           << range_.drop << " K; tolerance " << tol << " K = overshoot_tolerance "
+           << overshootTolerance_ << " of the range)";
       }
+      os << ". Hint: ";
+      const Real ratio = lastStableStep_ > 0.0 ? lastWindow_ / lastStableStep_ : 0.0;
+      std::ostringstream r;
+      r << std::fixed << std::setprecision(ratio < 10.0 ? 1 : 0) << ratio;
+      os.precision(3);
+      if (integrator_->unconditionallyStable())
+        os << "the implicit integrator " << integrator_->name()
+           << " is stable at any window; tighten rtol/atol, or check the boundary conditions "
+              "and heat sources for unphysical values.";
+      else
+        os << "thermal window is " << r.str() << "x the explicit limit (window " << lastWindow_
+           << " s, limit " << lastStableStep_ << " s) with the explicit integrator "
+           << integrator_->name()
+           << (ratio > 1.0 ? ": use arkode-dirk (or integrator: {type: auto})."
+                           : ": check the boundary conditions and heat sources.");
+      throw InstabilityError(os.str());
     }
 }
 
@@ -461,6 +537,9 @@ void ThermalModule::saveState(ModuleArrays& state) const {
   StateWriter w(state);
   w.put("windows", windows_);
   w.put("last_stable_step", lastStableStep_);
+  w.put("last_window", lastWindow_);
+  w.put("range", std::vector<Real>{range_.set ? 1.0 : 0.0, range_.dataLow, range_.dataHigh,
+                                   range_.rise, range_.drop, maxRatio_, initialHeat_});
   ModuleArrays own;
   integrator_->saveState(own);
   for (auto& [name, values] : own) state["integrator." + name] = std::move(values);
@@ -470,6 +549,11 @@ void ThermalModule::restoreState(const ModuleArrays& state) {
   const StateReader r(state, "module 'thermal'");
   windows_ = r.integer("windows");
   lastStableStep_ = r.real("last_stable_step");
+  lastWindow_ = r.real("last_window");
+  const std::vector<Real>& range = r.array("range", 7);
+  range_ = {range[0] != 0.0, range[1], range[2], range[3], range[4]};
+  maxRatio_ = range[5];
+  initialHeat_ = range[6];
   integrator_->restoreState(withPrefix(state, "integrator."));
 }
 
@@ -480,6 +564,11 @@ void ThermalModule::writeSummary(nlohmann::json& summary) const {
   j["explicit_stable_step_s"] = lastStableStep_ > 0.0 ? lastStableStep_ : stableStep(Scene{});
   j["paper_stable_step_estimate_s"] = paperStableStep();
   j["heat_content_J"] = heatContent();
+  // Against the heat put in (plastic, friction, sources): the thermal energy balance.
+  j["heat_content_change_J"] = range_.set ? heatContent() - initialHeat_ : 0.0;
+  j["window_s"] = lastWindow_;
+  j["stiffness_ratio"] = maxRatio_;  // the largest window / explicit limit of the run
+  j["physical_range_K"] = {range_.low(), range_.high()};
   for (const ThermalBody& tb : bodies_) {
     nlohmann::json& b = j["bodies"][tb.body->name()];
     b["surface_particles"] = tb.surface.indices.size();

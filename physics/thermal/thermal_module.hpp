@@ -96,6 +96,28 @@ class ThermalModule : public Module, public ThermalRhs {
   void gather(std::vector<Real>& T) const;
   void scatter(const std::vector<Real>& T);
   Real paperStableStep() const;
+  void updatePhysicalRange(Real window);
+
+  // The physical range guard (checkState): every temperature must stay within the range of
+  // the data (initial, prescribed, ambient and tool temperatures, the range at the first
+  // window) widened by the heat put in since: per window, max_i (source power)_i / (m_i c_min)
+  // times the window, up (heating) and down (cooling flux), a comparison-principle bound of the
+  // conduction equation. The conduction operator is second order and not an M-matrix, so a
+  // stable run may overshoot slightly (measured: none on the slab with a step start); the
+  // tolerance overshoot_tolerance * range allows for that. An explicit integrator beyond its
+  // limit grows geometrically, so the tolerance only decides how many windows early it stops.
+  // The material table range is not used: tables are held constant beyond their ends by
+  // design (thermal_material.hpp), and leaving them is a modelling matter, not an instability.
+  struct PhysicalRange {
+    bool set = false;
+    Real dataLow = 0.0, dataHigh = 0.0;  // K: the data at the first window
+    Real rise = 0.0, drop = 0.0;         // K: widening by the heat put in (taken out) so far
+    Real low() const { return dataLow - drop; }
+    Real high() const { return dataHigh + rise; }
+    Real tolerance(Real fraction) const {
+      return fraction * (high() - low()) + 1e-9 * std::abs(high());
+    }
+  };
 
   std::vector<ThermalBody> bodies_;
   std::vector<Input> bcInputs_;
@@ -107,6 +129,11 @@ class ThermalModule : public Module, public ThermalRhs {
   std::vector<Real> state_;
   long windows_ = 0;
   Real lastStableStep_ = 0.0;
+  Real lastWindow_ = 0.0;
+  Real maxRatio_ = 0.0;  // largest window / explicit limit so far
+  Real initialHeat_ = 0.0;  // heat content at the start of the first window (J)
+  Real overshootTolerance_ = 0.05;
+  PhysicalRange range_;
 };
 
 }  // namespace tlsph

@@ -1,0 +1,428 @@
+# The stability suite of issue 7: every entry is a case file of this folder, the overrides that
+# make the stress case, and the verdict expected of it. Run it and write report.md + report.csv:
+#   python3 tools/stability_suite.py            (from the repository root; build/tlsph first)
+#   python3 tools/stability_suite.py --fast --report-dir DIR   (the CI subset, `fast: true`)
+# expect.verdict: stable (exit 0; `error`, a formula over summary.json values v('a.b'), at most
+# max_error; the energy-balance error at most max_energy_error), unstable (exit 4, the
+# diagnosis contains every phrase of `diagnosis`) or rejected (exit 2/3 at set-up, likewise).
+# Bounds are stated with their reason; none was loosened to pass. SI units; errors are
+# fractions (0.01 = 1 %).
+cases:
+  # ---- stiff conduction: copper slab, 0.1 mm, windows of 10, 100, 1000 explicit limits -------
+  # Reference: Fourier series (metric conduction-slab). Bound (issue 7): within 1 % of the range
+  # and of the amplitude left at the end. The spatial error at 81 layers is 0.025 % of the range.
+  - name: copper_slab_arkode_dirk_10x
+    case: copper_slab.yaml
+    set: ["modules.thermal.integrator.type=arkode-dirk", "coupling.window=0.000727"]
+    expect:
+      verdict: stable
+      reference: "Fourier series"
+      error: "max(v('metrics.conduction_slab.error_of_range'), v('metrics.conduction_slab.error_of_amplitude'))"
+      max_error: 0.01
+  - name: copper_slab_arkode_dirk_100x
+    case: copper_slab.yaml
+    set: ["modules.thermal.integrator.type=arkode-dirk", "coupling.window=0.00727"]
+    expect:
+      verdict: stable
+      reference: "Fourier series"
+      error: "max(v('metrics.conduction_slab.error_of_range'), v('metrics.conduction_slab.error_of_amplitude'))"
+      max_error: 0.01
+  - name: copper_slab_arkode_dirk_1000x
+    case: copper_slab.yaml
+    set: ["modules.thermal.integrator.type=arkode-dirk", "coupling.window=0.0727"]
+    fast: true
+    expect:
+      verdict: stable
+      reference: "Fourier series"
+      error: "max(v('metrics.conduction_slab.error_of_range'), v('metrics.conduction_slab.error_of_amplitude'))"
+      max_error: 0.01
+  - name: copper_slab_arkode_imex_10x
+    case: copper_slab.yaml
+    set: ["modules.thermal.integrator.type=arkode-imex", "coupling.window=0.000727"]
+    expect:
+      verdict: stable
+      reference: "Fourier series"
+      error: "max(v('metrics.conduction_slab.error_of_range'), v('metrics.conduction_slab.error_of_amplitude'))"
+      max_error: 0.01
+  - name: copper_slab_arkode_imex_100x
+    case: copper_slab.yaml
+    set: ["modules.thermal.integrator.type=arkode-imex", "coupling.window=0.00727"]
+    fast: true
+    expect:
+      verdict: stable
+      reference: "Fourier series"
+      error: "max(v('metrics.conduction_slab.error_of_range'), v('metrics.conduction_slab.error_of_amplitude'))"
+      max_error: 0.01
+  - name: copper_slab_arkode_imex_1000x
+    case: copper_slab.yaml
+    set: ["modules.thermal.integrator.type=arkode-imex", "coupling.window=0.0727"]
+    expect:
+      verdict: stable
+      reference: "Fourier series"
+      error: "max(v('metrics.conduction_slab.error_of_range'), v('metrics.conduction_slab.error_of_amplitude'))"
+      max_error: 0.01
+  - name: copper_slab_arkode_erk_10x
+    case: copper_slab.yaml
+    set: ["modules.thermal.integrator.type=arkode-erk", "coupling.window=0.000727"]
+    expect:
+      verdict: stable
+      reference: "Fourier series"
+      error: "max(v('metrics.conduction_slab.error_of_range'), v('metrics.conduction_slab.error_of_amplitude'))"
+      max_error: 0.01
+  - name: copper_slab_arkode_erk_100x
+    case: copper_slab.yaml
+    set: ["modules.thermal.integrator.type=arkode-erk", "coupling.window=0.00727"]
+    fast: true
+    expect:
+      verdict: stable
+      reference: "Fourier series"
+      error: "max(v('metrics.conduction_slab.error_of_range'), v('metrics.conduction_slab.error_of_amplitude'))"
+      max_error: 0.01
+  - name: copper_slab_arkode_erk_1000x
+    case: copper_slab.yaml
+    set: ["modules.thermal.integrator.type=arkode-erk", "coupling.window=0.0727"]
+    expect:
+      verdict: stable
+      reference: "Fourier series"
+      error: "max(v('metrics.conduction_slab.error_of_range'), v('metrics.conduction_slab.error_of_amplitude'))"
+      max_error: 0.01
+  - name: copper_slab_forward_euler_10x
+    case: copper_slab.yaml
+    set: ["modules.thermal.integrator.type=forward-euler", "coupling.window=0.000727"]
+    expect:
+      verdict: stable
+      reference: "Fourier series"
+      error: "max(v('metrics.conduction_slab.error_of_range'), v('metrics.conduction_slab.error_of_amplitude'))"
+      max_error: 0.01
+  - name: copper_slab_forward_euler_100x
+    case: copper_slab.yaml
+    set: ["modules.thermal.integrator.type=forward-euler", "coupling.window=0.00727"]
+    fast: true
+    expect:
+      verdict: stable
+      reference: "Fourier series"
+      error: "max(v('metrics.conduction_slab.error_of_range'), v('metrics.conduction_slab.error_of_amplitude'))"
+      max_error: 0.01
+  - name: copper_slab_forward_euler_1000x
+    case: copper_slab.yaml
+    set: ["modules.thermal.integrator.type=forward-euler", "coupling.window=0.0727"]
+    expect:
+      verdict: stable
+      reference: "Fourier series"
+      error: "max(v('metrics.conduction_slab.error_of_range'), v('metrics.conduction_slab.error_of_amplitude'))"
+      max_error: 0.01
+  - name: copper_slab_auto_10x
+    case: copper_slab.yaml
+    set: ["modules.thermal.integrator.type=auto", "coupling.window=0.000727"]
+    expect:
+      verdict: stable
+      reference: "Fourier series"
+      error: "max(v('metrics.conduction_slab.error_of_range'), v('metrics.conduction_slab.error_of_amplitude'))"
+      max_error: 0.01
+  - name: copper_slab_auto_100x
+    case: copper_slab.yaml
+    set: ["modules.thermal.integrator.type=auto", "coupling.window=0.00727"]
+    expect:
+      verdict: stable
+      reference: "Fourier series"
+      error: "max(v('metrics.conduction_slab.error_of_range'), v('metrics.conduction_slab.error_of_amplitude'))"
+      max_error: 0.01
+  - name: copper_slab_auto_1000x
+    case: copper_slab.yaml
+    set: ["modules.thermal.integrator.type=auto", "coupling.window=0.0727"]
+    fast: true
+    expect:
+      verdict: stable
+      reference: "Fourier series"
+      error: "max(v('metrics.conduction_slab.error_of_range'), v('metrics.conduction_slab.error_of_amplitude'))"
+      max_error: 0.01
+  - name: copper_slab_forward_euler_one_step_10x
+    case: copper_slab.yaml
+    set: ["modules.thermal.integrator.type=forward-euler", "modules.thermal.integrator.substep=1.0", "coupling.window=0.000727"]
+    fast: true
+    expect:
+      verdict: unstable
+      diagnosis: ["quantity temperature", "x the explicit limit", "use arkode-dirk"]
+      why: >-
+        forward Euler with one step per window (the paper's scheme) amplifies the highest mode by ~1.8 r - 1 per window
+  - name: copper_slab_forward_euler_one_step_100x
+    case: copper_slab.yaml
+    set: ["modules.thermal.integrator.type=forward-euler", "modules.thermal.integrator.substep=1.0", "coupling.window=0.00727"]
+    expect:
+      verdict: unstable
+      diagnosis: ["quantity temperature", "x the explicit limit", "use arkode-dirk"]
+      why: >-
+        forward Euler with one step per window (the paper's scheme) amplifies the highest mode by ~1.8 r - 1 per window
+  - name: copper_slab_forward_euler_one_step_1000x
+    case: copper_slab.yaml
+    set: ["modules.thermal.integrator.type=forward-euler", "modules.thermal.integrator.substep=1.0", "coupling.window=0.0727"]
+    expect:
+      verdict: unstable
+      diagnosis: ["quantity temperature", "x the explicit limit", "use arkode-dirk"]
+      why: >-
+        forward Euler with one step per window (the paper's scheme) amplifies the highest mode by ~1.8 r - 1 per window
+
+  # ---- stiff coupling: hot compression of AA7075, thermal windows of ~1, ~10, ~100 limits ------
+  # Reference: the thermal energy balance (adiabatic dies: the heat content change equals the
+  # plastic and friction heat). The conduction operator conserves heat to round-off
+  # (conduction_operator.hpp) and a Runge-Kutta step y + h sum b_i f(z_i) keeps linear
+  # invariants whatever the accuracy of its stages: bound 1e-6 for arkode-dirk (measured
+  # 1e-13). arkode-erk (also what auto picks at ~100x) returns a window end that conserves
+  # heat only to its tolerance: 7.8e-6 at rtol 1e-6, 1.5e-8 at rtol 1e-9 (the stage formula
+  # alone is exact, so it is ARKODE's output at the stop time; to be investigated): bound
+  # 100 rtol = 1e-4. Mechanical balance: 1 %.
+  - name: hot_compression_dirk_window_10_steps
+    case: hot_compression.yaml
+    set: ["coupling.thermal_every_steps=10"]
+    expect:
+      verdict: stable
+      reference: "thermal energy balance"
+      error: "abs(v('thermal.heat_content_change_J') / (v('coupling.plastic_heat_J') + v('coupling.friction_heat_J')) - 1)"
+      max_error: 1.0e-6
+      max_energy_error: 0.01
+  - name: hot_compression_dirk_window_100_steps
+    case: hot_compression.yaml
+    set: ["coupling.thermal_every_steps=100"]
+    expect:
+      verdict: stable
+      reference: "thermal energy balance"
+      error: "abs(v('thermal.heat_content_change_J') / (v('coupling.plastic_heat_J') + v('coupling.friction_heat_J')) - 1)"
+      max_error: 1.0e-6
+      max_energy_error: 0.01
+  - name: hot_compression_dirk_window_1000_steps
+    case: hot_compression.yaml
+    set: ["coupling.thermal_every_steps=1000"]
+    fast: true
+    expect:
+      verdict: stable
+      reference: "thermal energy balance"
+      error: "abs(v('thermal.heat_content_change_J') / (v('coupling.plastic_heat_J') + v('coupling.friction_heat_J')) - 1)"
+      max_error: 1.0e-6
+      max_energy_error: 0.01
+  - name: hot_compression_erk_window_1000_steps
+    case: hot_compression.yaml
+    set: ["modules.thermal.integrator={type: arkode-erk}", "coupling.thermal_every_steps=1000"]
+    expect:
+      verdict: stable
+      reference: "thermal energy balance"
+      error: "abs(v('thermal.heat_content_change_J') / (v('coupling.plastic_heat_J') + v('coupling.friction_heat_J')) - 1)"
+      max_error: 1.0e-4
+      max_energy_error: 0.01
+  - name: hot_compression_auto_window_1000_steps
+    case: hot_compression.yaml
+    set: ["modules.thermal.integrator={type: auto}", "coupling.thermal_every_steps=1000"]
+    expect:
+      verdict: stable
+      reference: "thermal energy balance"
+      error: "abs(v('thermal.heat_content_change_J') / (v('coupling.plastic_heat_J') + v('coupling.friction_heat_J')) - 1)"
+      max_error: 1.0e-4
+      max_energy_error: 0.01
+  - name: hot_compression_forward_euler_one_step_window_100_steps
+    case: hot_compression.yaml
+    set: ["modules.thermal.integrator={type: forward-euler, substep: 10.0}", "coupling.thermal_every_steps=100"]
+    expect:
+      verdict: unstable
+      diagnosis: ["quantity temperature", "x the explicit limit", "use arkode-dirk"]
+  - name: hot_compression_forward_euler_one_step_window_1000_steps
+    case: hot_compression.yaml
+    set: ["modules.thermal.integrator={type: forward-euler, substep: 10.0}", "coupling.thermal_every_steps=1000"]
+    fast: true
+    expect:
+      verdict: unstable
+      diagnosis: ["quantity temperature", "x the explicit limit", "use arkode-dirk"]
+
+  # ---- extreme impact: Taylor rod, Armco iron ----------------------------------------------------
+  # 221 m/s at 0.75 mm (2720 particles) against the experiment (eq. 73). Bound 5 %: the default
+  # 0.51 mm case is held to 3 % (tests/verification/test_taylor_case.cpp) and the error halves
+  # with the spacing (1.1, 0.75, 0.51 mm: 8.2, 4.1, 2.1 %). The faster impacts at 1.1 mm, with
+  # the energy balance (1 %) as their reference.
+  - name: taylor_221_m_s
+    case: taylor_impact_extreme.yaml
+    set: ["bodies[0].spacing=0.75e-3"]
+    expect:
+      verdict: stable
+      reference: "experiment (Holmquist & Johnson 1991), eq. 73"
+      error: "v('metrics.taylor.error_percent') / 100"
+      max_error: 0.05
+      max_energy_error: 0.01
+  - name: taylor_221_m_s_coarse
+    case: taylor_impact_extreme.yaml
+    fast: true
+    expect:
+      verdict: stable
+      reference: "energy balance"
+      error: "v('mechanics.energy_balance_error')"
+      max_error: 0.01
+      max_energy_error: 0.01
+  - name: taylor_400_m_s
+    case: taylor_impact_extreme.yaml
+    set: ["bodies[0].initial_velocity=[0, 0, -400]"]
+    expect:
+      verdict: stable
+      reference: "energy balance"
+      error: "v('mechanics.energy_balance_error')"
+      max_error: 0.01
+      max_energy_error: 0.01
+  - name: taylor_400_m_s_cfl_0.5
+    case: taylor_impact_extreme.yaml
+    set: ["bodies[0].initial_velocity=[0, 0, -400]", "modules.mechanics.cfl=0.5"]
+    fast: true
+    expect:
+      verdict: unstable
+      diagnosis: ["energy balance error", "reduce cfl"]
+      why: >-
+        the shipped Taylor case runs cfl 0.5, stable at 221 m/s; at 400 m/s the face particles are crushed (plastic strain > 20) and the step is too large
+  - name: taylor_600_m_s
+    case: taylor_impact_extreme.yaml
+    set: ["bodies[0].initial_velocity=[0, 0, -600]"]
+    expect:
+      verdict: unstable
+      diagnosis: ["energy balance error", "fastest particle", "reduce cfl"]
+      why: >-
+        at 600 m/s the method stops at cfl 0.3: energy grows at the crushed face
+  - name: taylor_600_m_s_cfl_0.15
+    case: taylor_impact_extreme.yaml
+    set: ["bodies[0].initial_velocity=[0, 0, -600]", "modules.mechanics.cfl=0.15"]
+    expect:
+      verdict: stable
+      reference: "energy balance"
+      error: "v('mechanics.energy_balance_error')"
+      max_error: 0.01
+      max_energy_error: 0.01
+      why: >-
+        the hint of the 600 m/s stop (reduce cfl) taken: at cfl 0.15 the run completes
+  - name: taylor_tilted_wall_10_deg
+    case: taylor_tilted_wall.yaml
+    expect:
+      verdict: stable
+      reference: "energy balance"
+      error: "v('mechanics.energy_balance_error')"
+      max_error: 0.01
+      max_energy_error: 0.01
+
+  # ---- extreme compression: frictionless upsetting, perfectly plastic -------------------------
+  # Reference: W_p = sigma_y V ln(1/(1-r)) (homogeneous quasi-static flow). Bound 5 %: the run
+  # is quasi-static only approximately (its kinetic energy, in summary.json, is a few % of the
+  # work at 70 % and grows as the block thins).
+  - name: upsetting_70_percent
+    case: upsetting.yaml
+    set: ["time.end=7.56e-4"]
+    fast: true
+    expect:
+      verdict: stable
+      reference: "analytic plastic work sigma_y V ln(1/(1-r))"
+      error: "abs(v('mechanics.energy.plastic_dissipation_J') / (100e6 * 216e-9 * log(1 / (1 - 0.7))) - 1)"
+      max_error: 0.05
+      max_energy_error: 0.01
+  - name: upsetting_85_percent
+    case: upsetting.yaml
+    set: ["time.end=9.18e-4"]
+    expect:
+      verdict: stable
+      reference: "analytic plastic work sigma_y V ln(1/(1-r))"
+      error: "abs(v('mechanics.energy.plastic_dissipation_J') / (100e6 * 216e-9 * log(1 / (1 - 0.85))) - 1)"
+      max_error: 0.05
+      max_energy_error: 0.01
+
+  # ---- tension: bar to 50 % (necking), plate with a hole to 20 % ------------------------------
+  # Reference: the energy balance (1 %).
+  - name: tension_bar_50_percent
+    case: tension_bar.yaml
+    fast: true
+    expect:
+      verdict: stable
+      reference: "energy balance"
+      error: "v('mechanics.energy_balance_error')"
+      max_error: 0.01
+      max_energy_error: 0.01
+  - name: plate_with_hole_20_percent
+    case: plate_with_hole.yaml
+    expect:
+      verdict: stable
+      reference: "energy balance"
+      error: "v('mechanics.energy_balance_error')"
+      max_error: 0.01
+      max_energy_error: 0.01
+
+  # ---- long time: 10^5 steps of elastic vibration -------------------------------------------
+  # Reference: conservation; the drift (balance error) must stay below 0.5 % (issue 7).
+  - name: elastic_vibration_1e5_steps
+    case: elastic_vibration.yaml
+    fast: true
+    expect:
+      verdict: stable
+      reference: "energy conservation"
+      error: "v('mechanics.energy_balance_error')"
+      max_error: 0.005
+      max_energy_error: 0.005
+  - name: elastic_vibration_1e5_steps_cfl_0.3
+    case: elastic_vibration.yaml
+    set: ["modules.mechanics.cfl=0.3"]
+    expect:
+      verdict: unstable
+      diagnosis: ["energy balance error", "reduce cfl"]
+      why: >-
+        at the default cfl 0.3 the hourglass penalty (coefficient 10) is near its explicit limit: the energy error of the time integration grows to the 5 % bound at ~54000 steps
+
+  # ---- near incompressibility, contact stiffness ----------------------------------------------
+  # Reference: conservation of energy, bound 1 % (as every mechanics case; the 0.5 % of issue 7
+  # is the drift of the 10^5-step run above).
+  - name: poisson_0.49_vibration
+    case: elastic_vibration.yaml
+    set: ["materials[0].elastic.poisson_ratio=0.49", "time.max_steps=20000"]
+    fast: true
+    expect:
+      verdict: stable
+      reference: "energy conservation"
+      error: "v('mechanics.energy_balance_error')"
+      max_error: 0.01
+      max_energy_error: 0.01
+  - name: contact_very_soft
+    case: contact_stiffness.yaml
+    set: ["modules.mechanics.contact_penalty=0.01"]
+    fast: true
+    expect:
+      verdict: stable
+      reference: "energy conservation"
+      error: "v('mechanics.energy_balance_error')"
+      max_error: 0.01
+      max_energy_error: 0.01
+  - name: contact_very_stiff
+    case: contact_stiffness.yaml
+    set: ["modules.mechanics.contact_penalty=100"]
+    fast: true
+    expect:
+      verdict: unstable
+      diagnosis: ["energy balance error", "contact_penalty 100"]
+      why: >-
+        the penalty spring needs dt < 2 sqrt(m/k) = 0.2 s/c, the step is 0.36 s/c
+
+  # ---- discretisation extremes ------------------------------------------------------------------
+  # Reference: conservation of energy, bound 1 %. The single layer cannot form a 3D corrected
+  # gradient and must be refused at set-up with the reason.
+  - name: smoothing_1.0_spacings
+    case: elastic_vibration.yaml
+    set: ["bodies[0].smoothing_ratio=1.0", "time.max_steps=20000"]
+    fast: true
+    expect:
+      verdict: stable
+      reference: "energy conservation"
+      error: "v('mechanics.energy_balance_error')"
+      max_error: 0.01
+      max_energy_error: 0.01
+  - name: smoothing_3.0_spacings
+    case: elastic_vibration.yaml
+    set: ["bodies[0].smoothing_ratio=3.0", "time.max_steps=20000"]
+    fast: true
+    expect:
+      verdict: stable
+      reference: "energy conservation"
+      error: "v('mechanics.energy_balance_error')"
+      max_error: 0.01
+      max_energy_error: 0.01
+  - name: one_particle_thick_layer
+    case: thin_layer.yaml
+    fast: true
+    expect:
+      verdict: rejected
+      diagnosis: ["correction matrix", "singular", "body 'layer'"]
