@@ -426,3 +426,45 @@ cases:
     expect:
       verdict: rejected
       diagnosis: ["correction matrix", "singular", "body 'layer'"]
+
+# Shown under the report's table (what the runs say, read from report.csv; wall times are on a
+# shared 2-core machine, one thread).
+notes: |
+  - **Stiff conduction.** At 1000x the explicit limit arkode-dirk is stable and within 0.073 %
+    of the Fourier series (of the amplitude left; 0.025 % of the range), the issue's 1 %
+    requirement. Every stable integrator shows the same error: it is the spatial error of
+    the 81 layers. arkode-erk and forward Euler stay stable at any window because they
+    sub-step (0.73 and 1.1 steps per explicit limit); forward Euler with one step per window
+    (the paper's eq. 63 scheme) is stopped by the range guard in its first window at 10x,
+    100x and 1000x with the hint to use arkode-dirk.
+  - **integrator: auto.** It picks arkode-erk up to 300 limits per window: on this slab the
+    explicit method is the faster one at 10x and 100x, and still in the single window of 1000x
+    (wall times above), where the implicit one spends most of its steps on the start-up
+    transient of the step initial condition. Over ten windows of 1000x DIRK takes 8.0 s and
+    ERK 20.0 s (measured with `tlsph run
+    cases/stability/copper_slab.yaml --set modules.thermal.integrator.type=arkode-dirk --set
+    time.end=0.727`, and arkode-erk), which puts the crossover near 300x.
+  - **Stiff coupling.** The coupled compression with windows of up to ~100 thermal limits is
+    stable with arkode-dirk and conserves heat to 1e-13; arkode-erk conserves it only to its
+    tolerance (7.8e-6 at rtol 1e-6, 1.5e-8 at rtol 1e-9), an effect of ARKODE's output at the
+    stop time still to be explained. Forward Euler with one step per window is stopped as
+    soon as the window passes ~6 limits.
+  - **Extreme impact.** The shipped Taylor case's cfl 0.5 is stable at 221 m/s but not at
+    400 m/s (the energy guard stops it at 31 us, the impact face crushed to plastic strains
+    above 20); at the default cfl 0.3 the 400 m/s impact runs with a 0.013 % energy balance.
+    At 600 m/s cfl 0.3 is stopped too (34 us) and cfl 0.15 runs (balance 0.005 %): the stable
+    cfl falls with the impact speed, which the step's sqrt(smallest stretch) factor does not
+    capture. At 0.75 mm the 221 m/s rod is 4.1 % from the experiment (eq. 73).
+  - **Long time.** 10^5 steps of the free elastic bar drift by 0.15 % at cfl 0.15 (the
+    issue's 0.5 % requirement). At the default cfl 0.3 the same run gains energy until the
+    guard stops it at ~54 000 steps (5 %): the whole imbalance is the integration defect
+    (imbalance minus defect < 1e-14 of the input), i.e. the forces are consistent and the step
+    is too large for the hourglass penalty (coefficient 10) over long times; without hourglass
+    control cfl 0.3 stays within 0.42 %.
+  - **Contact.** Penalty 0.01 bounces elastically; penalty 100 is stopped by the energy guard
+    in the first contact steps, as the spring limit dt < 2 sqrt(m/k) predicts.
+  - **Discretisation.** Smoothing 1.0 and 3.0 spacings run (balance 0.09 % and 0.57 %); a
+    one-particle-thick layer is refused at set-up (singular correction matrix, exit 2).
+  - **Guards not reached by the suite.** NaN/Inf, inverted particles and the collapsing step
+    did not fire in any case: in every unstable run the energy or temperature guard stopped it
+    first (they have their own unit tests).

@@ -50,8 +50,11 @@ std::pair<Real, Real> runMode(Real hourglass, Real v0, Real time) {
   scene.bodies.push_back(makeBody("blk", "{type: box, min: [0, 0, 0], max: [0.005, 0.005, 0.005]}",
                                   0.0005, elasticSteel()));
   Body& b = *scene.bodies[0];
-  auto mech = makeMechanics(scene, "{viscosity_alpha: 0, hourglass_coefficient: " +
-                                       std::to_string(hourglass) + "}");
+  // The pure checkerboard mode puts all the energy into the hourglass penalty's own stiff
+  // oscillation, which the step resolves only coarsely (energy error ~5 %): what is checked
+  // here is the amplitude, so the energy guard (energy_error_bound) is off.
+  auto mech = makeMechanics(scene, "{viscosity_alpha: 0, energy_error_bound: 0, "
+                                   "hourglass_coefficient: " + std::to_string(hourglass) + "}");
   const Checkerboard c = checkerboard(b, 0.0, L);
   const Real dr = b.spacing();
   for (std::size_t i = 0; i < b.size(); ++i) {

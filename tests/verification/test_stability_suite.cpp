@@ -14,7 +14,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -60,41 +59,35 @@ std::vector<Row> readCsv(const fs::path& file) {
   return rows;
 }
 
-class StabilitySuite : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    const fs::path dir = fs::temp_directory_path() / "tlsph_stability_fast";
-    fs::remove_all(dir);
-    // Debian's interpreter, which has python3-yaml (tools/setup.sh); a pyenv python may not.
-    const std::string cmd = std::string("/usr/bin/python3 ") + TLSPH_SOURCE_DIR +
-                            "/tools/stability_suite.py --fast --tlsph " + TLSPH_BINARY +
-                            " --out " + (dir / "runs").string() + " --report-dir " +
-                            (dir / "report").string() + " > " + (dir.string() + ".log") + " 2>&1";
-    const int status = std::system(cmd.c_str());
-    exitCode_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    rows_ = readCsv(dir / "report" / "report.csv");
-    log_ = dir.string() + ".log";
-  }
-  static const Row* find(const std::string& name) {
-    for (const Row& r : rows_)
-      if (r.at("case") == name) return &r;
-    return nullptr;
-  }
-  static int exitCode_;
-  static std::vector<Row> rows_;
-  static std::string log_;
-};
-int StabilitySuite::exitCode_ = -1;
-std::vector<Row> StabilitySuite::rows_;
-std::string StabilitySuite::log_;
+const Row* find(const std::vector<Row>& rows, const std::string& name) {
+  for (const Row& r : rows)
+    if (r.at("case") == name) return &r;
+  return nullptr;
+}
 
-// Requirement: every case of the fast subset shows its expected verdict. Checked from the
-// report's columns, not only from the suite command's own "held": stable -> exit 0 and the
-// error against the reference within the bound stated in suite.yaml; unstable -> exit 4 and a
-// diagnosis with step, particle and a hint; rejected -> exit 2 or 3 with a message.
-TEST_F(StabilitySuite, EveryFastCaseHoldsItsExpectedVerdict) {
-  ASSERT_GE(rows_.size(), 15u) << "see " << log_;
-  for (const Row& r : rows_) {
+// One test, not three: ctest runs every TEST as its own process, and the subset (about a
+// minute) must run once. Requirements:
+//  1. every case of the fast subset shows its expected verdict, checked from the report's
+//     columns and not only from the suite command's own "held": stable -> exit 0 and the error
+//     against the reference within the bound stated in suite.yaml; unstable -> exit 4 and a
+//     diagnosis with step, particle and a hint; rejected -> exit 2 or 3 with a message;
+//  2. (issue 7) implicit thermal integration stable and within 1 % of the Fourier series (of
+//     the range and of the amplitude left) at 1000x the explicit limit;
+//  3. (issue 7) the energy drift of the 10^5-step elastic run under 0.5 %.
+TEST(StabilitySuite, FastSubsetHoldsEveryVerdict) {
+  const fs::path dir = fs::temp_directory_path() / "tlsph_stability_fast";
+  fs::remove_all(dir);
+  const std::string log = dir.string() + ".log";
+  // Debian's interpreter, which has python3-yaml (tools/setup.sh); a pyenv python may not.
+  const std::string cmd = std::string("/usr/bin/python3 ") + TLSPH_SOURCE_DIR +
+                          "/tools/stability_suite.py --fast --tlsph " + TLSPH_BINARY + " --out " +
+                          (dir / "runs").string() + " --report-dir " + (dir / "report").string() +
+                          " > " + log + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  const std::vector<Row> rows = readCsv(dir / "report" / "report.csv");
+  ASSERT_GE(rows.size(), 15u) << "see " << log;
+
+  for (const Row& r : rows) {
     const std::string& name = r.at("case");
     const std::string& expected = r.at("expected");
     const int code = std::stoi(r.at("exit_code"));
@@ -114,26 +107,19 @@ TEST_F(StabilitySuite, EveryFastCaseHoldsItsExpectedVerdict) {
       EXPECT_FALSE(r.at("diagnosis").empty()) << name;
     }
   }
-  EXPECT_EQ(exitCode_, 0) << "see " << log_;
-}
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "see " << log;
 
-// Requirement (issue 7): implicit thermal integration stable and within 1 % of the reference
-// (the Fourier series; of the range and of the amplitude left) at 1000x the explicit limit.
-TEST_F(StabilitySuite, ImplicitThermalWithinOnePercentAtThousandTimesTheLimit) {
-  const Row* r = find("copper_slab_arkode_dirk_1000x");
-  ASSERT_NE(r, nullptr) << "see " << log_;
-  EXPECT_EQ(r->at("stable"), "yes");
-  EXPECT_GE(std::stod(r->at("step_ratio")), 1000.0 * (1 - 1e-2));
-  EXPECT_LT(std::stod(r->at("error_vs_reference")), 0.01);
-}
+  const Row* implicit = find(rows, "copper_slab_arkode_dirk_1000x");
+  ASSERT_NE(implicit, nullptr) << "see " << log;
+  EXPECT_EQ(implicit->at("stable"), "yes");
+  EXPECT_GE(std::stod(implicit->at("step_ratio")), 1000.0 * (1 - 1e-2));
+  EXPECT_LT(std::stod(implicit->at("error_vs_reference")), 0.01);
 
-// Requirement (issue 7): the energy drift of the long elastic run (10^5 steps) under 0.5 %.
-TEST_F(StabilitySuite, LongElasticRunDriftsLessThanHalfAPercent) {
-  const Row* r = find("elastic_vibration_1e5_steps");
-  ASSERT_NE(r, nullptr) << "see " << log_;
-  EXPECT_EQ(r->at("stable"), "yes");
-  EXPECT_EQ(r->at("steps"), "100000");
-  EXPECT_LT(std::stod(r->at("energy_balance_error")), 0.005);
+  const Row* drift = find(rows, "elastic_vibration_1e5_steps");
+  ASSERT_NE(drift, nullptr) << "see " << log;
+  EXPECT_EQ(drift->at("stable"), "yes");
+  EXPECT_EQ(drift->at("steps"), "100000");
+  EXPECT_LT(std::stod(drift->at("energy_balance_error")), 0.005);
 }
 
 }  // namespace
