@@ -486,6 +486,20 @@ void MechanicsModule::recordHistory(const Scene& scene, HistoryRow& row) const {
     row.set(tool->name() + "_force_y", "N", tool->force.y());
     row.set(tool->name() + "_force_z", "N", tool->force.z());
   }
+  // Reaction of each velocity boundary condition (velocity_bc.hpp), from the forces of the step.
+  for (const auto& bp : bodies_) {
+    const VelocityConstraints& bc = bp->constraints;
+    for (std::size_t e = 0; e < bc.entries(); ++e) {
+      const std::string& name = bc.entryName(e);
+      if (row.find(name + "_reaction_force_x"))
+        throw SetupError("two boundary conditions named '" + name +
+                         "': give each entry of boundary_conditions a unique name");
+      const Vec3 r = bc.reaction(e, bp->total);
+      row.set(name + "_reaction_force_x", "N", r.x());
+      row.set(name + "_reaction_force_y", "N", r.y());
+      row.set(name + "_reaction_force_z", "N", r.z());
+    }
+  }
 }
 
 namespace {
@@ -575,6 +589,10 @@ void MechanicsModule::writeSummary(nlohmann::json& summary) const {
       Jmin = std::min(Jmin, (*b.J)[i]);
     }
     s["bodies"][b.body->name()] = {{"max_plastic_strain", epMax}, {"min_jacobian", Jmin}};
+    for (std::size_t e = 0; e < b.constraints.entries(); ++e) {
+      const Vec3 r = b.constraints.reaction(e, b.total);
+      s["reaction_forces_N"][b.constraints.entryName(e)] = {r.x(), r.y(), r.z()};
+    }
   }
 }
 

@@ -17,6 +17,10 @@ Schema VelocityConstraints::schema() {
   Schema s("velocity-bc",
            "Prescribed velocity of a particle set: some components (vx, vy, vz), the whole "
            "vector (velocity), or fixed (all zero).");
+  s.string("name",
+           "name of the entry in history.csv (<name>_reaction_force_x/y/z); default "
+           "<body>_<set>")
+      .optional();
   s.string("body", "name of the body");
   s.string("set", "particle set of the body (see the body's sets; 'all' is every particle)")
       .defaultValue("all");
@@ -52,12 +56,24 @@ void VelocityConstraints::add(const Body& body, const Input& e) {
   if (forms != 1)
     e.fail("", forms == 0 ? "no prescribed component" : "more than one of vx/vy/vz, velocity, fixed",
            "exactly one of: some of vx, vy, vz; velocity: [x, y, z]; fixed: true");
+  Entry entry;
+  entry.name = e.has("name") ? e.string("name") : body.name() + "_" + e.string("set");
+  for (const Entry& other : entries_)
+    if (other.name == entry.name)
+      e.fail(e.has("name") ? "name" : "set", "'" + entry.name + "' again",
+             "a unique name per boundary condition of a body (give the entry a name)");
+  const int id = static_cast<int>(entries_.size());
+  if (owner_.size() != mask_.size()) owner_.assign(mask_.size(), {-1, -1, -1});
   for (Index i : body.set(e.string("set"), e, "set")) {
     if (!mask_[i]) constrained_.push_back(i);
     mask_[i] |= mask;
     for (int c = 0; c < 3; ++c)
-      if (mask & (1u << c)) value_[i][c] = value[c];
+      if (mask & (1u << c)) {
+        value_[i][c] = value[c];
+        owner_[i][c] = id;  // the later entry owns the component: its value is imposed
+      }
   }
+  entries_.push_back(std::move(entry));
   std::sort(constrained_.begin(), constrained_.end());
   count_ = constrained_.size();
 }
@@ -83,6 +99,15 @@ Real VelocityConstraints::reactionPower(const std::vector<Vec3>& v,
       if (mask_[i] & (1u << c)) p -= v[i][c] * force[i][c];
   }
   return p;
+}
+
+Vec3 VelocityConstraints::reaction(std::size_t e, const std::vector<Vec3>& force) const {
+  const int id = static_cast<int>(e);
+  Vec3 r = Vec3::Zero();
+  for (Index i : constrained_)
+    for (int c = 0; c < 3; ++c)
+      if (owner_[i][c] == id) r[c] -= force[i][c];
+  return r;
 }
 
 }  // namespace tlsph

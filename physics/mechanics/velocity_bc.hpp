@@ -5,7 +5,15 @@
 // constrained components are set after every kick, so the particles move exactly with the
 // prescribed velocity; the reaction force of the constraint is minus the other forces on those
 // components, and its work is the BC work of the energy balance.
+//
+// Reaction force of an entry (what a die holding the set applies to the body, N): over the
+// particles and components the entry prescribes, R = sum_i (m_i dv_i/dt - f_i), f_i the total
+// force of the step (stress, hourglass, viscosity, contact). The prescribed velocities are
+// constant in time, so m dv/dt of a prescribed component is zero and R = -sum f_i. A component
+// prescribed by two entries belongs to the later one (its value is the one imposed).
+#include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "framework/body.hpp"
@@ -32,10 +40,22 @@ class VelocityConstraints {
   // Power of the constraint reaction: sum over constrained components of v_c * (-f_c) (W).
   Real reactionPower(const std::vector<Vec3>& v, const std::vector<Vec3>& force) const;
 
+  // The entries in the order they were added, with their names (the entry's `name`, or
+  // <body>_<set>) and reaction forces from the total forces of the step (N; zero on the
+  // components an entry does not prescribe).
+  std::size_t entries() const { return entries_.size(); }
+  const std::string& entryName(std::size_t e) const { return entries_[e].name; }
+  Vec3 reaction(std::size_t e, const std::vector<Vec3>& force) const;
+
  private:
+  struct Entry {
+    std::string name;
+  };
   std::vector<std::uint8_t> mask_;
   std::vector<Vec3> value_;
+  std::vector<std::array<int, 3>> owner_;  // per particle and component: the entry, or -1
   std::vector<Index> constrained_;  // particles with any prescribed component
+  std::vector<Entry> entries_;
   std::size_t count_ = 0;
 };
 
