@@ -255,6 +255,8 @@ nlohmann::json Simulation::run(const RunOptions& options) {
       m->saveState(a);
       return a;
     });
+  for (const auto& m : metrics_)
+    out.addHistoryColumns([&m](const Scene& scene, HistoryRow& row) { m->recordHistory(scene, row); });
   out.addModuleState("coupling", [this] {
     ModuleArrays a;
     coupling_->saveState(a);
@@ -357,7 +359,8 @@ nlohmann::json Simulation::run(const RunOptions& options) {
   if (progress) std::fprintf(stderr, "\n");
   out.afterStep(scene_, modules_, true);
   finish("completed");
-  for (const auto& m : metrics_) m->evaluate(scene_, previousWall + wall(), summary["metrics"]);
+  for (const auto& m : metrics_)
+    m->evaluate(scene_, RunInfo{previousWall + wall(), options.outDir}, summary["metrics"]);
   summary["wall_time_s"] = previousWall + wall();
   if (restart) summary["wall_time_since_restart_s"] = wall();
   out.writeSummary(summary);

@@ -35,6 +35,7 @@ struct OutputManager::Impl {
   // (the end of a run that stops on an output step) must not write it twice.
   long lastFrameStep = -1, lastHistoryStep = -1, lastCheckpointStep = -1;
   std::vector<std::pair<std::string, std::function<ModuleArrays()>>> stateProviders;
+  std::vector<std::function<void(const Scene&, HistoryRow&)>> historyProviders;
 
   explicit Impl(const std::string& dir) : history((fs::path(dir) / "history.csv").string()) {}
 
@@ -100,6 +101,10 @@ void OutputManager::addModuleState(std::string module, std::function<ModuleArray
   impl_->stateProviders.emplace_back(std::move(module), std::move(provider));
 }
 
+void OutputManager::addHistoryColumns(std::function<void(const Scene&, HistoryRow&)> provider) {
+  impl_->historyProviders.push_back(std::move(provider));
+}
+
 void OutputManager::afterStep(const Scene& scene,
                               const std::vector<std::unique_ptr<Module>>& modules, bool force) {
   Impl& o = *impl_;
@@ -146,6 +151,7 @@ void OutputManager::writeHistory(const Scene& scene,
       row.set(t + "_displacement_" + axis[c], "m", tool->displacement()(c));
     row.set(t + "_work", "J", tool->work);
   }
+  for (const auto& provider : impl_->historyProviders) provider(scene, row);
   impl_->history.write(scene.time, scene.step, row);
   impl_->lastHistoryStep = scene.step;
 }

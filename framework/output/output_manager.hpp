@@ -54,6 +54,8 @@ class OutputManager {
   // Registers extra state a module saves in every checkpoint under /modules/<module>/<name>
   // (read back by readCheckpoint). `provider` is called at each checkpoint.
   void addModuleState(std::string module, std::function<ModuleArrays()> provider);
+  // Registers extra history.csv columns (e.g. a metric's probes), filled after the modules'.
+  void addHistoryColumns(std::function<void(const Scene&, HistoryRow&)> provider);
 
   // Restart: the output counters (frame index, next frame time, last output steps), saved by
   // every checkpoint as the module state "output". resume() continues the outputs of the run

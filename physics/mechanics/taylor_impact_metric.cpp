@@ -57,7 +57,8 @@ class TaylorImpactMetric : public Metric {
     const_cast<Scene&>(scene).body(body_, in, "body");  // validates the name now
   }
 
-  void evaluate(const Scene& scene, Real wallTime, nlohmann::json& m) const override {
+  void evaluate(const Scene& scene, const RunInfo& run, nlohmann::json& m) const override {
+    const Real wallTime = run.wallTime;
     const Body* body = nullptr;
     for (const auto& b : scene.bodies)
       if (b->name() == body_) body = b.get();
