@@ -1,0 +1,12 @@
+# Hot upsetting, isothermal case, at the spacing 0.5 mm (9800 particles): the finest point of the
+# resolution study (resolution_isothermal.yaml has 1.5, 1.0, 0.75 mm), kept apart because it takes
+# ~45 min on one core. Regenerate: ./build/tlsph study cases/hot_forging/studies/fine_isothermal.yaml
+case: ../isothermal.yaml
+output: fine_isothermal
+error_metric: forging.stress_strain_discrepancy_percent
+error_label: "stress-strain discrepancy against FEM (RMS / peak) [%]"
+metrics: forging.stress_strain_max_discrepancy_percent,forging.centre_plastic_strain_discrepancy_percent,forging.final_die_force_kN,forging.max_kinetic_internal_ratio,forging.max_kinetic_internal_ratio_past_1pct_strain,mechanics.energy_balance_error
+families:
+  - name: tlsph spacing
+    settings:
+      - {label: "0.5mm", set: "bodies[0].spacing=0.5e-3 bodies[0].geometry.base=[0,0,-0.25e-3] bodies[0].geometry.length=15.5e-3"}
