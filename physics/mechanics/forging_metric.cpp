@@ -226,6 +226,16 @@ class ForgingMetric : public Metric {
         j["reference_final_centre_temperature_rise_K"] = refT.y.back();
       }
     }
+    // Quasi-staticity: the largest kinetic/internal energy ratio, over the whole run and past a
+    // true strain of 0.01 (after the elastic start-up transient of the sudden die motion).
+    const Curve ratio = column("kinetic_internal_ratio", "1");
+    Real ratioMax = 0.0, ratioLate = 0.0;
+    for (std::size_t k = 1; k < ratio.x.size() && k < h.y.size(); ++k) {
+      ratioMax = std::max(ratioMax, ratio.y[k]);
+      if (std::log(H0_ / h.y[k]) > 0.01) ratioLate = std::max(ratioLate, ratio.y[k]);
+    }
+    j["max_kinetic_internal_ratio"] = ratioMax;
+    j["max_kinetic_internal_ratio_past_1pct_strain"] = ratioLate;
     j["wall_time_s"] = run.wallTime;
     j["particles"] = bodyOf(scene).size();
   }
