@@ -1,6 +1,11 @@
 # Hot upsetting, isothermal case, at the spacing 0.5 mm (9800 particles): the finest point of the
 # resolution study (resolution_isothermal.yaml has 1.5, 1.0, 0.75 mm), kept apart because it takes
-# ~45 min on one core. Regenerate: ./build/tlsph study cases/hot_forging/studies/fine_isothermal.yaml
+# ~45 min (isothermal) to ~60 min (coupled) on one core.
+# Regenerate: ./build/tlsph study cases/hot_forging/studies/fine_isothermal.yaml
+# The curves: /usr/bin/python3 cases/hot_forging/plot.py iso cases/hot_forging/studies/fine_isothermal/curves.png \
+#   "cases/hot_forging/studies/resolution_isothermal/runs/tlsph spacing_1.0mm=1.0 mm (1280)" \
+#   "cases/hot_forging/studies/resolution_isothermal/runs/tlsph spacing_0.75mm=0.75 mm (2940)" \
+#   "cases/hot_forging/studies/fine_isothermal/runs/tlsph spacing_0.5mm=0.5 mm (9796)"
 case: ../isothermal.yaml
 output: fine_isothermal
 error_metric: forging.stress_strain_discrepancy_percent
