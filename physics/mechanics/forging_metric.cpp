@@ -18,6 +18,7 @@
 //                                       reference_curve.hpp); max_... the largest difference;
 //   temperature_rise_discrepancy_percent  the same for the centre temperature rise against
 //                                       true strain (coupled case only).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -90,6 +91,9 @@ class ForgingMetric : public Metric {
                                     std::pair{"reference_centre", referenceCentre_}})
       if (!file.empty() && !fs::is_regular_file(file))
         in.fail(key, "'" + file + "' (no such file)", "a CSV file, relative to the case file");
+    if (!referenceCentre_.empty() && referenceForce_.empty())
+      in.fail("reference_centre", "a centre history without reference_force",
+              "reference_force too (its rows tie the reference's time to its true strain)");
     if (compareTemperature_ && referenceCentre_.empty())
       in.fail("compare_temperature", "true without reference_centre",
               "a reference_centre file to compare the temperature with");

@@ -56,13 +56,11 @@ void VelocityConstraints::add(const Body& body, const Input& e) {
   if (forms != 1)
     e.fail("", forms == 0 ? "no prescribed component" : "more than one of vx/vy/vz, velocity, fixed",
            "exactly one of: some of vx, vy, vz; velocity: [x, y, z]; fixed: true");
-  Entry entry;
-  entry.name = e.has("name") ? e.string("name") : body.name() + "_" + e.string("set");
-  for (const Entry& other : entries_)
-    if (other.name == entry.name)
-      e.fail(e.has("name") ? "name" : "set", "'" + entry.name + "' again",
-             "a unique name per boundary condition of a body (give the entry a name)");
-  const int id = static_cast<int>(entries_.size());
+  const std::string name = e.has("name") ? e.string("name") : body.name() + "_" + e.string("set");
+  if (std::find(names_.begin(), names_.end(), name) != names_.end())
+    e.fail(e.has("name") ? "name" : "set", "'" + name + "' again",
+           "a unique name per boundary condition of a body (give the entry a name)");
+  const int id = static_cast<int>(names_.size());
   if (owner_.size() != mask_.size()) owner_.assign(mask_.size(), {-1, -1, -1});
   for (Index i : body.set(e.string("set"), e, "set")) {
     if (!mask_[i]) constrained_.push_back(i);
@@ -73,7 +71,7 @@ void VelocityConstraints::add(const Body& body, const Input& e) {
         owner_[i][c] = id;  // the later entry owns the component: its value is imposed
       }
   }
-  entries_.push_back(std::move(entry));
+  names_.push_back(name);
   std::sort(constrained_.begin(), constrained_.end());
   count_ = constrained_.size();
 }

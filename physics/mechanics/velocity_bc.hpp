@@ -43,19 +43,16 @@ class VelocityConstraints {
   // The entries in the order they were added, with their names (the entry's `name`, or
   // <body>_<set>) and reaction forces from the total forces of the step (N; zero on the
   // components an entry does not prescribe).
-  std::size_t entries() const { return entries_.size(); }
-  const std::string& entryName(std::size_t e) const { return entries_[e].name; }
+  std::size_t entries() const { return names_.size(); }
+  const std::string& entryName(std::size_t e) const { return names_[e]; }
   Vec3 reaction(std::size_t e, const std::vector<Vec3>& force) const;
 
  private:
-  struct Entry {
-    std::string name;
-  };
   std::vector<std::uint8_t> mask_;
   std::vector<Vec3> value_;
   std::vector<std::array<int, 3>> owner_;  // per particle and component: the entry, or -1
   std::vector<Index> constrained_;  // particles with any prescribed component
-  std::vector<Entry> entries_;
+  std::vector<std::string> names_;          // per entry
   std::size_t count_ = 0;
 };
 

@@ -1,0 +1,74 @@
+// Bad input to the hot-upsetting metric (physics/mechanics/forging_metric.cpp) stops `tlsph run`
+// with exit code 2 and a message naming file:line, the key, what was found and what was
+// expected, before anything is written. The case is the shipped isothermal.yaml with one key
+// broken.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string shippedCase() {
+  std::ifstream in(std::string(TLSPH_SOURCE_DIR) + "/cases/hot_forging/isothermal.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  // The references by absolute path, so that the copy runs from a scratch folder.
+  std::string text = ss.str();
+  const std::string relative = "../../../shared/";
+  for (auto at = text.find(relative); at != std::string::npos; at = text.find(relative))
+    text.replace(at, relative.size(), std::string(TLSPH_SHARED_DIR) + "/");
+  return text;
+}
+
+// Runs the shipped case with the line that starts with `line` replaced by `to`.
+void expectRejected(const std::string& name, const std::string& line, const std::string& to,
+                    const std::vector<std::string>& parts) {
+  std::string text = shippedCase();
+  const auto at = text.find(line);
+  ASSERT_NE(at, std::string::npos) << line;
+  text.replace(at, text.find('\n', at) - at, to);
+  const fs::path dir = fs::temp_directory_path() / "tlsph_forging_metric_input";
+  fs::create_directories(dir);
+  const fs::path file = dir / (name + ".yaml"), out = dir / (name + "_out"),
+                 err = dir / (name + ".err");
+  fs::remove_all(out);
+  std::ofstream(file) << text;
+  const std::string cmd = std::string(TLSPH_BINARY) + " run " + file.string() + " -o " +
+                          out.string() + " -q 2> " + err.string() + " > /dev/null";
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(err);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  EXPECT_EQ(WEXITSTATUS(status), 2) << ss.str();
+  EXPECT_FALSE(fs::exists(out)) << "an output folder was created for a bad case";
+  for (const auto& p : parts) EXPECT_NE(ss.str().find(p), std::string::npos) << p << " in: " << ss.str();
+}
+
+// Requirement: a particle set the body does not have is named with its key and position.
+TEST(ForgingMetricInput, UnknownSetIsNamed) {
+  expectRejected("unknown_set", "    top_set: top", "    top_set: tpo",
+                 {"unknown_set.yaml:", "top_set", "tpo"});
+}
+
+// Requirement: a reference file that does not exist (relative to the case file) is named.
+TEST(ForgingMetricInput, MissingReferenceFileIsNamed) {
+  expectRejected("missing_reference",
+                 "    reference_force:", "    reference_force: no_such_file.csv",
+                 {"missing_reference.yaml:", "reference_force", "no_such_file.csv", "no such file"});
+}
+
+// Requirement: comparing the temperature needs a centre reference.
+TEST(ForgingMetricInput, TemperatureComparisonNeedsACentreReference) {
+  expectRejected("no_centre",
+                 "    reference_centre:", "    compare_temperature: true",
+                 {"no_centre.yaml:", "compare_temperature", "reference_centre"});
+}
+
+}  // namespace
