@@ -46,7 +46,7 @@ class SlabConductionMetric : public Metric {
     alpha_ = m.conductivity(T1_) / (body.density() * m.specificHeat(T1_));
   }
 
-  void evaluate(const Scene& scene, Real, nlohmann::json& metrics) const override {
+  void evaluate(const Scene& scene, const RunInfo&, nlohmann::json& metrics) const override {
     const Body& body = *std::find_if(scene.bodies.begin(), scene.bodies.end(), [&](const auto& b) {
                           return b->name() == body_;
                         })->get();
