@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "coupling/exchange.hpp"
+#include "coupling/window_heat.hpp"
 #include "physics/thermal/thermal_material.hpp"
 
 namespace tlsph {
@@ -40,13 +41,14 @@ class FrictionHeating : public Exchange {
       l.material = ThermalMaterial::of(*b, name());
       l.power = &b->fields.require<Real>("friction_power", name());
       l.target = &b->fields.require<Real>(writes().front(), name());
-      if (!adiabatic_) l.heat.assign(b->size(), 0.0);
+      if (!adiabatic_) heat_.addBody(*b, *l.target);
       links_.push_back(std::move(l));
     }
   }
 
   void afterStep(Scene&, Real dt) override {
-    for (auto& l : links_) {
+    for (std::size_t k = 0; k < links_.size(); ++k) {
+      Link& l = links_[k];
       const auto& P = *l.power;
       auto& target = *l.target;
       const auto& m = l.body->m();
@@ -57,20 +59,13 @@ class FrictionHeating : public Exchange {
         if (adiabatic_)
           target[i] += q / (m[i] * l.material->specificHeat(target[i]));
         else
-          l.heat[i] += q / V[i];  // J/m^3 of reference volume
+          heat_.heat(k)[i] += q / V[i];  // J/m^3 of reference volume
         generated_ += q;
       }
     }
   }
 
-  void beforeWindow(Scene&, Real, Real window) override {
-    if (adiabatic_) return;
-    for (auto& l : links_)
-      for (std::size_t i = 0; i < l.heat.size(); ++i) {
-        (*l.target)[i] += l.heat[i] / window;  // adds to the other sources of the window
-        l.heat[i] = 0.0;
-      }
-  }
+  void beforeWindow(Scene&, Real, Real window) override { heat_.flush(window); }
 
   void recordHistory(const Scene&, HistoryRow& row) const override {
     row.set("friction_heat", "J", generated_);
@@ -82,14 +77,12 @@ class FrictionHeating : public Exchange {
   void saveState(ModuleArrays& state) const override {
     StateWriter w(state);
     w.put("heat_generated", generated_);
-    for (const auto& l : links_)
-      if (!adiabatic_) w.put("heat." + l.body->name(), l.heat);
+    heat_.save(w);
   }
   void restoreState(const ModuleArrays& state) override {
     StateReader r(state, "exchange '" + name() + "'");
     generated_ = r.real("heat_generated");
-    for (auto& l : links_)
-      if (!adiabatic_) r.get("heat." + l.body->name(), l.heat);
+    heat_.restore(r);
   }
 
  private:
@@ -98,11 +91,11 @@ class FrictionHeating : public Exchange {
     std::optional<ThermalMaterial> material;
     const std::vector<Real>* power;
     std::vector<Real>* target;
-    std::vector<Real> heat;  // J/m^3 accumulated over the current window
   };
   Real partition_;
   bool adiabatic_ = false;
   std::vector<Link> links_;
+  WindowHeat heat_;  // with a thermal module: the heat of the current window
   Real generated_ = 0.0;
 };
 

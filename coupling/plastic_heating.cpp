@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "coupling/exchange.hpp"
+#include "coupling/window_heat.hpp"
 #include "physics/thermal/thermal_material.hpp"
 
 namespace tlsph {
@@ -47,13 +48,14 @@ class PlasticHeating : public Exchange {
       l.dep = &b->fields.require<Real>("plastic_strain_increment", "plastic-heating");
       l.J = &b->fields.require<Real>("jacobian", "plastic-heating");
       l.target = &b->fields.require<Real>(writes().front(), "plastic-heating");
-      if (!adiabatic_) l.heat.assign(b->size(), 0.0);
+      if (!adiabatic_) heat_.addBody(*b, *l.target);
       links_.push_back(std::move(l));
     }
   }
 
   void afterStep(Scene&, Real) override {
-    for (auto& l : links_) {
+    for (std::size_t k = 0; k < links_.size(); ++k) {
+      Link& l = links_[k];
       const Index n = static_cast<Index>(l.body->size());
       const Real rho0 = l.body->density();
       const auto &sy = *l.sigmaY, &dep = *l.dep, &J = *l.J;
@@ -67,10 +69,11 @@ class PlasticHeating : public Exchange {
           total += q * l.body->V()[i];
         }
       } else {
+        std::vector<Real>& heat = heat_.heat(k);
 #pragma omp parallel for reduction(+ : total)
         for (Index i = 0; i < n; ++i) {
           const Real q = l.beta * J[i] * sy[i] * dep[i];
-          l.heat[i] += q;
+          heat[i] += q;
           total += q * l.body->V()[i];
         }
       }
@@ -78,16 +81,7 @@ class PlasticHeating : public Exchange {
     }
   }
 
-  void beforeWindow(Scene&, Real, Real window) override {
-    if (adiabatic_) return;
-    for (auto& l : links_) {
-      auto& source = *l.target;
-      for (std::size_t i = 0; i < l.heat.size(); ++i) {
-        source[i] += l.heat[i] / window;  // W/m^3, reference volume; other sources add too
-        l.heat[i] = 0.0;
-      }
-    }
-  }
+  void beforeWindow(Scene&, Real, Real window) override { heat_.flush(window); }
 
   void recordHistory(const Scene&, HistoryRow& row) const override {
     row.set("plastic_heat", "J", heatGenerated_);
@@ -96,14 +90,12 @@ class PlasticHeating : public Exchange {
   void saveState(ModuleArrays& state) const override {
     StateWriter w(state);
     w.put("heat_generated", heatGenerated_);
-    for (const auto& l : links_)
-      if (!adiabatic_) w.put("heat." + l.body->name(), l.heat);
+    heat_.save(w);
   }
   void restoreState(const ModuleArrays& state) override {
     StateReader r(state, "exchange '" + name() + "'");
     heatGenerated_ = r.real("heat_generated");
-    for (auto& l : links_)
-      if (!adiabatic_) r.get("heat." + l.body->name(), l.heat);
+    heat_.restore(r);
   }
   void writeSummary(nlohmann::json& s) const override {
     s["coupling"]["plastic_heat_J"] = heatGenerated_;
@@ -117,11 +109,11 @@ class PlasticHeating : public Exchange {
     Real beta;
     const std::vector<Real>*sigmaY, *dep, *J;
     std::vector<Real>* target;
-    std::vector<Real> heat;  // accumulated J/m^3 over the current window
   };
   Real beta_ = -1.0;
   bool adiabatic_ = false;
   std::vector<Link> links_;
+  WindowHeat heat_;  // with a thermal module: the heat of the current window
   Real heatGenerated_ = 0.0;
 };
 

@@ -538,6 +538,25 @@ std::vector<Real*> energyTerms(EnergyAccount& e) {
           &e.viscous,  &e.contact,        &e.toolWork, &e.bcWork,   &e.maxInput,
           &e.integrationDefect};
 }
+// The private per-particle arrays of a body's state, by checkpoint name: one list for
+// saveState and restoreState (b is a BodyState, const or not). A new array must be added here.
+void visitStateArrays(auto& b, auto&& visit) {
+  visit("P", b.P);
+  visit("B", b.B);
+  visit("sound_speed", b.c);
+  visit("density", b.rho);
+  visit("min_stretch", b.minStretch);
+  visit("hourglass_modulus", b.hourglassModulus);
+  visit("thermal_jacobian", b.thermalJ);
+  visit("energy_density", b.energyDensity);
+  visit("pressure_offset", b.pressureOffset);
+  visit("force_total", b.forces.total);
+  visit("force_hourglass", b.forces.hourglass);
+  visit("force_viscous", b.forces.viscous);
+  visit("force_contact", b.contactForce);
+  visit("force_all", b.total);
+  visit("tool_sum", b.toolSum);
+}
 }  // namespace
 
 void MechanicsModule::saveState(ModuleArrays& state) const {
@@ -545,21 +564,7 @@ void MechanicsModule::saveState(ModuleArrays& state) const {
   for (const auto& bp : bodies_) {
     const BodyState& b = *bp;
     const std::string p = b.body->name() + ".";
-    w.put(p + "P", b.P);
-    w.put(p + "B", b.B);
-    w.put(p + "sound_speed", b.c);
-    w.put(p + "density", b.rho);
-    w.put(p + "min_stretch", b.minStretch);
-    w.put(p + "hourglass_modulus", b.hourglassModulus);
-    w.put(p + "thermal_jacobian", b.thermalJ);
-    w.put(p + "energy_density", b.energyDensity);
-    w.put(p + "pressure_offset", b.pressureOffset);
-    w.put(p + "force_total", b.forces.total);
-    w.put(p + "force_hourglass", b.forces.hourglass);
-    w.put(p + "force_viscous", b.forces.viscous);
-    w.put(p + "force_contact", b.contactForce);
-    w.put(p + "force_all", b.total);
-    w.put(p + "tool_sum", b.toolSum);
+    visitStateArrays(b, [&](const char* key, const auto& a) { w.put(p + key, a); });
     w.put(p + "force_norm", b.forceNorm);
   }
   EnergyAccount e = energy_;
@@ -577,21 +582,7 @@ void MechanicsModule::restoreState(const ModuleArrays& state) {
   for (auto& bp : bodies_) {
     BodyState& b = *bp;
     const std::string p = b.body->name() + ".";
-    r.get(p + "P", b.P);
-    r.get(p + "B", b.B);
-    r.get(p + "sound_speed", b.c);
-    r.get(p + "density", b.rho);
-    r.get(p + "min_stretch", b.minStretch);
-    r.get(p + "hourglass_modulus", b.hourglassModulus);
-    r.get(p + "thermal_jacobian", b.thermalJ);
-    r.get(p + "energy_density", b.energyDensity);
-    r.get(p + "pressure_offset", b.pressureOffset);
-    r.get(p + "force_total", b.forces.total);
-    r.get(p + "force_hourglass", b.forces.hourglass);
-    r.get(p + "force_viscous", b.forces.viscous);
-    r.get(p + "force_contact", b.contactForce);
-    r.get(p + "force_all", b.total);
-    r.get(p + "tool_sum", b.toolSum);
+    visitStateArrays(b, [&](const char* key, auto& a) { r.get(p + key, a); });
     b.forceNorm = r.real(p + "force_norm");
   }
   std::vector<Real*> terms = energyTerms(energy_);
