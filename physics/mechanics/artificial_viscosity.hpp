@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "framework/body.hpp"
+#include "framework/simd.hpp"
 
 namespace tlsph {
 
@@ -54,6 +55,28 @@ class ArtificialViscosity {
     const Real mu = q * rho * r;
     return mi * mj * slope_[p] * q * (beta_ * mu - alpha_ * c);
   }
+#if TLSPH_SIMD
+  // pairCoefficient of the four consecutive pairs p .. p + 3, one per lane, from mimj = m_i m_j,
+  // dot = v_ij . x_ij and r2 = |x_ij|^2 (the same formula; coincident particles give 0). Four
+  // square roots and divisions in one instruction each: the scalar chain of one pair was most
+  // of the force pass.
+  __m256d pairCoefficients(Offset p, __m256d mimj, __m256d dot, __m256d r2, __m256d c,
+                           __m256d rho) const {
+    const __m256d zero = _mm256_setzero_pd();
+    const __m256d r = _mm256_sqrt_pd(r2);
+    const __m256d soft = _mm256_add_pd(r2, _mm256_set1_pd(0.01 * h_ * h_));
+    const __m256d den = _mm256_mul_pd(_mm256_mul_pd(soft, rho), r);
+    // 0 / 0 for coincident particles is masked to 0 by the and.
+    const __m256d q = _mm256_and_pd(
+        _mm256_cmp_pd(r2, zero, _CMP_GT_OQ),
+        _mm256_div_pd(_mm256_mul_pd(_mm256_set1_pd(h_), _mm256_min_pd(dot, zero)), den));
+    const __m256d mu = _mm256_mul_pd(_mm256_mul_pd(q, rho), r);
+    const __m256d slope = _mm256_cvtps_pd(_mm_loadu_ps(slope_.data() + p));
+    const __m256d bracket = _mm256_fmsub_pd(_mm256_set1_pd(beta_), mu,
+                                            _mm256_mul_pd(_mm256_set1_pd(alpha_), c));
+    return _mm256_mul_pd(_mm256_mul_pd(mimj, slope), _mm256_mul_pd(q, bracket));
+  }
+#endif
 
  private:
   Real alpha_ = 0.0, beta_ = 0.0, h_ = 0.0;

@@ -13,6 +13,147 @@ InternalForce::InternalForce(const Body& body, HourglassControl hourglass,
       hourglass_(std::move(hourglass)),
       viscosity_(std::move(viscosity)) {}
 
+#if TLSPH_SIMD
+// The shipped Taylor case's terms (stress and viscosity, no hourglass control), vectorised
+// (framework/simd.hpp). Each row in two phases:
+//  1. the viscosity coefficients, four pairs per instruction: positions and velocities of four
+//     neighbours transposed into x, y, z lanes, so that |x_ij|^2, v_ij . x_ij, the square root
+//     and the division are one instruction for the four;
+//  2. the forces, one pair at a time with 3-vectors in registers: (V_j B_i + V_i B_j) g_ij as
+//     six FMAs of matrix columns, the viscous force as coefficient times x_ij, both added to
+//     the thread's padded accumulators.
+void InternalForce::computeStressAndViscosity(const Body& body, const ForceState& s,
+                                              ParticleForces& out) const {
+  const NeighbourGraph& graph = body.graph();
+  const CorrectedGradient& cg = body.gradient();
+  const std::vector<Real>& V = body.V();
+  const Index n = static_cast<Index>(body.size());
+  const int threads = omp_get_max_threads();
+  if (padded_.size() != static_cast<std::size_t>(threads) ||
+      padded_[0].stress.size() != static_cast<std::size_t>(n)) {
+    padded_.resize(threads);
+    for (PaddedForces& f : padded_) f.stress.resize(n), f.viscous.resize(n);
+  }
+  if (rowCoefficients_.size() != static_cast<std::size_t>(threads)) {
+    Offset longest = 0;
+    for (Index i = 0; i < n; ++i) longest = std::max(longest, graph.end(i) - pairs_.first[i]);
+    rowCoefficients_.assign(threads, std::vector<Real>(static_cast<std::size_t>(longest)));
+  }
+  if (out.total.size() != static_cast<std::size_t>(n)) out.resize(n);
+
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num(), team = omp_get_num_threads();
+    Vec4Slot* __restrict fs = padded_[t].stress.data();
+    Vec4Slot* __restrict fv = padded_[t].viscous.data();
+    std::fill(padded_[t].stress.begin(), padded_[t].stress.end(), Vec4Slot{});
+    std::fill(padded_[t].viscous.begin(), padded_[t].viscous.end(), Vec4Slot{});
+    Real* __restrict coef = rowCoefficients_[t].data();
+    // Raw pointers: through the vectors' references the compiler reloads their data pointers
+    // after every store to the accumulators.
+    const Vec3* __restrict x = s.x.data();
+    const Mat3* __restrict B = s.B.data();
+    const GradientVector* __restrict grad = cg.grad.data();
+    const Index* __restrict nb = graph.neighbours.data();
+    const Real* __restrict Vp = V.data();
+    const Vec3* __restrict v = s.v.data();
+    const Real *__restrict rhoP = s.rho.data(), *__restrict cP = s.c.data(),
+               *__restrict mP = s.mass.data();
+    auto subtract = [](Vec4Slot& slot, __m256d a) {
+      _mm256_store_pd(slot.v, _mm256_sub_pd(_mm256_load_pd(slot.v), a));
+    };
+    auto add = [](Vec4Slot& slot, __m256d a) {
+      _mm256_store_pd(slot.v, _mm256_add_pd(_mm256_load_pd(slot.v), a));
+    };
+#pragma omp for schedule(static)
+    for (Index i = 0; i < n; ++i) {
+      const Offset k0 = pairs_.first[i], k1 = graph.end(i), p0 = pairs_.index[i];
+      const __m256d xi = simd::load3(s.x[i].data()), vi = simd::load3(s.v[i].data());
+      // Phase 1: four pairs at a time, then the rest of the row one by one.
+      Offset k = k0;
+      {
+        const __m256d mi = _mm256_set1_pd(s.mass[i]), ci = _mm256_set1_pd(s.c[i]),
+                      rhoi = _mm256_set1_pd(s.rho[i]), half = _mm256_set1_pd(0.5);
+        for (; k + 4 <= k1; k += 4) {
+          const Index* J = nb + k;
+          __m256d d[3], w[3];
+          simd::transpose3(_mm256_sub_pd(xi, simd::load3(x[J[0]].data())),
+                           _mm256_sub_pd(xi, simd::load3(x[J[1]].data())),
+                           _mm256_sub_pd(xi, simd::load3(x[J[2]].data())),
+                           _mm256_sub_pd(xi, simd::load3(x[J[3]].data())), d);
+          simd::transpose3(_mm256_sub_pd(vi, simd::load3(v[J[0]].data())),
+                           _mm256_sub_pd(vi, simd::load3(v[J[1]].data())),
+                           _mm256_sub_pd(vi, simd::load3(v[J[2]].data())),
+                           _mm256_sub_pd(vi, simd::load3(v[J[3]].data())), w);
+          const __m256d r2 =
+              simd::fma(d[2], d[2], simd::fma(d[1], d[1], _mm256_mul_pd(d[0], d[0])));
+          const __m256d dot =
+              simd::fma(d[2], w[2], simd::fma(d[1], w[1], _mm256_mul_pd(d[0], w[0])));
+          auto gather = [J](const Real* __restrict a) {
+            return _mm256_set_pd(a[J[3]], a[J[2]], a[J[1]], a[J[0]]);
+          };
+          const __m256d rho = _mm256_mul_pd(half, _mm256_add_pd(rhoi, gather(rhoP)));
+          const __m256d c = _mm256_mul_pd(half, _mm256_add_pd(ci, gather(cP)));
+          const __m256d mimj = _mm256_mul_pd(mi, gather(mP));
+          _mm256_storeu_pd(coef + (k - k0),
+                           viscosity_.pairCoefficients(p0 + (k - k0), mimj, dot, r2, c, rho));
+        }
+      }
+      for (; k < k1; ++k) {
+        const Index j = graph.neighbours[k];
+        const Vec3 xij = s.x[i] - s.x[j];
+        const Real r2 = xij.squaredNorm(), r = std::sqrt(r2);
+        const Real rho = 0.5 * (s.rho[i] + s.rho[j]);
+        const Real den = viscosity_.denominator(r2, r, rho);
+        coef[k - k0] = r2 > 0.0 ? viscosity_.pairCoefficient(p0 + (k - k0), s.mass[i], s.mass[j],
+                                                             xij, s.v[i] - s.v[j],
+                                                             0.5 * (s.c[i] + s.c[j]), rho, r,
+                                                             1.0 / den)
+                                : 0.0;
+      }
+      // Phase 2: the columns of V_j B_i + V_i B_j, then their product with g_ij.
+      const Real* Bi = B[i].data();
+      const __m256d bi0 = simd::load3(Bi), bi1 = simd::load3(Bi + 3), bi2 = simd::load3(Bi + 6);
+      const __m256d Vi = _mm256_set1_pd(Vp[i]);
+      __m256d si = _mm256_setzero_pd(), ai = si;
+      for (k = k0; k < k1; ++k) {
+        const Index j = nb[k];
+        const float* g = grad[k].data();
+        const Real* Bj = B[j].data();
+        const __m256d Vj = _mm256_set1_pd(Vp[j]);
+        const __m256d m0 = simd::fma(Vi, simd::load3(Bj), _mm256_mul_pd(Vj, bi0));
+        const __m256d m1 = simd::fma(Vi, simd::load3(Bj + 3), _mm256_mul_pd(Vj, bi1));
+        const __m256d m2 = simd::fma(Vi, simd::load3(Bj + 6), _mm256_mul_pd(Vj, bi2));
+        const __m256d f = simd::fma(m2, _mm256_set1_pd(g[2]),
+                                    simd::fma(m1, _mm256_set1_pd(g[1]),
+                                              _mm256_mul_pd(m0, _mm256_set1_pd(g[0]))));
+        si = _mm256_add_pd(si, f);
+        subtract(fs[j], f);
+        const __m256d a = _mm256_mul_pd(_mm256_set1_pd(coef[k - k0]),
+                                        _mm256_sub_pd(xi, simd::load3(x[j].data())));
+        ai = _mm256_add_pd(ai, a);
+        subtract(fv[j], a);
+      }
+      add(fs[i], si);
+      add(fv[i], ai);
+    }  // implicit barrier: every accumulator is complete
+
+#pragma omp for schedule(static)
+    for (Index i = 0; i < n; ++i) {
+      __m256d st = _mm256_load_pd(padded_[0].stress[i].v);
+      __m256d a = _mm256_load_pd(padded_[0].viscous[i].v);
+      for (int o = 1; o < team; ++o) {
+        st = _mm256_add_pd(st, _mm256_load_pd(padded_[o].stress[i].v));
+        a = _mm256_add_pd(a, _mm256_load_pd(padded_[o].viscous[i].v));
+      }
+      simd::store3(out.viscous[i].data(), a);
+      simd::store3(out.total[i].data(), _mm256_add_pd(st, a));
+      out.hourglass[i].setZero();
+    }
+  }
+}
+#endif
+
 void InternalForce::compute(const Body& body, const ForceState& s, ParticleForces& out) const {
   const NeighbourGraph& graph = body.graph();
   const CorrectedGradient& cg = body.gradient();
@@ -21,17 +162,15 @@ void InternalForce::compute(const Body& body, const ForceState& s, ParticleForce
   const Index n = static_cast<Index>(body.size());
   const bool hg = hourglass_.active(), av = viscosity_.active();
   const int threads = omp_get_max_threads();
+#if TLSPH_SIMD
+  if (av && !hg) return computeStressAndViscosity(body, s, out);
+#endif
   if (scratch_.size() != static_cast<std::size_t>(threads - 1) ||
       (threads > 1 && scratch_[0].total.size() != static_cast<std::size_t>(n))) {
     scratch_.resize(threads - 1);
     for (ParticleForces& f : scratch_) f.resize(n);
   }
   if (out.total.size() != static_cast<std::size_t>(n)) out.resize(n);
-  if (rowCoefficients_.size() != static_cast<std::size_t>(threads)) {
-    Offset longest = 0;
-    for (Index i = 0; i < n; ++i) longest = std::max(longest, graph.end(i) - pairs_.first[i]);
-    rowCoefficients_.assign(threads, std::vector<Real>(static_cast<std::size_t>(longest)));
-  }
 
 #pragma omp parallel num_threads(threads)
   {
@@ -43,45 +182,6 @@ void InternalForce::compute(const Body& body, const ForceState& s, ParticleForce
     Vec3* __restrict fs = acc.total.data();  // stress part until the sum below
     Vec3* __restrict fh = acc.hourglass.data();
     Vec3* __restrict fv = acc.viscous.data();
-    Real* __restrict coef = rowCoefficients_[t].data();
-    if (av && !hg) {
-      // Stress and viscosity (the shipped Taylor case): each row in two phases. The viscosity
-      // coefficient of a pair is a chain of a square root and a division; computed in a loop
-      // of their own, the chains of successive pairs overlap, where inside the full pair body
-      // about two pairs fit in the out-of-order window (bench_pair_loops, BM_ForceLoop/510/3).
-#pragma omp for schedule(static)
-      for (Index i = 0; i < n; ++i) {
-        const Vec3 xi = s.x[i], vi = s.v[i];
-        const Real mi = s.mass[i], ci = s.c[i], rhoi = s.rho[i];
-        const Offset k0 = pairs_.first[i], k1 = graph.end(i), p0 = pairs_.index[i];
-        for (Offset k = k0; k < k1; ++k) {
-          const Index j = graph.neighbours[k];
-          const Vec3 xij = xi - s.x[j];
-          const Real r2 = xij.squaredNorm(), r = std::sqrt(r2);
-          const Real rho = 0.5 * (rhoi + s.rho[j]);
-          const Real den = viscosity_.denominator(r2, r, rho);
-          coef[k - k0] = r2 > 0.0 ? viscosity_.pairCoefficient(p0 + (k - k0), mi, s.mass[j], xij,
-                                                               vi - s.v[j], 0.5 * (ci + s.c[j]),
-                                                               rho, r, 1.0 / den)
-                                  : 0.0;
-        }
-        Vec3 si = Vec3::Zero(), vi_ = Vec3::Zero();
-        const Mat3 Bi = s.B[i];
-        const Real Vi = V[i];
-        for (Offset k = k0; k < k1; ++k) {
-          const Index j = graph.neighbours[k];
-          const Vec3 gk = cg.g(k);
-          const Vec3 f = V[j] * (Bi * gk) + Vi * (s.B[j] * gk);
-          si += f;
-          fs[j] -= f;
-          const Vec3 a = coef[k - k0] * (xi - s.x[j]);
-          vi_ += a;
-          fv[j] -= a;
-        }
-        fs[i] += si;
-        fv[i] += vi_;
-      }
-    } else {
 #pragma omp for schedule(static)
     for (Index i = 0; i < n; ++i) {
       Vec3 si = Vec3::Zero(), hi = Vec3::Zero(), vi_ = Vec3::Zero();
@@ -119,8 +219,7 @@ void InternalForce::compute(const Body& body, const ForceState& s, ParticleForce
       fs[i] += si;
       fh[i] += hi;
       fv[i] += vi_;
-    }
-    }  // implicit barrier (either loop): every accumulator is complete
+    }  // implicit barrier: every accumulator is complete
 
 #pragma omp for schedule(static)
     for (Index i = 0; i < n; ++i) {

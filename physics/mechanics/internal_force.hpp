@@ -9,12 +9,13 @@
 //  - hourglass control (hourglass_control.hpp) and artificial viscosity
 //    (artificial_viscosity.hpp), both central pair forces.
 // Threads: each thread takes a static block of rows and accumulates into its own force arrays
-// (the first thread straight into the output), summed after the pair loop. The symmetric
-// update writes to j outside the thread's rows, so shared accumulation would race; per-thread
-// arrays cost one extra pass over the particles per thread and keep the result independent of
-// scheduling for a given thread count.
+// (in the general loop the first thread writes straight into the output), summed after the
+// pair loop. The symmetric update writes to j outside the thread's rows, so shared
+// accumulation would race; per-thread arrays cost one extra pass over the particles per thread
+// and keep the result independent of scheduling for a given thread count.
 #include <vector>
 
+#include "framework/simd.hpp"
 #include "framework/undirected_pairs.hpp"
 #include "physics/mechanics/artificial_viscosity.hpp"
 #include "physics/mechanics/hourglass_control.hpp"
@@ -60,9 +61,17 @@ class InternalForce {
   // Accumulators of threads 1.. (thread 0 writes the output). Sized on the first call with a
   // given thread count, so the time loop does not allocate.
   mutable std::vector<ParticleForces> scratch_;
-  // Per thread: the viscosity coefficients of the current row (the two-phase row loop of
-  // internal_force.cpp), sized to the longest row on the first call.
+  // The vectorised two-phase loop for stress and viscosity without hourglass control
+  // (internal_force.cpp; machines without AVX2 run the general loop). Per thread: the
+  // viscosity coefficients of the current row, sized to the longest row on the first call, and
+  // the stress and viscous accumulators in 32-byte slots, one aligned load and store per update
+  // (only the arrays of the loop that runs are allocated).
   mutable std::vector<std::vector<Real>> rowCoefficients_;
+  struct PaddedForces {
+    Vec4Array stress, viscous;
+  };
+  mutable std::vector<PaddedForces> padded_;
+  void computeStressAndViscosity(const Body& body, const ForceState& s, ParticleForces& out) const;
   HourglassControl hourglass_;
   ArtificialViscosity viscosity_;
 };
