@@ -405,7 +405,7 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
       Mat3 F1, Fdot;
       b.kinematics.evaluate(body.graph(), i, body.x(), *b.v, F1, Fdot);
       MaterialPoint mp{(*b.sigma)[i], (*b.ep)[i], b.thermalJ[i], b.energyDensity[i],
-                       b.pressureOffset[i], &b.yieldCache[i]};
+                       b.pressureOffset[i], &b.yieldCache[i], (*b.epRate)[i]};
       const StressUpdateResult r =
           update.advance(mp, (*b.F)[i], F1, Fdot, dt, (*b.T)[i], (*b.thermalRate)[i]);
       // Material-side work: (P^n + P^{n+1})/2 : Fdot per reference volume.

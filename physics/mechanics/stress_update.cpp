@@ -33,7 +33,7 @@ Real smallestStretch(const Mat3& F) {
 }
 
 Real StressUpdate::returnMapping(Real qTrial, Real ep, Real dt, Real T, Real& flowStress,
-                                 Real* hardening, YieldCache* cache) const {
+                                 Real* hardening, YieldCache* cache, Real guess) const {
   const FlowStress& flow = *m_.flowStress;
   const Real G = m_.elastic.shearModulus;
   // The yield test uses the static flow stress: the rate term of Johnson-Cook is >= 1.
@@ -51,6 +51,7 @@ Real StressUpdate::returnMapping(Real qTrial, Real ep, Real dt, Real T, Real& fl
   }
   Real lo = 0.0, hi = qTrial / (3.0 * G);
   Real dep = (qTrial - y0.stress) / (3.0 * G + y0.dStrain);  // linear-hardening first guess
+  if (guess > lo && guess < hi) dep = guess;
   if (!(dep > lo && dep < hi)) dep = 0.5 * (lo + hi);
   FlowStress::Value y = y0;
   for (int it = 0; it < 50; ++it) {
@@ -79,13 +80,19 @@ Real StressUpdate::returnMapping(Real qTrial, Real ep, Real dt, Real T, Real& fl
     } else {
       next = dep - g / (-3.0 * G - y.dStrain - y.dRate / dt);  // Newton
     }
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);  // left the bracket
-    const Real change = std::abs(next - dep);
-    // Converged: keep dep consistent with the flow stress evaluated at it. Newton's next
-    // step being below 1e-9 dep, dep itself is within about that of the root: a stress error
-    // of 3 G 1e-9 dep, below 1e-3 Pa at the increments of a Taylor impact. (1e-12 cost one
-    // more evaluation per return for nothing measurable.)
-    if (change <= 1e-9 * dep || hi - lo <= 1e-14 * hi) break;
+    const bool step = next > lo && next < hi;  // else it left the bracket: bisect
+    if (!step) next = 0.5 * (lo + hi);
+    // Converged. Newton and the model step converge quadratically, so a step of at most
+    // 1e-6 dep puts next within about 1e-12 dep of the root: next is returned, with the flow
+    // stress the return condition gives it, q_trial - 3 G next (the law at next to first
+    // order in the step). Verifying at next instead, as before, cost one more evaluation per
+    // return for a stress change below 1e-3 Pa.
+    if (step && std::abs(next - dep) <= 1e-6 * dep) {
+      flowStress = qTrial - 3.0 * G * next;
+      if (hardening) *hardening = y.dStrain;
+      return next;
+    }
+    if (hi - lo <= 1e-14 * hi) break;
     dep = next;
   }
   flowStress = y.stress;
@@ -139,7 +146,8 @@ StressUpdateResult StressUpdate::advance(MaterialPoint& s, const Mat3& F0, const
   } else {
     const Real qTrial = std::sqrt(1.5 * dev.squaredNorm());
     Real sy, H;
-    const Real dep = returnMapping(qTrial, s.plasticStrain, dt, T, sy, &H, s.yieldCache);
+    const Real dep = returnMapping(qTrial, s.plasticStrain, dt, T, sy, &H, s.yieldCache,
+                                   s.lastPlasticRate * dt);
     if (dep > 0.0) {
       const Real E = m_.elastic.youngsModulus;
       H = std::max(H, 0.0);

@@ -26,6 +26,10 @@ struct MaterialPoint {
   Real energyDensity;      // internal energy per reference volume (J/m^3), for the EOS
   Real pressureOffset;     // initial pressure not explained by the EOS (prescribed pre-stress)
   YieldCache* yieldCache = nullptr;  // optional, the particle's own
+  // Optional: the plastic strain rate the particle flowed at in its last step (1/s), the
+  // return mapping's first guess (0: none). Flow is smooth in time, so rate times dt is
+  // usually within a few per cent of the increment.
+  Real lastPlasticRate = 0.0;
 };
 
 // What one update produces besides the new state.
@@ -59,9 +63,11 @@ class StressUpdate {
   //   q_trial - 3 G dep = sigma_y(ep + dep, dep / dt, T)
   // by Newton's method safeguarded by bisection on [0, q_trial / 3G]. Returns 0 if elastic.
   // `hardening` (optional) receives d sigma_y / d ep at the solution; `cache` (optional)
-  // memoises the yield test's static flow stress.
+  // memoises the yield test's static flow stress; `guess` (optional, > 0) is a first guess of
+  // dep, used when it lies in the bracket.
   Real returnMapping(Real qTrial, Real ep, Real dt, Real T, Real& flowStress,
-                     Real* hardening = nullptr, YieldCache* cache = nullptr) const;
+                     Real* hardening = nullptr, YieldCache* cache = nullptr,
+                     Real guess = 0.0) const;
 
  private:
   const MechanicalMaterial& m_;

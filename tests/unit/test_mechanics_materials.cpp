@@ -107,8 +107,8 @@ TEST(MechanicsEquationOfState, LinearAndMieGruneisen) {
 
 // Requirement: the radial return lands on the yield surface, q = sigma_y(ep + dep, dep/dt, T),
 // with the rate-dependent Johnson-Cook law. Reference: the consistency condition itself;
-// tolerance 1e-9 relative (the iteration stops at a step of 1e-9 dep: a stress error of
-// 3 G 1e-9 dep, far below 1e-9 q).
+// tolerance 1e-9 relative (the iteration stops at a Newton step of 1e-6 dep and returns the
+// point it steps to, about 1e-12 dep from the root: a stress error far below 1e-9 q).
 TEST(MechanicsStressUpdate, RadialReturnIsConsistent) {
   Input mat = yaml(testing::armcoIron()).validated(Body::materialSchema());
   MechanicalMaterial m;
@@ -129,6 +129,37 @@ TEST(MechanicsStressUpdate, RadialReturnIsConsistent) {
   }
   Real sy;
   EXPECT_EQ(su.returnMapping(100e6, 0.0, dt, 293.0, sy), 0.0);  // below A: elastic
+}
+
+// Requirement: the first guess (the last step's rate times dt, in the module) changes where the
+// iteration starts, not where it ends. Reference: the consistency condition, and the root found
+// without a guess; guesses left and right of the root, far and near, and outside the bracket
+// [0, q / 3G] (ignored).
+TEST(MechanicsStressUpdate, FirstGuessDoesNotChangeTheRoot) {
+  Input mat = yaml(testing::armcoIron()).validated(Body::materialSchema());
+  MechanicalMaterial m;
+  m.density = 7870;
+  m.elastic = ElasticConstants::fromInput(mat.section("elastic"));
+  m.flowStress = FlowStressRegistry::instance().create(mat.section("flow_stress"));
+  m.eos = EquationOfStateRegistry::instance().create(yaml("{}"), 7870, m.elastic.bulkModulus,
+                                                     "linear");
+  StressUpdate su(m);
+  const Real G = m.elastic.shearModulus, dt = 1e-8;
+  for (Real q : {300e6, 1e9, 2e9}) {
+    Real sy0;
+    const Real root = su.returnMapping(q, 0.1, dt, 400.0, sy0);
+    for (Real factor : {1e-3, 0.5, 0.99, 1.0, 1.01, 2.0, 10.0}) {
+      const Real guess = factor * root;
+      Real sy;
+      const Real dep = su.returnMapping(q, 0.1, dt, 400.0, sy, nullptr, nullptr, guess);
+      EXPECT_NEAR(dep, root, 1e-9 * root) << "q " << q << " guess " << guess;
+      EXPECT_NEAR(q - 3 * G * dep, m.flowStress->stress(0.1 + dep, dep / dt, 400.0), 1e-9 * q);
+      EXPECT_NEAR(sy, q - 3 * G * dep, 1e-9 * q);
+    }
+    Real sy;
+    EXPECT_EQ(su.returnMapping(q, 0.1, dt, 400.0, sy, nullptr, nullptr, 2.0 * q / (3 * G)),
+              root);  // outside the bracket: ignored, the same iteration as without
+  }
 }
 
 // The yield cache memoises sigma_y(ep, 0, T): with it the return mapping gives bit for bit what
