@@ -9,6 +9,7 @@
 #include <map>
 
 #include "framework/errors.hpp"
+#include "framework/huge_pages.hpp"
 #include "framework/registry.hpp"
 #include "framework/simulation.hpp"
 #include "framework/study.hpp"
@@ -53,6 +54,7 @@ int printHelp(const std::string& name) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  reexecWithHugePageMalloc(argv);  // first: it may replace this process
   CLI::App app{"tlsph: coupled thermomechanical total-Lagrangian SPH for solids"};
   app.set_version_flag("--version", std::string("tlsph ") + TLSPH_VERSION);
   app.require_subcommand(1);

@@ -17,6 +17,7 @@
 
 #include "framework/body.hpp"
 #include "framework/geometry.hpp"
+#include "framework/huge_pages.hpp"
 #include "framework/morton_order.hpp"
 #include "physics/mechanics/deformation_gradient.hpp"
 #include "physics/mechanics/internal_force.hpp"
@@ -154,4 +155,13 @@ BENCHMARK(BM_StressUpdatePlastic)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// As the command line does (framework/huge_pages.hpp): the 0.9M-particle arguments measure
+// TLB misses more than the loops on 4 KB pages.
+int main(int argc, char** argv) {
+  reexecWithHugePageMalloc(argv);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
