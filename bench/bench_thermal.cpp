@@ -115,12 +115,14 @@ void BM_ConductionDiagonal(benchmark::State& state) {
 }
 BENCHMARK(BM_ConductionDiagonal)->Unit(benchmark::kMillisecond);
 
-// The mechanics internal-force loop on the same body, with hourglass control and artificial
-// viscosity on (its production configuration), for comparison per pair.
+// The mechanics internal-force loop on the same body, for comparison per pair: argument 1 with
+// hourglass control and artificial viscosity (the general loop), 0 with viscosity alone (the
+// shipped Taylor case's vectorised loop, the faster one).
 void BM_MechanicsForceLoop(benchmark::State& state) {
   auto body = makeBox();
   const std::size_t n = body->size();
-  InternalForce force(*body, HourglassControl(*body, 10.0), ArtificialViscosity(*body, 1.0, 2.0));
+  InternalForce force(*body, HourglassControl(*body, state.range(0) ? 10.0 : 0.0),
+                      ArtificialViscosity(*body, 1.0, 2.0));
   std::mt19937 gen(2);
   std::uniform_real_distribution<Real> u(-1.0, 1.0);
   std::vector<Vec3> x(body->X()), v(n);
@@ -141,7 +143,7 @@ void BM_MechanicsForceLoop(benchmark::State& state) {
   }
   counters(state, *body);
 }
-BENCHMARK(BM_MechanicsForceLoop)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MechanicsForceLoop)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
