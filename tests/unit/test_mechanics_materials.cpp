@@ -105,11 +105,8 @@ TEST(MechanicsEquationOfState, LinearAndMieGruneisen) {
   EXPECT_GT(mg->tangentBulkModulus(J, 0.0), k);
 }
 
-// Requirement: the radial return lands on the yield surface, q = sigma_y(ep + dep, dep/dt, T),
-// with the rate-dependent Johnson-Cook law. Reference: the consistency condition itself;
-// tolerance 1e-9 relative (the iteration stops at a Newton step of 1e-6 dep and returns the
-// point it steps to, about 1e-12 dep from the root: a stress error far below 1e-9 q).
-TEST(MechanicsStressUpdate, RadialReturnIsConsistent) {
+// The Johnson-Cook Armco iron of the fixtures with a linear EOS, for the return-mapping tests.
+MechanicalMaterial armcoIronLinearEos() {
   Input mat = yaml(testing::armcoIron()).validated(Body::materialSchema());
   MechanicalMaterial m;
   m.density = 7870;
@@ -117,6 +114,15 @@ TEST(MechanicsStressUpdate, RadialReturnIsConsistent) {
   m.flowStress = FlowStressRegistry::instance().create(mat.section("flow_stress"));
   m.eos = EquationOfStateRegistry::instance().create(yaml("{}"), 7870, m.elastic.bulkModulus,
                                                      "linear");
+  return m;
+}
+
+// Requirement: the radial return lands on the yield surface, q = sigma_y(ep + dep, dep/dt, T),
+// with the rate-dependent Johnson-Cook law. Reference: the consistency condition itself;
+// tolerance 1e-9 relative (the iteration stops at a Newton step of 1e-6 dep and returns the
+// point it steps to, about 1e-12 dep from the root: a stress error far below 1e-9 q).
+TEST(MechanicsStressUpdate, RadialReturnIsConsistent) {
+  const MechanicalMaterial m = armcoIronLinearEos();
   StressUpdate su(m);
   const Real G = m.elastic.shearModulus, dt = 1e-8;
   // sigma_y(0.1, 0, 400 K) is about 275 MPa.
@@ -136,13 +142,7 @@ TEST(MechanicsStressUpdate, RadialReturnIsConsistent) {
 // without a guess; guesses left and right of the root, far and near, and outside the bracket
 // [0, q / 3G] (ignored).
 TEST(MechanicsStressUpdate, FirstGuessDoesNotChangeTheRoot) {
-  Input mat = yaml(testing::armcoIron()).validated(Body::materialSchema());
-  MechanicalMaterial m;
-  m.density = 7870;
-  m.elastic = ElasticConstants::fromInput(mat.section("elastic"));
-  m.flowStress = FlowStressRegistry::instance().create(mat.section("flow_stress"));
-  m.eos = EquationOfStateRegistry::instance().create(yaml("{}"), 7870, m.elastic.bulkModulus,
-                                                     "linear");
+  const MechanicalMaterial m = armcoIronLinearEos();
   StressUpdate su(m);
   const Real G = m.elastic.shearModulus, dt = 1e-8;
   for (Real q : {300e6, 1e9, 2e9}) {
@@ -166,13 +166,7 @@ TEST(MechanicsStressUpdate, FirstGuessDoesNotChangeTheRoot) {
 // it gives without, over a sequence that hits (same ep and T), misses on a new T and misses on a
 // new ep, elastic and plastic.
 TEST(MechanicsStressUpdate, YieldCacheChangesNothing) {
-  Input mat = yaml(testing::armcoIron()).validated(Body::materialSchema());
-  MechanicalMaterial m;
-  m.density = 7870;
-  m.elastic = ElasticConstants::fromInput(mat.section("elastic"));
-  m.flowStress = FlowStressRegistry::instance().create(mat.section("flow_stress"));
-  m.eos = EquationOfStateRegistry::instance().create(yaml("{}"), 7870, m.elastic.bulkModulus,
-                                                     "linear");
+  const MechanicalMaterial m = armcoIronLinearEos();
   StressUpdate su(m);
   const Real dt = 1e-8;
   YieldCache cache;
