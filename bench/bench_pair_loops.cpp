@@ -98,10 +98,10 @@ void BM_DeformationGradient(benchmark::State& state) {
   const State s(body);
   const DeformationGradient kinematics(body);
   const Index n = static_cast<Index>(body.size());
-  std::vector<Mat3> F(n), Fdot(n);
+  std::vector<Mat3> F(n);
   for (auto _ : state) {
 #pragma omp parallel for schedule(static)
-    for (Index i = 0; i < n; ++i) kinematics.evaluate(body.graph(), i, s.x, s.v, F[i], Fdot[i]);
+    for (Index i = 0; i < n; ++i) kinematics.deformation(body.graph(), i, s.x, F[i]);
     benchmark::DoNotOptimize(F.data());
   }
   counters(state, body);

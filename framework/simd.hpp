@@ -3,8 +3,8 @@
 // FMA (TLSPH_SIMD is then 1; the loops keep a scalar form for other machines). A Vec3 of an
 // array of Vec3 sits in the low three lanes; it is read with a masked load, which never touches
 // the masked lane's memory, so the last element of an array is read safely and nothing needs
-// padding. Results go back through a masked store to a local, or with an aligned store into the
-// padded accumulators of Vec4Array (a masked store into memory is slow on AMD cores).
+// padding. Results go back as a 2-lane and a 1-lane store (store3), or with an aligned store into
+// the padded accumulators of Vec4Array.
 //
 // Why: Eigen evaluates the 3-vector and 3x3 products of the pair loops lane by lane (a Vector3d
 // fills half an SSE register), so the pair loops were FMA-bound on scalar code (bench/README.md).
@@ -35,7 +35,13 @@ namespace simd {
 inline __m256i lanes3() { return _mm256_set_epi64x(0, -1, -1, -1); }
 // x, y, z of a Vec3 (or of a matrix column) into lanes 0-2; lane 3 is zero.
 inline __m256d load3(const double* p) { return _mm256_maskload_pd(p, lanes3()); }
-inline void store3(double* p, __m256d a) { _mm256_maskstore_pd(p, lanes3(), a); }
+// Two plain stores, not vmaskmovpd: that one is microcoded on AMD cores, and a later load of
+// what it wrote waits for it instead of being forwarded (the deformation gradient's epilogue
+// and the force sums read their results straight back).
+inline void store3(double* p, __m256d a) {
+  _mm_storeu_pd(p, _mm256_castpd256_pd128(a));
+  _mm_store_sd(p + 2, _mm256_extractf128_pd(a, 1));
+}
 inline __m256d fma(__m256d a, __m256d b, __m256d c) { return _mm256_fmadd_pd(a, b, c); }
 
 // Rows 0-2 of the transpose of the 4x4 matrix whose rows are a, b, c, d: out[0] holds the

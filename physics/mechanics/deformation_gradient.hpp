@@ -18,48 +18,52 @@ class DeformationGradient {
   explicit DeformationGradient(const Body& body)
       : cg_(&body.gradient()), V_(&body.V()) {}
 
-  // F_i and Fdot_i of one particle from positions x and velocities v.
-  void evaluate(const NeighbourGraph& graph, Index i, const std::vector<Vec3>& x,
-                const std::vector<Vec3>& v, Mat3& F, Mat3& Fdot) const {
-    Mat3 A, Ad;
+  // F_i of one particle from positions x. The same sum over velocities is Fdot_i, and the
+  // mechanics step takes Fdot_i = (F_i^{n+1} - F_i^n) / dt instead: F is linear in the positions
+  // and the drift is x^{n+1} = x^n + dt v^{n+1/2}, so the two agree to round-off (of order
+  // 1e-16 |x| / (h dt)) and the pair loop runs once, over positions only.
+  void deformation(const NeighbourGraph& graph, Index i, const std::vector<Vec3>& x,
+                   Mat3& F) const {
+    Mat3 A;
     const CorrectedGradient& cg = *cg_;
     const Real* V = V_->data();
 #if TLSPH_SIMD
-    // Column c of A is sum_j (x_j - x_i) V_j g_ij[c]: three FMAs of 3-vectors per pair for A
-    // and three for Ad, where Eigen's scalar code takes 18 FMAs (bench_pair_loops,
-    // BM_DeformationGradient).
-    const __m256d xi = simd::load3(x[i].data()), vi = simd::load3(v[i].data());
-    __m256d a0 = _mm256_setzero_pd(), a1 = a0, a2 = a0, d0 = a0, d1 = a0, d2 = a0;
-    for (Offset k = graph.begin(i); k < graph.end(i); ++k) {
+    // Column c of A is sum_j (x_j - x_i) V_j g_ij[c]: three FMAs of 3-vectors per pair, where
+    // Eigen's scalar code takes nine. Alternate pairs go to two sets of accumulators, so that
+    // six FMA chains are in flight instead of three (an FMA's latency is four cycles).
+    const __m256d xi = simd::load3(x[i].data());
+    __m256d a0 = _mm256_setzero_pd(), a1 = a0, a2 = a0, b0 = a0, b1 = a0, b2 = a0;
+    auto add = [&](Offset k, __m256d& c0, __m256d& c1, __m256d& c2) {
       const Index j = graph.neighbours[k];
       const GradientVector& g = cg.grad[k];
       const __m256d dx = _mm256_sub_pd(simd::load3(x[j].data()), xi);
-      const __m256d dv = _mm256_sub_pd(simd::load3(v[j].data()), vi);
-      const __m256d g0 = _mm256_set1_pd(V[j] * g[0]), g1 = _mm256_set1_pd(V[j] * g[1]),
-                    g2 = _mm256_set1_pd(V[j] * g[2]);
-      a0 = simd::fma(dx, g0, a0), a1 = simd::fma(dx, g1, a1), a2 = simd::fma(dx, g2, a2);
-      d0 = simd::fma(dv, g0, d0), d1 = simd::fma(dv, g1, d1), d2 = simd::fma(dv, g2, d2);
-    }
-    simd::store3(A.col(0).data(), a0), simd::store3(A.col(1).data(), a1);
-    simd::store3(A.col(2).data(), a2);
-    simd::store3(Ad.col(0).data(), d0), simd::store3(Ad.col(1).data(), d1);
-    simd::store3(Ad.col(2).data(), d2);
+      c0 = simd::fma(dx, _mm256_set1_pd(V[j] * g[0]), c0);
+      c1 = simd::fma(dx, _mm256_set1_pd(V[j] * g[1]), c1);
+      c2 = simd::fma(dx, _mm256_set1_pd(V[j] * g[2]), c2);
+    };
+    const Offset end = graph.end(i);
+    Offset k = graph.begin(i);
+    for (; k + 2 <= end; k += 2) add(k, a0, a1, a2), add(k + 1, b0, b1, b2);
+    if (k < end) add(k, a0, a1, a2);
+    simd::store3(A.col(0).data(), _mm256_add_pd(a0, b0));
+    simd::store3(A.col(1).data(), _mm256_add_pd(a1, b1));
+    simd::store3(A.col(2).data(), _mm256_add_pd(a2, b2));
 #else
-    A.setZero(), Ad.setZero();
-    const Vec3 xi = x[i], vi = v[i];
+    A.setZero();
+    const Vec3 xi = x[i];
     for (Offset k = graph.begin(i); k < graph.end(i); ++k) {
       const Index j = graph.neighbours[k];
-      const Vec3 gk = V[j] * cg.g(k);
-      A.noalias() += (x[j] - xi) * gk.transpose();
-      Ad.noalias() += (v[j] - vi) * gk.transpose();
+      A.noalias() += (x[j] - xi) * (V[j] * cg.g(k)).transpose();
     }
 #endif
-    const Mat3 LinvT = cg.Linv[i].transpose();
-    F.noalias() = A * LinvT;
-    Fdot.noalias() = Ad * LinvT;
+    F.noalias() = A * cg.Linv[i].transpose();
   }
-  // F_i alone (for tests and diagnostics).
-  Mat3 gradient(const NeighbourGraph& graph, Index i, const std::vector<Vec3>& u) const;
+  // F_i and Fdot_i from positions x and velocities v (the same sum over each).
+  void evaluate(const NeighbourGraph& graph, Index i, const std::vector<Vec3>& x,
+                const std::vector<Vec3>& v, Mat3& F, Mat3& Fdot) const {
+    deformation(graph, i, x, F);
+    deformation(graph, i, v, Fdot);
+  }
 
  private:
   const CorrectedGradient* cg_ = nullptr;  // the body's raw gradients and L^{-1}

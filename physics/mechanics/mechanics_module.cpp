@@ -237,8 +237,8 @@ void MechanicsModule::initialize(Scene& scene) {
     b.constraints.apply(*b.v);
 #pragma omp parallel for schedule(static)
     for (Index i = 0; i < n; ++i) {
-      Mat3 F, Fdot;
-      b.kinematics.evaluate(body.graph(), i, body.x(), *b.v, F, Fdot);
+      Mat3 F;
+      b.kinematics.deformation(body.graph(), i, body.x(), F);
       (*b.F)[i] = F;
       MaterialPoint mp{(*b.sigma)[i], (*b.ep)[i], 1.0, 0.0, 0.0};
       const Real J = F.determinant();
@@ -402,8 +402,11 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
     Real internal = 0.0, plastic = 0.0;
 #pragma omp parallel for schedule(static) reduction(+ : internal, plastic)
     for (Index i = 0; i < n; ++i) {
-      Mat3 F1, Fdot;
-      b.kinematics.evaluate(body.graph(), i, body.x(), *b.v, F1, Fdot);
+      // F^{n+1} from the drifted positions; Fdot with v^{n+1/2} is exactly the chord
+      // (F^{n+1} - F^n) / dt, since F is linear in x (deformation_gradient.hpp).
+      Mat3 F1;
+      b.kinematics.deformation(body.graph(), i, body.x(), F1);
+      const Mat3 Fdot = (F1 - (*b.F)[i]) / dt;
       MaterialPoint mp{(*b.sigma)[i], (*b.ep)[i], b.thermalJ[i], b.energyDensity[i],
                        b.pressureOffset[i], &b.yieldCache[i], (*b.epRate)[i]};
       const StressUpdateResult r =

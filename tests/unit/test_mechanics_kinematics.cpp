@@ -46,6 +46,35 @@ TEST(MechanicsKinematics, AffineDeformationIsExactEverywhere) {
   EXPECT_LT(errRate, 1e-12);
 }
 
+// Requirement: the mechanics step's rate of deformation, the chord (F(x^{n+1}) - F(x^n)) / dt
+// of a drift x^{n+1} = x^n + dt v, is the velocity gradient sum over v (method.md §2), for a
+// non-affine motion where neither is known in closed form. Reference: F evaluated on the
+// velocities (the Fdot formula, a separate sum). Tolerance: the round-off of the difference,
+// 1e-15 |F| / (v dt / h) with v dt / h ~ 1e-3 here, so 1e-10 relative to |Fdot|.
+TEST(MechanicsKinematics, ChordOfTheDriftIsTheVelocityGradient) {
+  auto body = makeBody("b", "{type: cylinder, radius: 0.002, length: 0.005}", 0.0005,
+                       testing::elasticSteel());
+  DeformationGradient dg(*body);
+  const std::size_t n = body->size();
+  const Real dt = 2.5e-8;
+  std::vector<Vec3> x0(n), x1(n), v(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& X = body->X()[i];
+    x0[i] = X + 1e-4 * Vec3(std::sin(900 * X.z()), X.x() * X.y() * 1e4, std::cos(700 * X.x()));
+    v[i] = Vec3(20 * std::sin(1300 * X.y()), -15 * std::cos(800 * X.z()), 30 * X.x() / 0.002);
+    x1[i] = x0[i] + dt * v[i];
+  }
+  Real worst = 0;
+  for (Index i = 0; i < static_cast<Index>(n); ++i) {
+    Mat3 F0, F1, Fdot, unused;
+    dg.deformation(body->graph(), i, x0, F0);
+    dg.deformation(body->graph(), i, x1, F1);
+    dg.evaluate(body->graph(), i, x0, v, unused, Fdot);
+    worst = std::max(worst, ((F1 - F0) / dt - Fdot).norm() / Fdot.norm());
+  }
+  EXPECT_LT(worst, 1e-10);
+}
+
 // Requirement: a pre-stressed block rotated rigidly by 90 degrees carries its stress rotated
 // with it, sigma = R sigma0 R^T (objectivity of the Jaumann update). Reference: R sigma0 R^T;
 // required error < 1 % of |sigma0| (the bound). The Hughes-Winget update with the
