@@ -6,8 +6,9 @@
 // One step (advance), for every body it acts on:
 //   1. kick   v^{n+1/2} = v^n + dt/2 f^n / m, then the prescribed velocity components;
 //   2. drift  x^{n+1} = x^n + dt v^{n+1/2}; the tools move to t + dt;
-//   3. F^{n+1}, Fdot^{n+1/2} (corrected gradient), stress update (Jaumann, EOS, radial return),
-//      P = J sigma F^{-T};
+//   3. F^{n+1} (corrected gradient) and Fdot^{n+1/2} = (F^{n+1} - F^n) / dt, which is the
+//      gradient of v^{n+1/2} because F is linear in x; stress update (Jaumann, EOS, radial
+//      return), P = J sigma F^{-T};
 //   4. forces f^{n+1}: stress + hourglass + viscosity, then contact with the tools;
 //   5. kick   v^{n+1} = v^{n+1/2} + dt/2 f^{n+1} / m, then the prescribed components;
 //   6. energy account.
