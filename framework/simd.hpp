@@ -36,8 +36,8 @@ inline __m256i lanes3() { return _mm256_set_epi64x(0, -1, -1, -1); }
 // x, y, z of a Vec3 (or of a matrix column) into lanes 0-2; lane 3 is zero.
 inline __m256d load3(const double* p) { return _mm256_maskload_pd(p, lanes3()); }
 // Two plain stores, not vmaskmovpd: that one is microcoded on AMD cores, and a later load of
-// what it wrote waits for it instead of being forwarded (the deformation gradient's epilogue
-// and the force sums read their results straight back).
+// what it wrote is not forwarded from it (the deformation gradient's epilogue reads its columns
+// straight back into the product with L^{-T}).
 inline void store3(double* p, __m256d a) {
   _mm_storeu_pd(p, _mm256_castpd256_pd128(a));
   _mm_store_sd(p + 2, _mm256_extractf128_pd(a, 1));

@@ -58,7 +58,8 @@ class DeformationGradient {
 #endif
     F.noalias() = A * cg.Linv[i].transpose();
   }
-  // F_i and Fdot_i from positions x and velocities v (the same sum over each).
+  // F_i and Fdot_i from positions x and velocities v (the same sum over each): the direct form
+  // of the rate, which the tests check the step's chord against.
   void evaluate(const NeighbourGraph& graph, Index i, const std::vector<Vec3>& x,
                 const std::vector<Vec3>& v, Mat3& F, Mat3& Fdot) const {
     deformation(graph, i, x, F);

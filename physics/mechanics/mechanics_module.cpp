@@ -402,8 +402,8 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
     Real internal = 0.0, plastic = 0.0;
 #pragma omp parallel for schedule(static) reduction(+ : internal, plastic)
     for (Index i = 0; i < n; ++i) {
-      // F^{n+1} from the drifted positions; Fdot with v^{n+1/2} is exactly the chord
-      // (F^{n+1} - F^n) / dt, since F is linear in x (deformation_gradient.hpp).
+      // F^{n+1} from the drifted positions; Fdot with v^{n+1/2} equals the chord
+      // (F^{n+1} - F^n) / dt to round-off, since F is linear in x (deformation_gradient.hpp).
       Mat3 F1;
       b.kinematics.deformation(body.graph(), i, body.x(), F1);
       const Mat3 Fdot = (F1 - (*b.F)[i]) / dt;
