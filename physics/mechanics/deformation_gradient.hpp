@@ -24,10 +24,10 @@ class DeformationGradient {
   // 1e-16 |x| / (h dt)) and the pair loop runs once, over positions only.
   void deformation(const NeighbourGraph& graph, Index i, const std::vector<Vec3>& x,
                    Mat3& F) const {
+#if TLSPH_SIMD
     Mat3 A;
     const CorrectedGradient& cg = *cg_;
     const Real* V = V_->data();
-#if TLSPH_SIMD
     // Column c of A is sum_j (x_j - x_i) V_j g_ij[c]: three FMAs of 3-vectors per pair, where
     // Eigen's scalar code takes nine. Alternate pairs go to two sets of accumulators, so that
     // six FMA chains are in flight instead of three (an FMA's latency is four cycles).
@@ -48,22 +48,10 @@ class DeformationGradient {
     simd::store3(A.col(0).data(), _mm256_add_pd(a0, b0));
     simd::store3(A.col(1).data(), _mm256_add_pd(a1, b1));
     simd::store3(A.col(2).data(), _mm256_add_pd(a2, b2));
-#else
-    A.setZero();
-    const Vec3 xi = x[i];
-    for (Offset k = graph.begin(i); k < graph.end(i); ++k) {
-      const Index j = graph.neighbours[k];
-      A.noalias() += (x[j] - xi) * (V[j] * cg.g(k)).transpose();
-    }
-#endif
     F.noalias() = A * cg.Linv[i].transpose();
-  }
-  // F_i and Fdot_i from positions x and velocities v (the same sum over each): the direct form
-  // of the rate, which the tests check the step's chord against.
-  void evaluate(const NeighbourGraph& graph, Index i, const std::vector<Vec3>& x,
-                const std::vector<Vec3>& v, Mat3& F, Mat3& Fdot) const {
-    deformation(graph, i, x, F);
-    deformation(graph, i, v, Fdot);
+#else
+    F = cg_->vectorGradient(i, x, *V_, graph);  // the framework's scalar form of the same sum
+#endif
   }
 
  private:

@@ -38,7 +38,8 @@ TEST(MechanicsKinematics, AffineDeformationIsExactEverywhere) {
   Real err = 0, errRate = 0;
   for (Index i = 0; i < static_cast<Index>(x.size()); ++i) {
     Mat3 F, Fdot;
-    dg.evaluate(body->graph(), i, x, v, F, Fdot);
+    dg.deformation(body->graph(), i, x, F);
+    dg.deformation(body->graph(), i, v, Fdot);
     err = std::max(err, (F - A).cwiseAbs().maxCoeff());
     errRate = std::max(errRate, (Fdot - (A - Mat3::Identity())).cwiseAbs().maxCoeff());
   }
@@ -48,8 +49,9 @@ TEST(MechanicsKinematics, AffineDeformationIsExactEverywhere) {
 
 // Requirement: the mechanics step's rate of deformation, the chord (F(x^{n+1}) - F(x^n)) / dt
 // of a drift x^{n+1} = x^n + dt v, is the velocity gradient sum over v (method.md §2), for a
-// non-affine motion where neither is known in closed form. Reference: F evaluated on the
-// velocities (the Fdot formula, a separate sum). Tolerance: the round-off of the difference,
+// non-affine motion where neither is known in closed form. Reference: the velocity gradient
+// from the framework's scalar corrected-gradient sum (CorrectedGradient::vectorGradient),
+// which shares no code with the vectorised pair loop. Tolerance: the round-off of the difference,
 // 1e-15 |F| / (v dt / h) with v dt / h ~ 1e-3 here, so 1e-10 relative to |Fdot|.
 TEST(MechanicsKinematics, ChordOfTheDriftIsTheVelocityGradient) {
   auto body = makeBody("b", "{type: cylinder, radius: 0.002, length: 0.005}", 0.0005,
@@ -66,10 +68,10 @@ TEST(MechanicsKinematics, ChordOfTheDriftIsTheVelocityGradient) {
   }
   Real worst = 0;
   for (Index i = 0; i < static_cast<Index>(n); ++i) {
-    Mat3 F0, F1, Fdot, unused;
+    Mat3 F0, F1;
     dg.deformation(body->graph(), i, x0, F0);
     dg.deformation(body->graph(), i, x1, F1);
-    dg.evaluate(body->graph(), i, x0, v, unused, Fdot);
+    const Mat3 Fdot = body->gradient().vectorGradient(i, v, body->V(), body->graph());
     worst = std::max(worst, ((F1 - F0) / dt - Fdot).norm() / Fdot.norm());
   }
   EXPECT_LT(worst, 1e-10);
@@ -105,7 +107,8 @@ TEST(MechanicsStressUpdate, RigidRotationRotatesTheStress) {
     }
     for (Index i = 0; i < static_cast<Index>(n); ++i) {
       Mat3 F1, Fdot;
-      dg.evaluate(body->graph(), i, x, v, F1, Fdot);
+      dg.deformation(body->graph(), i, x, F1);
+      dg.deformation(body->graph(), i, v, Fdot);
       update.advance(mp[i], F[i], F1, Fdot, dt, 293.0, 0.0);
       F[i] = F1;
     }
@@ -169,7 +172,8 @@ TEST(MechanicsStressUpdate, HomogeneousCompressionFollowsJohnsonCook) {
     }
     for (Index i = 0; i < static_cast<Index>(n); ++i) {
       Mat3 Fi, Fdot;
-      dg.evaluate(body->graph(), i, x, v, Fi, Fdot);
+      dg.deformation(body->graph(), i, x, Fi);
+      dg.deformation(body->graph(), i, v, Fdot);
       update.advance(mp[i], F[i], Fi, Fdot, dt, T, 0.0);
       F[i] = Fi;
     }
