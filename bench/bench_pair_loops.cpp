@@ -132,27 +132,61 @@ BENCHMARK(BM_ForceLoop)
     ->Args({110, 2, 1})->Args({510, 2, 0})->Args({110, 2, 0})
     ->Unit(benchmark::kMillisecond);
 
-// The stress update of a particle flowing plastically at ~1e5 /s (the Taylor impact face).
-void BM_StressUpdatePlastic(benchmark::State& state) {
+// The stress update of every particle of the rod, one by one (StressUpdate::advance, argument
+// 0) or four at a time (advance4, argument 1, what the step runs on AVX2 machines), for a
+// particle flowing plastically at ~1e5 /s (the Taylor impact face; no first guess, so the
+// return iterates from the linear-hardening guess) and for an elastic one (the yield test hits
+// the particle's cache, as for most of the rod in most steps).
+void stressUpdates(benchmark::State& state, const Mat3& Fdot) {
   const Body& body = rod(510);
   const MechanicalMaterial material = MechanicalMaterial::fromBody(body);
   const StressUpdate update(material);
   const Real dt = 2.5e-8;
-  Mat3 Fdot = Mat3::Zero();
-  Fdot.diagonal() << 0.5e5, 0.5e5, -1e5;
   const Index n = static_cast<Index>(body.size());
+  std::vector<YieldCache> caches(n);
   std::vector<MaterialPoint> points(n, MaterialPoint{Mat3::Zero(), 0.1, 1.0, 0.0, 0.0});
-  Mat3 F0 = Mat3::Identity(), F1 = F0 + dt * Fdot;
+  for (Index i = 0; i < n; ++i) points[i].yieldCache = &caches[i];
+  std::vector<Real> T(n, 293.0), rate(n, 0.0);
+  const Mat3 F0 = Mat3::Identity(), F1 = F0 + dt * Fdot;
+  const Mat3* F0s[4] = {&F0, &F0, &F0, &F0};
+  const Mat3* F1s[4] = {&F1, &F1, &F1, &F1};
+  const bool lanes = state.range(0) == 1;
+#if !TLSPH_SIMD
+  if (lanes) return state.SkipWithError("built without AVX2: no advance4");
+#endif
   for (auto _ : state) {
 #pragma omp parallel for schedule(static)
-    for (Index i = 0; i < n; ++i) {
-      MaterialPoint mp = points[i];
-      benchmark::DoNotOptimize(update.advance(mp, F0, F1, Fdot, dt, 293.0 + i * 1e-3, 0.0));
+    for (Index b = 0; b < n / 4; ++b) {
+      MaterialPoint mp[4] = {points[4 * b], points[4 * b + 1], points[4 * b + 2],
+                             points[4 * b + 3]};
+      StressUpdateResult r[4];
+      if (lanes) {
+#if TLSPH_SIMD
+        MaterialPoint* mpp[4] = {&mp[0], &mp[1], &mp[2], &mp[3]};
+        update.advance4(mpp, F0s, F1s, dt, &T[4 * b], &rate[4 * b], r);
+#endif
+      } else {
+        for (int k = 0; k < 4; ++k) r[k] = update.advance(mp[k], F0, F1, Fdot, dt, 293.0, 0.0);
+      }
+      benchmark::DoNotOptimize(r);
+      benchmark::DoNotOptimize(mp);
     }
   }
   counters(state, body);
 }
-BENCHMARK(BM_StressUpdatePlastic)->Unit(benchmark::kMillisecond);
+void BM_StressUpdatePlastic(benchmark::State& state) {
+  Mat3 Fdot = Mat3::Zero();
+  Fdot.diagonal() << 0.5e5, 0.5e5, -1e5;
+  stressUpdates(state, Fdot);
+}
+void BM_StressUpdateElastic(benchmark::State& state) {
+  Mat3 Fdot = Mat3::Zero();
+  Fdot.diagonal() << 0.5e2, 0.5e2, -1e2;
+  Fdot(0, 1) = 30.0;
+  stressUpdates(state, Fdot);
+}
+BENCHMARK(BM_StressUpdatePlastic)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StressUpdateElastic)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

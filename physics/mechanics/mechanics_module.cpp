@@ -400,22 +400,19 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
     const StressUpdate update(b.material);
     const std::vector<Real>& V = body.V();
     Real internal = 0.0, plastic = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : internal, plastic)
-    for (Index i = 0; i < n; ++i) {
-      // F^{n+1} from the drifted positions; Fdot with v^{n+1/2} equals the chord
-      // (F^{n+1} - F^n) / dt to round-off, since F is linear in x (deformation_gradient.hpp).
-      Mat3 F1;
-      b.kinematics.deformation(body.graph(), i, body.x(), F1);
+    auto point = [&](Index i) {
+      return MaterialPoint{(*b.sigma)[i], (*b.ep)[i], b.thermalJ[i], b.energyDensity[i],
+                           b.pressureOffset[i], &b.yieldCache[i], (*b.epRate)[i]};
+    };
+    // The new state of particle i from its update (r) over the step from F^n to F1.
+    auto store = [&](Index i, const MaterialPoint& mp, const StressUpdateResult& r,
+                     const Mat3& F1, Real& internalSum, Real& plasticSum) {
       const Mat3 Fdot = (F1 - (*b.F)[i]) / dt;
-      MaterialPoint mp{(*b.sigma)[i], (*b.ep)[i], b.thermalJ[i], b.energyDensity[i],
-                       b.pressureOffset[i], &b.yieldCache[i], (*b.epRate)[i]};
-      const StressUpdateResult r =
-          update.advance(mp, (*b.F)[i], F1, Fdot, dt, (*b.T)[i], (*b.thermalRate)[i]);
       // Material-side work: (P^n + P^{n+1})/2 : Fdot per reference volume.
       const Real de = 0.5 * dt * (b.P[i] + r.P).cwiseProduct(Fdot).sum();
       b.energyDensity[i] = mp.energyDensity + de;
-      internal += V[i] * de;
-      plastic += V[i] * r.plasticWork;
+      internalSum += V[i] * de;
+      plasticSum += V[i] * r.plasticWork;
       (*b.F)[i] = F1;
       (*b.sigma)[i] = mp.sigma;
       (*b.ep)[i] = mp.plasticStrain;
@@ -432,7 +429,49 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
       // modulus that rose again on elastic unloading would release energy it never stored.
       if (hourglassTangent_)
         b.hourglassModulus[i] = std::min(b.hourglassModulus[i], r.tangentModulus);
+    };
+    // F^{n+1} from the drifted positions; Fdot with v^{n+1/2} equals the chord
+    // (F^{n+1} - F^n) / dt to round-off, since F is linear in x (deformation_gradient.hpp).
+    auto single = [&](Index i, Real& internalSum, Real& plasticSum) {
+      Mat3 F1;
+      b.kinematics.deformation(body.graph(), i, body.x(), F1);
+      MaterialPoint mp = point(i);
+      const StressUpdateResult r = update.advance(mp, (*b.F)[i], F1, (F1 - (*b.F)[i]) / dt, dt,
+                                                  (*b.T)[i], (*b.thermalRate)[i]);
+      store(i, mp, r, F1, internalSum, plasticSum);
+    };
+#if TLSPH_SIMD
+    // Four particles per update (StressUpdate::advance4); a last partial block one by one.
+    const Index blocks = (n + 3) / 4;
+#pragma omp parallel for schedule(static) reduction(+ : internal, plastic)
+    for (Index blk = 0; blk < blocks; ++blk) {
+      const Index i0 = 4 * blk;
+      if (i0 + 4 > n) {
+        for (Index i = i0; i < n; ++i) single(i, internal, plastic);
+        continue;
+      }
+      Mat3 F1[4];
+      MaterialPoint mp[4] = {point(i0), point(i0 + 1), point(i0 + 2), point(i0 + 3)};
+      MaterialPoint* mpp[4];
+      const Mat3* F0p[4];
+      const Mat3* F1p[4];
+      Real T[4], rate[4];
+      for (int k = 0; k < 4; ++k) {
+        b.kinematics.deformation(body.graph(), i0 + k, body.x(), F1[k]);
+        mpp[k] = &mp[k];
+        F0p[k] = &(*b.F)[i0 + k];
+        F1p[k] = &F1[k];
+        T[k] = (*b.T)[i0 + k];
+        rate[k] = (*b.thermalRate)[i0 + k];
+      }
+      StressUpdateResult r[4];
+      update.advance4(mpp, F0p, F1p, dt, T, rate, r);
+      for (int k = 0; k < 4; ++k) store(i0 + k, mp[k], r[k], F1[k], internal, plastic);
     }
+#else
+#pragma omp parallel for schedule(static) reduction(+ : internal, plastic)
+    for (Index i = 0; i < n; ++i) single(i, internal, plastic);
+#endif
     energy_.internal += internal;
     energy_.plastic += plastic;
   }

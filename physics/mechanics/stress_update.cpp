@@ -5,10 +5,14 @@
 namespace tlsph {
 namespace {
 
+template <class S>
+using M3 = Eigen::Matrix<S, 3, 3>;
+
 // cof(F) = J F^{-T}, column k the cross product of the other two columns of F: the Piola
 // transform without the division an inverse needs. J = f0 . (f1 x f2) comes with it.
-Mat3 cofactor(const Mat3& F, Real& J) {
-  Mat3 c;
+template <class S>
+M3<S> cofactor(const M3<S>& F, S& J) {
+  M3<S> c;
   c.col(0) = F.col(1).cross(F.col(2));
   c.col(1) = F.col(2).cross(F.col(0));
   c.col(2) = F.col(0).cross(F.col(1));
@@ -19,9 +23,43 @@ Mat3 cofactor(const Mat3& F, Real& J) {
 // The Cayley transform (I - A)^{-1} (I + A) of the skew matrix A = dt w / 2 (Hughes-Winget),
 // in closed form: I + 2 (A + A^2) / (1 + |a|^2), a the axial vector of A. Exactly orthogonal
 // in exact arithmetic, and no 3x3 inverse.
-Mat3 cayley(const Mat3& A) {
-  const Real s = A(2, 1) * A(2, 1) + A(0, 2) * A(0, 2) + A(1, 0) * A(1, 0);
-  return Mat3::Identity() + (2.0 / (1.0 + s)) * (A + A * A);
+template <class S>
+M3<S> cayley(const M3<S>& A) {
+  const S s = A(2, 1) * A(2, 1) + A(0, 2) * A(0, 2) + A(1, 0) * A(1, 0);
+  return M3<S>::Identity() + (S(2.0) / (S(1.0) + s)) * (A + A * A);
+}
+
+// The elastic trial state of a step: the deviatoric stress rotated with the spin
+// (Hughes-Winget) plus the elastic increment, its von Mises value, and cof(F1) with J.
+template <class S>
+struct Trial {
+  M3<S> dev, cof;
+  S J, q;
+};
+template <class S>
+Trial<S> elasticTrial(const M3<S>& sigma, const M3<S>& F0, const M3<S>& F1, const M3<S>& Fdot,
+                      S dt, S G) {
+  using std::sqrt;
+  const M3<S> I = M3<S>::Identity();
+  // Velocity gradient at mid-step: l = Fdot F^{-1} with F = (F0 + F1)/2. For a rigid rotation
+  // this makes l exactly skew and the Hughes-Winget Q below exactly the rotation increment.
+  const M3<S> Fmid = S(0.5) * (F0 + F1);
+  const M3<S> l = Fdot * Fmid.inverse();
+  // The rate of deformation enters through its deviator only: the free thermal strain rate
+  // (isotropic) drops out of it, and thermal expansion acts through the EOS's volume ratio.
+  const M3<S> d = S(0.5) * (l + l.transpose());
+  const M3<S> w = S(0.5) * (l - l.transpose());
+  const S p0 = -sigma.trace() / S(3.0);
+  M3<S> dev = sigma + p0 * I;
+  const M3<S> Q = cayley<S>((S(0.5) * dt) * w);
+  dev = Q * dev * Q.transpose();
+  const M3<S> dDev = d - (d.trace() / S(3.0)) * I;
+  dev += (S(2.0) * G * dt) * dDev;
+  Trial<S> t;
+  t.dev = dev;
+  t.cof = cofactor<S>(F1, t.J);
+  t.q = sqrt(S(1.5) * dev.squaredNorm());
+  return t;
 }
 
 }  // namespace
@@ -103,7 +141,7 @@ Real StressUpdate::returnMapping(Real qTrial, Real ep, Real dt, Real T, Real& fl
 StressUpdateResult StressUpdate::evaluate(const MaterialPoint& state, const Mat3& F,
                                           Real T) const {
   StressUpdateResult r;
-  r.P = state.sigma * cofactor(F, r.J);
+  r.P = state.sigma * cofactor<Real>(F, r.J);
   r.plasticIncrement = 0.0;
   r.flowStress = m_.flowStress->stress(state.plasticStrain, 0.0, T);
   r.plasticWork = 0.0;
@@ -114,60 +152,77 @@ StressUpdateResult StressUpdate::evaluate(const MaterialPoint& state, const Mat3
   return r;
 }
 
-StressUpdateResult StressUpdate::advance(MaterialPoint& s, const Mat3& F0, const Mat3& F1,
-                                         const Mat3& Fdot, Real dt, Real T,
-                                         Real thermalRate) const {
-  const Real G = m_.elastic.shearModulus;
-  const Mat3 I = Mat3::Identity();
-  // Velocity gradient at mid-step: l = Fdot F^{-1} with F = (F0 + F1)/2. For a rigid rotation
-  // this makes l exactly skew and the Hughes-Winget Q below exactly the rotation increment.
-  const Mat3 Fmid = 0.5 * (F0 + F1);
-  const Mat3 l = Fdot * Fmid.inverse();
-  Mat3 d = 0.5 * (l + l.transpose());
-  const Mat3 w = 0.5 * (l - l.transpose());
-  d -= thermalRate * I;  // thermal expansion is stress-free
+// The per-particle part after the trial state: the return mapping, the thermal volume
+// ratio, the EOS. Gives the factor that scales the trial deviator onto the yield surface (1 if
+// elastic) and the pressure; shared by advance and advance4.
+void StressUpdate::finish(MaterialPoint& s, Real q, Real J, Real dt, Real T, Real thermalRate,
+                          StressUpdateResult& r, Real& scale, Real& p) const {
   if (thermalRate != 0.0) s.thermalJacobian *= std::exp(3.0 * thermalRate * dt);
-
-  // Deviatoric stress: rotate with the spin (Hughes-Winget), then the elastic trial increment.
-  const Real p0 = -s.sigma.trace() / 3.0;
-  Mat3 dev = s.sigma + p0 * I;
-  const Mat3 Q = cayley(0.5 * dt * w);
-  dev = Q * dev * Q.transpose();
-  const Mat3 dDev = d - (d.trace() / 3.0) * I;
-  dev += (2.0 * G * dt) * dDev;
-
-  StressUpdateResult r;
+  r.J = J;
   r.plasticIncrement = 0.0;
   r.plasticWork = 0.0;
-  const Mat3 cof = cofactor(F1, r.J);
   r.tangentModulus = m_.elastic.youngsModulus;
+  scale = 1.0;
   if (m_.flowStress->elastic()) {
     r.flowStress = std::numeric_limits<Real>::infinity();
   } else {
-    const Real qTrial = std::sqrt(1.5 * dev.squaredNorm());
     Real sy, H;
-    const Real dep = returnMapping(qTrial, s.plasticStrain, dt, T, sy, &H, s.yieldCache,
-                                   s.lastPlasticRate * dt);
+    const Real dep =
+        returnMapping(q, s.plasticStrain, dt, T, sy, &H, s.yieldCache, s.lastPlasticRate * dt);
     if (dep > 0.0) {
       const Real E = m_.elastic.youngsModulus;
       H = std::max(H, 0.0);
       r.tangentModulus = std::max(E * H / (E + H), sy);
-      dev *= sy / qTrial;  // radial return onto the yield surface
+      scale = sy / q;  // radial return onto the yield surface
       s.plasticStrain += dep;
       r.plasticIncrement = dep;
-      r.plasticWork = sy * dep * r.J;
+      r.plasticWork = sy * dep * J;
     }
     r.flowStress = sy;
   }
-
   // Pressure from the EOS of the mechanical volume ratio; the energy term uses the energy at
   // the start of the step (explicit in e, as explicit codes do).
-  const Real Jm = r.J / s.thermalJacobian;
-  const Real p = m_.eos->pressure(Jm, s.energyDensity) + s.pressureOffset;
-  s.sigma = dev - p * I;
-  r.P = s.sigma * cof;
-  r.waveModulus = m_.eos->tangentBulkModulus(Jm, s.energyDensity) + 4.0 / 3.0 * G;
+  const Real Jm = J / s.thermalJacobian;
+  p = m_.eos->pressure(Jm, s.energyDensity) + s.pressureOffset;
+  r.waveModulus =
+      m_.eos->tangentBulkModulus(Jm, s.energyDensity) + 4.0 / 3.0 * m_.elastic.shearModulus;
+}
+
+StressUpdateResult StressUpdate::advance(MaterialPoint& s, const Mat3& F0, const Mat3& F1,
+                                         const Mat3& Fdot, Real dt, Real T,
+                                         Real thermalRate) const {
+  const Trial<Real> t = elasticTrial<Real>(s.sigma, F0, F1, Fdot, dt, m_.elastic.shearModulus);
+  StressUpdateResult r;
+  Real scale, p;
+  finish(s, t.q, t.J, dt, T, thermalRate, r, scale, p);
+  s.sigma = t.dev * scale - p * Mat3::Identity();
+  r.P = s.sigma * t.cof;
   return r;
 }
+
+#if TLSPH_SIMD
+void StressUpdate::advance4(MaterialPoint* const s[4], const Mat3* const F0[4],
+                            const Mat3* const F1[4], Real dt, const Real T[4],
+                            const Real thermalRate[4], StressUpdateResult r[4]) const {
+  const Mat3* sigma[4];
+  for (int k = 0; k < 4; ++k) sigma[k] = &s[k]->sigma;
+  const Mat3x4 f0 = gather(F0), f1 = gather(F1);
+  const Mat3x4 fdot = (f1 - f0) / Lanes4(dt);  // the chord, as the caller's Fdot
+  const Trial<Lanes4> t = elasticTrial<Lanes4>(gather(sigma), f0, f1, fdot, Lanes4(dt),
+                                               Lanes4(m_.elastic.shearModulus));
+  alignas(32) double q[4], J[4], scale[4], p[4];
+  _mm256_store_pd(q, t.q.v);
+  _mm256_store_pd(J, t.J.v);
+  for (int k = 0; k < 4; ++k)
+    finish(*s[k], q[k], J[k], dt, T[k], thermalRate[k], r[k], scale[k], p[k]);
+  const Mat3x4 sig = t.dev * Lanes4(_mm256_load_pd(scale)) -
+                     Lanes4(_mm256_load_pd(p)) * Mat3x4::Identity();
+  Mat3* outSigma[4];
+  Mat3* outP[4];
+  for (int k = 0; k < 4; ++k) outSigma[k] = &s[k]->sigma, outP[k] = &r[k].P;
+  scatter(sig, outSigma);
+  scatter(sig * t.cof, outP);
+}
+#endif
 
 }  // namespace tlsph

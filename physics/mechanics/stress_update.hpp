@@ -4,6 +4,7 @@
 // (incrementally objective: a rigid rotation rotates the stress exactly), pressure from the
 // equation of state of the (mechanical) volume ratio, J2 radial return against
 // sigma_y(ep, epdot, T), and the first Piola-Kirchhoff stress P = J sigma F^{-T}.
+#include "framework/lanes.hpp"
 #include "physics/mechanics/mechanical_material.hpp"
 
 namespace tlsph {
@@ -56,6 +57,15 @@ class StressUpdate {
   StressUpdateResult advance(MaterialPoint& state, const Mat3& F0, const Mat3& F1,
                              const Mat3& Fdot, Real dt, Real T, Real thermalRate) const;
 
+#if TLSPH_SIMD
+  // advance for four particles at once: the trial state and the Piola transform in 4-lane
+  // vectors (framework/lanes.hpp), the return mapping and the EOS per particle. Fdot is the
+  // chord (F1 - F0) / dt, as the mechanics module's step computes it.
+  void advance4(MaterialPoint* const state[4], const Mat3* const F0[4], const Mat3* const F1[4],
+                Real dt, const Real T[4], const Real thermalRate[4],
+                StressUpdateResult result[4]) const;
+#endif
+
   // P and the wave data of a state without advancing it (at t = 0).
   StressUpdateResult evaluate(const MaterialPoint& state, const Mat3& F, Real T) const;
 
@@ -70,6 +80,8 @@ class StressUpdate {
                      Real guess = 0.0) const;
 
  private:
+  void finish(MaterialPoint& state, Real q, Real J, Real dt, Real T, Real thermalRate,
+              StressUpdateResult& r, Real& scale, Real& p) const;
   const MechanicalMaterial& m_;
 };
 

@@ -190,5 +190,75 @@ TEST(MechanicsStressUpdate, YieldCacheChangesNothing) {
   EXPECT_EQ(hits, 5);
 }
 
+// Requirement: the 4-lane update (StressUpdate::advance4, what the module's step runs on AVX2
+// machines) gives each particle what the scalar update gives it. Reference: four calls of
+// StressUpdate::advance, whose kinematics and return are verified above and in
+// test_mechanics_kinematics. Four different particles in one call: elastic, plastic at a high
+// rate, heating (thermal strain rate) with a rotation, and a yield cache hit; tolerance 1e-12
+// relative (the lanes compute the same IEEE operations; only the compiler's FMA contraction
+// may differ).
+TEST(MechanicsStressUpdate, FourLaneUpdateIsTheScalarUpdate) {
+#if TLSPH_SIMD
+  const MechanicalMaterial m = armcoIronLinearEos();
+  StressUpdate su(m);
+  const Real dt = 2.5e-8;
+  Mat3 sigma0;
+  sigma0 << -2e8, 3e7, 1e7, 3e7, 5e7, -2e7, 1e7, -2e7, 1e8;
+  Mat3 F0[4], F1[4];
+  Real T[4] = {293.0, 400.0, 350.0, 293.0}, rate[4] = {0.0, 0.0, 2e2, 0.0};
+  Mat3 Fdot[4];
+  Fdot[0] << 1e2, 3e1, 0, 0, -5e1, 0, 0, 0, -5e1;         // small: elastic
+  Fdot[1] << 5e4, 0, 0, 0, 5e4, 0, 0, 0, -1e5;             // plastic flow
+  Fdot[2] << 1e3, -4e5, 0, 4e5, 1e3, 0, 0, 0, -3e4;        // spin with heating
+  Fdot[3] = Fdot[0];
+  const Eigen::AngleAxisd tilt(0.3, Vec3(1, 2, 3).normalized());
+  const Real load[4] = {0.4, 1.0, 1.0, 0.5};  // q about 115, 285, 285, 145 MPa
+  YieldCache caches[4];
+  MaterialPoint scalar[4], lanes[4];
+  for (int k = 0; k < 4; ++k) {
+    F0[k] = tilt.toRotationMatrix() * (Mat3::Identity() + 0.05 * k * Mat3::Ones());
+    F1[k] = F0[k] + dt * Fdot[k];
+    scalar[k] = MaterialPoint{sigma0 * load[k], 0.05 * k, 1.0 + 1e-4 * k, 1e6 * k,
+                              0.0, nullptr, k == 1 ? 1e5 : 0.0};
+  }
+  scalar[3].yieldCache = &caches[3];
+  for (int k = 0; k < 4; ++k) lanes[k] = scalar[k];
+  Real Tc = T[3];
+  su.returnMapping(0.0, scalar[3].plasticStrain, dt, Tc, Tc, nullptr, &caches[3]);  // fill it
+  StressUpdateResult expected[4], got[4];
+  for (int k = 0; k < 4; ++k)
+    expected[k] = su.advance(scalar[k], F0[k], F1[k], (F1[k] - F0[k]) / dt, dt, T[k], rate[k]);
+  MaterialPoint* points[4] = {&lanes[0], &lanes[1], &lanes[2], &lanes[3]};
+  const Mat3* f0[4] = {&F0[0], &F0[1], &F0[2], &F0[3]};
+  const Mat3* f1[4] = {&F1[0], &F1[1], &F1[2], &F1[3]};
+  su.advance4(points, f0, f1, dt, T, rate, got);
+  ASSERT_EQ(expected[0].plasticIncrement, 0.0);  // the four cases are what they say
+  ASSERT_GT(expected[1].plasticIncrement, 0.0);
+  ASSERT_EQ(expected[3].plasticIncrement, 0.0);
+  auto near = [](Real a, Real b, Real scale) { return std::abs(a - b) <= 1e-12 * scale; };
+  for (int k = 0; k < 4; ++k) {
+    const Real s = scalar[k].sigma.norm(), p = expected[k].P.norm();
+    for (int e = 0; e < 9; ++e) {
+      EXPECT_PRED3(near, lanes[k].sigma.data()[e], scalar[k].sigma.data()[e], s)
+          << k << " " << e;
+      EXPECT_PRED3(near, got[k].P.data()[e], expected[k].P.data()[e], p) << k << " " << e;
+    }
+    EXPECT_PRED3(near, got[k].J, expected[k].J, 1.0);
+    EXPECT_PRED3(near, got[k].plasticIncrement, expected[k].plasticIncrement,
+                 std::max(expected[k].plasticIncrement, 1e-30));
+    EXPECT_PRED3(near, got[k].flowStress, expected[k].flowStress, expected[k].flowStress);
+    EXPECT_PRED3(near, got[k].plasticWork, expected[k].plasticWork,
+                 std::max(expected[k].plasticWork, 1.0));
+    EXPECT_PRED3(near, got[k].waveModulus, expected[k].waveModulus, expected[k].waveModulus);
+    EXPECT_PRED3(near, got[k].tangentModulus, expected[k].tangentModulus,
+                 expected[k].tangentModulus);
+    EXPECT_PRED3(near, lanes[k].plasticStrain, scalar[k].plasticStrain, 1.0);
+    EXPECT_PRED3(near, lanes[k].thermalJacobian, scalar[k].thermalJacobian, 1.0);
+  }
+#else
+  GTEST_SKIP() << "built without AVX2: advance4 does not exist";
+#endif
+}
+
 }  // namespace
 }  // namespace tlsph

@@ -1,0 +1,70 @@
+#pragma once
+// Lanes4: four doubles in one AVX2 register, usable as the scalar type of Eigen's fixed-size
+// matrices. Eigen::Matrix<Lanes4, 3, 3> then holds the same 3x3 matrix of four particles, and
+// every scalar operation of an Eigen expression is one 4-lane instruction.
+//
+// Why: the per-particle 3x3 algebra of the stress update (an inverse, a Cayley transform, a
+// rotation, a cofactor, a Piola transform) is a long dependent chain of scalar operations on
+// one particle; written once as a template, it runs four particles per instruction, and the
+// double instantiation stays the reference the 4-lane one is tested against. The arithmetic
+// is lane-wise IEEE, so a lane computes what the double instantiation computes up to the
+// compiler's choice of FMA contraction.
+#include "framework/simd.hpp"
+
+#if TLSPH_SIMD
+namespace tlsph {
+
+struct Lanes4 {
+  __m256d v;
+  Lanes4() = default;
+  Lanes4(double a) : v(_mm256_set1_pd(a)) {}  // NOLINT: Eigen builds Scalar(0), Scalar(1)
+  explicit Lanes4(__m256d a) : v(a) {}
+  Lanes4& operator+=(Lanes4 b) { v = _mm256_add_pd(v, b.v); return *this; }
+  Lanes4& operator-=(Lanes4 b) { v = _mm256_sub_pd(v, b.v); return *this; }
+  Lanes4& operator*=(Lanes4 b) { v = _mm256_mul_pd(v, b.v); return *this; }
+  Lanes4& operator/=(Lanes4 b) { v = _mm256_div_pd(v, b.v); return *this; }
+};
+inline Lanes4 operator+(Lanes4 a, Lanes4 b) { return Lanes4(_mm256_add_pd(a.v, b.v)); }
+inline Lanes4 operator-(Lanes4 a, Lanes4 b) { return Lanes4(_mm256_sub_pd(a.v, b.v)); }
+inline Lanes4 operator*(Lanes4 a, Lanes4 b) { return Lanes4(_mm256_mul_pd(a.v, b.v)); }
+inline Lanes4 operator/(Lanes4 a, Lanes4 b) { return Lanes4(_mm256_div_pd(a.v, b.v)); }
+inline Lanes4 operator-(Lanes4 a) { return Lanes4(_mm256_xor_pd(a.v, _mm256_set1_pd(-0.0))); }
+inline Lanes4 sqrt(Lanes4 a) { return Lanes4(_mm256_sqrt_pd(a.v)); }
+
+}  // namespace tlsph
+
+namespace Eigen {
+template <>
+struct NumTraits<tlsph::Lanes4> : GenericNumTraits<double> {
+  using Real = tlsph::Lanes4;
+  using NonInteger = tlsph::Lanes4;
+  using Nested = tlsph::Lanes4;
+  using Literal = tlsph::Lanes4;
+  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 0,
+         ReadCost = 1, AddCost = 1, MulCost = 1 };
+};
+}  // namespace Eigen
+
+namespace tlsph {
+
+using Mat3x4 = Eigen::Matrix<Lanes4, 3, 3>;
+
+// Entry (r, c) of lane k from m[k] (column-major Mat3 of four particles).
+inline Mat3x4 gather(const Mat3* const m[4]) {
+  Mat3x4 out;
+  for (int e = 0; e < 9; ++e)
+    out.data()[e] = Lanes4(_mm256_set_pd(m[3]->data()[e], m[2]->data()[e], m[1]->data()[e],
+                                         m[0]->data()[e]));
+  return out;
+}
+inline void scatter(const Mat3x4& a, Mat3* const m[4]) {
+  for (int e = 0; e < 9; ++e) {
+    alignas(32) double l[4];
+    _mm256_store_pd(l, a.data()[e].v);
+    for (int k = 0; k < 4; ++k) m[k]->data()[e] = l[k];
+  }
+}
+
+}  // namespace tlsph
+
+#endif
