@@ -12,6 +12,7 @@
 // evaluates each undirected pair once, i.e. per_pair x 2 per evaluated pair).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <random>
@@ -134,10 +135,11 @@ BENCHMARK(BM_ForceLoop)
 
 // The stress update of every particle of the rod, one by one (StressUpdate::advance, argument
 // 0) or four at a time (advance4, argument 1, what the step runs on AVX2 machines), for a
-// particle flowing plastically at ~1e5 /s (the Taylor impact face; no first guess, so the
-// return iterates from the linear-hardening guess) and for an elastic one (the yield test hits
-// the particle's cache, as for most of the rod in most steps).
-void stressUpdates(benchmark::State& state, const Mat3& Fdot) {
+// particle flowing plastically at ~1e5 /s (the Taylor impact face, heated: the temperatures
+// differ, so the yield test misses the cache; no first guess, so the return iterates from the
+// linear-hardening guess) and for an elastic one at a constant temperature (the yield test
+// hits the particle's cache, as for most of the rod in most steps).
+void stressUpdates(benchmark::State& state, const Mat3& Fdot, bool heated) {
   const Body& body = rod(510);
   const MechanicalMaterial material = MechanicalMaterial::fromBody(body);
   const StressUpdate update(material);
@@ -147,6 +149,8 @@ void stressUpdates(benchmark::State& state, const Mat3& Fdot) {
   std::vector<MaterialPoint> points(n, MaterialPoint{Mat3::Zero(), 0.1, 1.0, 0.0, 0.0});
   for (Index i = 0; i < n; ++i) points[i].yieldCache = &caches[i];
   std::vector<Real> T(n, 293.0), rate(n, 0.0);
+  if (heated)
+    for (Index i = 0; i < n; ++i) T[i] += 1e-3 * i;
   const Mat3 F0 = Mat3::Identity(), F1 = F0 + dt * Fdot;
   const Mat3* F0s[4] = {&F0, &F0, &F0, &F0};
   const Mat3* F1s[4] = {&F1, &F1, &F1, &F1};
@@ -156,17 +160,19 @@ void stressUpdates(benchmark::State& state, const Mat3& Fdot) {
 #endif
   for (auto _ : state) {
 #pragma omp parallel for schedule(static)
-    for (Index b = 0; b < n / 4; ++b) {
-      MaterialPoint mp[4] = {points[4 * b], points[4 * b + 1], points[4 * b + 2],
-                             points[4 * b + 3]};
+    for (Index b = 0; b < (n + 3) / 4; ++b) {
+      MaterialPoint mp[4];
       StressUpdateResult r[4];
-      if (lanes) {
+      const int count = std::min<Index>(4, n - 4 * b);
+      for (int k = 0; k < count; ++k) mp[k] = points[4 * b + k];
+      if (lanes && count == 4) {
 #if TLSPH_SIMD
         MaterialPoint* mpp[4] = {&mp[0], &mp[1], &mp[2], &mp[3]};
         update.advance4(mpp, F0s, F1s, dt, &T[4 * b], &rate[4 * b], r);
 #endif
       } else {
-        for (int k = 0; k < 4; ++k) r[k] = update.advance(mp[k], F0, F1, Fdot, dt, 293.0, 0.0);
+        for (int k = 0; k < count; ++k)
+          r[k] = update.advance(mp[k], F0, F1, Fdot, dt, T[4 * b + k], 0.0);
       }
       benchmark::DoNotOptimize(r);
       benchmark::DoNotOptimize(mp);
@@ -177,13 +183,13 @@ void stressUpdates(benchmark::State& state, const Mat3& Fdot) {
 void BM_StressUpdatePlastic(benchmark::State& state) {
   Mat3 Fdot = Mat3::Zero();
   Fdot.diagonal() << 0.5e5, 0.5e5, -1e5;
-  stressUpdates(state, Fdot);
+  stressUpdates(state, Fdot, true);
 }
 void BM_StressUpdateElastic(benchmark::State& state) {
   Mat3 Fdot = Mat3::Zero();
   Fdot.diagonal() << 0.5e2, 0.5e2, -1e2;
   Fdot(0, 1) = 30.0;
-  stressUpdates(state, Fdot);
+  stressUpdates(state, Fdot, false);
 }
 BENCHMARK(BM_StressUpdatePlastic)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StressUpdateElastic)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);

@@ -25,6 +25,10 @@ class FlowStress {
   Real stress(Real ep, Real epdot, Real T) const { return evaluate(ep, epdot, T).stress; }
   // True for the linear elastic "model" (no yield): the stress update skips the return.
   virtual bool elastic() const { return false; }
+  // True if sigma_y(ep + d, epdot, T) >= sigma_y(ep, 0, T) for all d, epdot >= 0 (no strain or
+  // rate softening): the return mapping may then decide plasticity from the law at its first
+  // guess and skip the yield test. False unless a model guarantees it.
+  virtual bool neverSoftens() const { return false; }
 };
 
 using FlowStressRegistry = Registry<FlowStress>;

@@ -406,8 +406,7 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
     };
     // The new state of particle i from its update (r) over the step from F^n to F1.
     auto store = [&](Index i, const MaterialPoint& mp, const StressUpdateResult& r,
-                     const Mat3& F1, Real& internalSum, Real& plasticSum) {
-      const Mat3 Fdot = (F1 - (*b.F)[i]) / dt;
+                     const Mat3& F1, const Mat3& Fdot, Real& internalSum, Real& plasticSum) {
       // Material-side work: (P^n + P^{n+1})/2 : Fdot per reference volume.
       const Real de = 0.5 * dt * (b.P[i] + r.P).cwiseProduct(Fdot).sum();
       b.energyDensity[i] = mp.energyDensity + de;
@@ -436,12 +435,14 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
       Mat3 F1;
       b.kinematics.deformation(body.graph(), i, body.x(), F1);
       MaterialPoint mp = point(i);
-      const StressUpdateResult r = update.advance(mp, (*b.F)[i], F1, (F1 - (*b.F)[i]) / dt, dt,
-                                                  (*b.T)[i], (*b.thermalRate)[i]);
-      store(i, mp, r, F1, internalSum, plasticSum);
+      const Mat3 Fdot = (F1 - (*b.F)[i]) / dt;
+      const StressUpdateResult r =
+          update.advance(mp, (*b.F)[i], F1, Fdot, dt, (*b.T)[i], (*b.thermalRate)[i]);
+      store(i, mp, r, F1, Fdot, internalSum, plasticSum);
     };
 #if TLSPH_SIMD
     // Four particles per update (StressUpdate::advance4); a last partial block one by one.
+    // The two forms agree to the last bits, which may differ by FMA contraction.
     const Index blocks = (n + 3) / 4;
 #pragma omp parallel for schedule(static) reduction(+ : internal, plastic)
     for (Index blk = 0; blk < blocks; ++blk) {
@@ -466,7 +467,8 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
       }
       StressUpdateResult r[4];
       update.advance4(mpp, F0p, F1p, dt, T, rate, r);
-      for (int k = 0; k < 4; ++k) store(i0 + k, mp[k], r[k], F1[k], internal, plastic);
+      for (int k = 0; k < 4; ++k)
+        store(i0 + k, mp[k], r[k], F1[k], (F1[k] - (*b.F)[i0 + k]) / dt, internal, plastic);
     }
 #else
 #pragma omp parallel for schedule(static) reduction(+ : internal, plastic)

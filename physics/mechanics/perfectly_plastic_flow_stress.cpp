@@ -14,6 +14,7 @@ class PerfectlyPlasticFlowStress : public FlowStress {
   }
   explicit PerfectlyPlasticFlowStress(const Input& in) : sigmaY_(in.real("yield_stress")) {}
   Value evaluate(Real, Real, Real) const override { return Value{sigmaY_, 0.0, 0.0}; }
+  bool neverSoftens() const override { return true; }
 
  private:
   Real sigmaY_;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "framework/lanes.hpp"
+
 namespace tlsph {
 namespace {
 
@@ -74,26 +76,43 @@ Real StressUpdate::returnMapping(Real qTrial, Real ep, Real dt, Real T, Real& fl
                                  Real* hardening, YieldCache* cache, Real guess) const {
   const FlowStress& flow = *m_.flowStress;
   const Real G = m_.elastic.shearModulus;
-  // The yield test uses the static flow stress: the rate term of Johnson-Cook is >= 1.
-  FlowStress::Value y0;
-  if (cache && cache->ep == ep && cache->T == T) {
-    y0 = cache->value;
-  } else {
-    y0 = flow.evaluate(ep, 0.0, T);
-    if (cache) *cache = YieldCache{ep, T, y0};
-  }
-  if (qTrial <= y0.stress) {
-    flowStress = y0.stress;
-    if (hardening) *hardening = y0.dStrain;
-    return 0.0;
-  }
   Real lo = 0.0, hi = qTrial / (3.0 * G);
-  Real dep = (qTrial - y0.stress) / (3.0 * G + y0.dStrain);  // linear-hardening first guess
-  if (guess > lo && guess < hi) dep = guess;
-  if (!(dep > lo && dep < hi)) dep = 0.5 * (lo + hi);
-  FlowStress::Value y = y0;
-  for (int it = 0; it < 50; ++it) {
+  FlowStress::Value y;
+  Real dep = 0.0;
+  bool atDep = false;  // y is the law at ep + dep already
+  // A first guess inside the bracket, with a law that never softens: the law at the guess
+  // decides first. A trial beyond it (g >= 0) exceeds sigma_y(ep + guess, guess / dt, T) >=
+  // sigma_y(ep, 0, T), so the state is plastic and the yield test's evaluation is not needed
+  // (the return is the same: the iteration starts at the guess either way). In a Taylor run
+  // this skips it in about half of the plastic returns.
+  if (guess > lo && guess < hi && flow.neverSoftens()) {
+    dep = guess;
     y = flow.evaluate(ep + dep, dep / dt, T);
+    atDep = true;
+  }
+  if (!atDep || qTrial - 3.0 * G * dep - y.stress < 0.0) {
+    // The yield test, with the static flow stress: the rate term of Johnson-Cook is >= 1.
+    FlowStress::Value y0;
+    if (cache && cache->ep == ep && cache->T == T) {
+      y0 = cache->value;
+    } else {
+      y0 = flow.evaluate(ep, 0.0, T);
+      if (cache) *cache = YieldCache{ep, T, y0};
+    }
+    if (qTrial <= y0.stress) {
+      flowStress = y0.stress;
+      if (hardening) *hardening = y0.dStrain;
+      return 0.0;
+    }
+    if (!atDep) {
+      dep = (qTrial - y0.stress) / (3.0 * G + y0.dStrain);  // linear-hardening first guess
+      if (guess > lo && guess < hi) dep = guess;
+      if (!(dep > lo && dep < hi)) dep = 0.5 * (lo + hi);
+    }
+  }
+  for (int it = 0; it < 50; ++it) {
+    if (!atDep) y = flow.evaluate(ep + dep, dep / dt, T);
+    atDep = false;
     const Real g = qTrial - 3.0 * G * dep - y.stress;
     if (g > 0.0) lo = dep; else hi = dep;
     Real next;

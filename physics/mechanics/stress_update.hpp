@@ -4,7 +4,7 @@
 // (incrementally objective: a rigid rotation rotates the stress exactly), pressure from the
 // equation of state of the (mechanical) volume ratio, J2 radial return against
 // sigma_y(ep, epdot, T), and the first Piola-Kirchhoff stress P = J sigma F^{-T}.
-#include "framework/lanes.hpp"
+#include "framework/simd.hpp"
 #include "physics/mechanics/mechanical_material.hpp"
 
 namespace tlsph {
@@ -53,7 +53,9 @@ class StressUpdate {
 
   // Advances `state` over dt from F0 (start) to F1 (end); Fdot is the rate over the step
   // (from the mid-step velocities). T is the material temperature (K) and thermalRate the
-  // linear thermal strain rate alpha dT/dt (1/s), subtracted from d.
+  // linear thermal strain rate alpha dT/dt (1/s): it advances the thermal volume ratio, which
+  // the EOS divides out of J (thermal expansion is stress-free; being isotropic, it does not
+  // enter the deviatoric update).
   StressUpdateResult advance(MaterialPoint& state, const Mat3& F0, const Mat3& F1,
                              const Mat3& Fdot, Real dt, Real T, Real thermalRate) const;
 

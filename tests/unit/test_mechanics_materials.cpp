@@ -140,7 +140,8 @@ TEST(MechanicsStressUpdate, RadialReturnIsConsistent) {
 // Requirement: the first guess (the last step's rate times dt, in the module) changes where the
 // iteration starts, not where it ends. Reference: the consistency condition, and the root found
 // without a guess; guesses left and right of the root, far and near, and outside the bracket
-// [0, q / 3G] (ignored).
+// [0, q / 3G] (ignored). Johnson-Cook never softens, so guesses right of the root take the path
+// that decides plasticity from the law at the guess, and those left of it the yield test.
 TEST(MechanicsStressUpdate, FirstGuessDoesNotChangeTheRoot) {
   const MechanicalMaterial m = armcoIronLinearEos();
   StressUpdate su(m);
@@ -160,6 +161,10 @@ TEST(MechanicsStressUpdate, FirstGuessDoesNotChangeTheRoot) {
     EXPECT_EQ(su.returnMapping(q, 0.1, dt, 400.0, sy, nullptr, nullptr, 2.0 * q / (3 * G)),
               root);  // outside the bracket: ignored, the same iteration as without
   }
+  // An elastic trial with a guess (the law at the guess is above it, so the yield test runs).
+  Real sy;
+  EXPECT_EQ(su.returnMapping(100e6, 0.0, dt, 293.0, sy, nullptr, nullptr, 1e-6), 0.0);
+  EXPECT_EQ(sy, m.flowStress->stress(0.0, 0.0, 293.0));
 }
 
 // The yield cache memoises sigma_y(ep, 0, T): with it the return mapping gives bit for bit what
@@ -193,10 +198,11 @@ TEST(MechanicsStressUpdate, YieldCacheChangesNothing) {
 // Requirement: the 4-lane update (StressUpdate::advance4, what the module's step runs on AVX2
 // machines) gives each particle what the scalar update gives it. Reference: four calls of
 // StressUpdate::advance, whose kinematics and return are verified above and in
-// test_mechanics_kinematics. Four different particles in one call: elastic, plastic at a high
-// rate, heating (thermal strain rate) with a rotation, and a yield cache hit; tolerance 1e-12
-// relative (the lanes compute the same IEEE operations; only the compiler's FMA contraction
-// may differ).
+// test_mechanics_kinematics. Four different particles in one call (every input differs by
+// lane): elastic, plastic at a high rate with a first guess, plastic while heating (thermal
+// strain rate) and spinning, and elastic under a prescribed pre-stress (pressure offset);
+// tolerance 1e-12 relative (the lanes compute the same IEEE operations; only the compiler's
+// FMA contraction may differ).
 TEST(MechanicsStressUpdate, FourLaneUpdateIsTheScalarUpdate) {
 #if TLSPH_SIMD
   const MechanicalMaterial m = armcoIronLinearEos();
@@ -212,19 +218,15 @@ TEST(MechanicsStressUpdate, FourLaneUpdateIsTheScalarUpdate) {
   Fdot[2] << 1e3, -4e5, 0, 4e5, 1e3, 0, 0, 0, -3e4;        // spin with heating
   Fdot[3] = Fdot[0];
   const Eigen::AngleAxisd tilt(0.3, Vec3(1, 2, 3).normalized());
-  const Real load[4] = {0.4, 1.0, 1.0, 0.5};  // q about 115, 285, 285, 145 MPa
-  YieldCache caches[4];
+  const Real load[4] = {0.4, 1.0, 0.9, 0.5};  // q about 115, 285, 255, 145 MPa
   MaterialPoint scalar[4], lanes[4];
   for (int k = 0; k < 4; ++k) {
     F0[k] = tilt.toRotationMatrix() * (Mat3::Identity() + 0.05 * k * Mat3::Ones());
     F1[k] = F0[k] + dt * Fdot[k];
     scalar[k] = MaterialPoint{sigma0 * load[k], 0.05 * k, 1.0 + 1e-4 * k, 1e6 * k,
-                              0.0, nullptr, k == 1 ? 1e5 : 0.0};
+                              k == 3 ? 2e7 : 0.0, nullptr, k == 1 ? 1e5 : 0.0};
   }
-  scalar[3].yieldCache = &caches[3];
   for (int k = 0; k < 4; ++k) lanes[k] = scalar[k];
-  Real Tc = T[3];
-  su.returnMapping(0.0, scalar[3].plasticStrain, dt, Tc, Tc, nullptr, &caches[3]);  // fill it
   StressUpdateResult expected[4], got[4];
   for (int k = 0; k < 4; ++k)
     expected[k] = su.advance(scalar[k], F0[k], F1[k], (F1[k] - F0[k]) / dt, dt, T[k], rate[k]);
@@ -234,6 +236,7 @@ TEST(MechanicsStressUpdate, FourLaneUpdateIsTheScalarUpdate) {
   su.advance4(points, f0, f1, dt, T, rate, got);
   ASSERT_EQ(expected[0].plasticIncrement, 0.0);  // the four cases are what they say
   ASSERT_GT(expected[1].plasticIncrement, 0.0);
+  ASSERT_GT(expected[2].plasticIncrement, 0.0);
   ASSERT_EQ(expected[3].plasticIncrement, 0.0);
   auto near = [](Real a, Real b, Real scale) { return std::abs(a - b) <= 1e-12 * scale; };
   for (int k = 0; k < 4; ++k) {
