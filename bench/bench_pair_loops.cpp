@@ -1,9 +1,9 @@
 // Cost of the mechanics per-pair loops on the Taylor impact rod (cylinder of radius 3.8 mm and
 // length 25.4 mm, h = 1.2 dr, Wendland C2): the deformation gradient pass (F alone, as the step
 // runs it), the force pass (stress, + hourglass, + artificial viscosity) and the per-particle
-// stress update (Johnson-Cook, radial return), at three resolutions (spacing 0.51 mm: 8600
-// particles, the default case; 0.24 mm: 85k; 0.11 mm: 0.9M) to show the cost per particle stays
-// flat. The rod is numbered along the Morton curve as the CLI does
+// stress update (Johnson-Cook, radial return; scalar and four lanes), at three resolutions
+// (spacing 0.51 mm: 8600 particles, the default case; 0.24 mm: 85k; 0.11 mm: 0.9M) to show the
+// cost per particle stays flat. The rod is numbered along the Morton curve as the CLI does
 // (framework/morton_order.hpp); BM_ForceLoop's third argument 0 keeps the lattice's row order,
 // for comparison.
 //   OMP_NUM_THREADS=1 ./build/bench/bench_pair_loops --benchmark_repetitions=5 \
