@@ -154,6 +154,7 @@ void stressUpdates(benchmark::State& state, const Mat3& Fdot, bool heated) {
   const Mat3 F0 = Mat3::Identity(), F1 = F0 + dt * Fdot;
   const Mat3* F0s[4] = {&F0, &F0, &F0, &F0};
   const Mat3* F1s[4] = {&F1, &F1, &F1, &F1};
+  const Mat3* Fdots[4] = {&Fdot, &Fdot, &Fdot, &Fdot};
   const bool lanes = state.range(0) == 1;
 #if !TLSPH_SIMD
   if (lanes) return state.SkipWithError("built without AVX2: no advance4");
@@ -168,7 +169,7 @@ void stressUpdates(benchmark::State& state, const Mat3& Fdot, bool heated) {
       if (lanes && count == 4) {
 #if TLSPH_SIMD
         MaterialPoint* mpp[4] = {&mp[0], &mp[1], &mp[2], &mp[3]};
-        update.advance4(mpp, F0s, F1s, dt, &T[4 * b], &rate[4 * b], r);
+        update.advance4(mpp, F0s, F1s, Fdots, dt, &T[4 * b], &rate[4 * b], r);
 #endif
       } else {
         for (int k = 0; k < count; ++k)

@@ -221,13 +221,13 @@ StressUpdateResult StressUpdate::advance(MaterialPoint& s, const Mat3& F0, const
 
 #if TLSPH_SIMD
 void StressUpdate::advance4(MaterialPoint* const s[4], const Mat3* const F0[4],
-                            const Mat3* const F1[4], Real dt, const Real T[4],
-                            const Real thermalRate[4], StressUpdateResult r[4]) const {
+                            const Mat3* const F1[4], const Mat3* const Fdot[4], Real dt,
+                            const Real T[4], const Real thermalRate[4],
+                            StressUpdateResult r[4]) const {
   const Mat3* sigma[4];
   for (int k = 0; k < 4; ++k) sigma[k] = &s[k]->sigma;
-  const Mat3x4 f0 = gather(F0), f1 = gather(F1);
-  const Mat3x4 fdot = (f1 - f0) / Lanes4(dt);  // the chord, as the caller's Fdot
-  const Trial<Lanes4> t = elasticTrial<Lanes4>(gather(sigma), f0, f1, fdot, Lanes4(dt),
+  const Trial<Lanes4> t = elasticTrial<Lanes4>(gather(sigma), gather(F0), gather(F1),
+                                               gather(Fdot), Lanes4(dt),
                                                Lanes4(m_.elastic.shearModulus));
   alignas(32) double q[4], J[4], scale[4], p[4];
   _mm256_store_pd(q, t.q.v);

@@ -60,11 +60,11 @@ class StressUpdate {
                              const Mat3& Fdot, Real dt, Real T, Real thermalRate) const;
 
 #if TLSPH_SIMD
-  // advance for four particles at once: the trial state and the Piola transform in 4-lane
-  // vectors (framework/lanes.hpp), the return mapping and the EOS per particle. Fdot is the
-  // chord (F1 - F0) / dt, as the mechanics module's step computes it.
+  // advance for four particles at once (the arguments of particle k at index k): the trial
+  // state and the Piola transform in 4-lane vectors (framework/lanes.hpp), the return mapping
+  // and the EOS per particle.
   void advance4(MaterialPoint* const state[4], const Mat3* const F0[4], const Mat3* const F1[4],
-                Real dt, const Real T[4], const Real thermalRate[4],
+                const Mat3* const Fdot[4], Real dt, const Real T[4], const Real thermalRate[4],
                 StressUpdateResult result[4]) const;
 #endif
 

@@ -233,7 +233,10 @@ TEST(MechanicsStressUpdate, FourLaneUpdateIsTheScalarUpdate) {
   MaterialPoint* points[4] = {&lanes[0], &lanes[1], &lanes[2], &lanes[3]};
   const Mat3* f0[4] = {&F0[0], &F0[1], &F0[2], &F0[3]};
   const Mat3* f1[4] = {&F1[0], &F1[1], &F1[2], &F1[3]};
-  su.advance4(points, f0, f1, dt, T, rate, got);
+  Mat3 chord[4];
+  for (int k = 0; k < 4; ++k) chord[k] = (F1[k] - F0[k]) / dt;
+  const Mat3* fdot[4] = {&chord[0], &chord[1], &chord[2], &chord[3]};
+  su.advance4(points, f0, f1, fdot, dt, T, rate, got);
   ASSERT_EQ(expected[0].plasticIncrement, 0.0);  // the four cases are what they say
   ASSERT_GT(expected[1].plasticIncrement, 0.0);
   ASSERT_GT(expected[2].plasticIncrement, 0.0);
