@@ -44,10 +44,26 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num(), team = omp_get_num_threads();
+    // Thread t takes the rows [r0, r1) and, a pair (i, j) being stored in the row of i < j,
+    // writes only the particles r0 .. reach[t]: only those slots of its accumulators are
+    // zeroed and summed. With T threads that is about (T + 1) / 2 arrays of slots, not T.
+#pragma omp single
+    if (reach_.size() != static_cast<std::size_t>(team) + 1) {
+      reach_.assign(team + 1, 0);
+      for (int o = 0; o < team; ++o) {
+        const Index r0 = rowSplit(n, team, o), r1 = rowSplit(n, team, o + 1);
+        Index last = r1 - 1;
+        for (Index i = r0; i < r1; ++i)
+          if (graph.end(i) > pairs_.first[i])  // a row is sorted: its last neighbour is largest
+            last = std::max(last, graph.neighbours[graph.end(i) - 1]);
+        reach_[o] = last;
+      }
+    }  // implicit barrier: reach_ is complete
+    const Index r0 = rowSplit(n, team, t), r1 = rowSplit(n, team, t + 1);
     Vec4Slot* __restrict fs = padded_[t].stress.data();
     Vec4Slot* __restrict fv = padded_[t].viscous.data();
-    std::fill(padded_[t].stress.begin(), padded_[t].stress.end(), Vec4Slot{});
-    std::fill(padded_[t].viscous.begin(), padded_[t].viscous.end(), Vec4Slot{});
+    std::fill(fs + r0, fs + reach_[t] + 1, Vec4Slot{});
+    std::fill(fv + r0, fv + reach_[t] + 1, Vec4Slot{});
     Real* __restrict coef = rowCoefficients_[t].data();
     // Raw pointers: through the vectors' references the compiler reloads their data pointers
     // after every store to the accumulators.
@@ -65,8 +81,7 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
     auto add = [](Vec4Slot& slot, __m256d a) {
       _mm256_store_pd(slot.v, _mm256_add_pd(_mm256_load_pd(slot.v), a));
     };
-#pragma omp for schedule(static)
-    for (Index i = 0; i < n; ++i) {
+    for (Index i = r0; i < r1; ++i) {
       const Offset k0 = pairs_.first[i], k1 = graph.end(i), p0 = pairs_.index[i];
       const __m256d xi = simd::load3(s.x[i].data()), vi = simd::load3(s.v[i].data());
       // Phase 1: four pairs at a time, then the rest of the row one by one.
@@ -136,20 +151,20 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
       }
       add(fs[i], si);
       add(fv[i], ai);
-    }  // implicit barrier: every accumulator is complete
+    }
+#pragma omp barrier  // every accumulator is complete
 
 #pragma omp for schedule(static)
     for (Index i = 0; i < n; ++i) {
-      __m256d st = _mm256_load_pd(padded_[0].stress[i].v);
-      __m256d a = _mm256_load_pd(padded_[0].viscous[i].v);
-      for (int o = 1; o < team; ++o) {
+      __m256d st = _mm256_setzero_pd(), a = st;
+      for (int o = 0; o < team && rowSplit(n, team, o) <= i; ++o) {
+        if (i > reach_[o]) continue;
         st = _mm256_add_pd(st, _mm256_load_pd(padded_[o].stress[i].v));
         a = _mm256_add_pd(a, _mm256_load_pd(padded_[o].viscous[i].v));
       }
       simd::store3(out.viscous[i].data(), a);
       simd::store3(out.total[i].data(), _mm256_add_pd(st, a));
-      out.hourglass[i].setZero();
-    }
+    }  // out.hourglass stays as resize() left it, zero: this loop has no hourglass term
   }
 }
 #endif

@@ -308,9 +308,11 @@ Real MechanicsModule::stableStep(const Scene&) const {
   // factor 2 margin on that.
   //   dt_i = h sqrt(lambda_i) / (c_i + |v_i|)
   // lambda_i needs an eigenvalue solve (8 % of a Taylor run when done for every particle), so
-  // the exact minimum is found in two passes: a cheap lower bound lambda_i >= 2 |J| / |F|^2
-  // (from lambda_min^2 >= 4 det C / tr(C)^2, C = F^T F) for every particle, then the exact
-  // lambda only where the bound could undercut the best exact step found so far.
+  // the exact minimum is found in two passes: a cheap lower bound of lambda_i
+  // (smallestStretchBound) for every particle, then the exact lambda only where the bound
+  // could undercut the best exact step found so far. The bound must be tight where the body is
+  // barely deformed: with 2 |J| / |F|^2 alone (sqrt(2/3) at F = I) every particle ahead of the
+  // impact's wave front needed the exact solve while the front's step was the minimum.
   Real dt = std::numeric_limits<Real>::infinity();
   for (const auto& bp : bodies_) {
     const BodyState& b = *bp;
@@ -322,9 +324,7 @@ Real MechanicsModule::stableStep(const Scene&) const {
     const Real c0 = std::sqrt(b.material.elastic.dilatationalModulus() /
                               (massScaling_ * b.body->density()));
     auto scale = [&](Index i) { return h / ((initialized_ ? b.c[i] : c0) + v[i].norm()); };
-    auto bound = [&](Index i) {
-      return scale(i) * std::sqrt(2.0 * std::abs(F[i].determinant()) / F[i].squaredNorm());
-    };
+    auto bound = [&](Index i) { return scale(i) * std::sqrt(smallestStretchBound(F[i])); };
     auto exact = [&](Index i) { return scale(i) * std::sqrt(smallestStretch(F[i])); };
     // Pass 1: the particle with the smallest bound; its exact step is the first candidate.
     Real lowest = std::numeric_limits<Real>::infinity();
@@ -359,10 +359,11 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
   auto powers = [](const BodyState& b, Real& hg, Real& av, Real& con) {
     const std::vector<Vec3>& v = *b.v;
     const std::size_t n = v.size();
+    const bool hourglass = b.internal.hourglass().active();  // else its forces are all zero
     Real a = 0.0, c = 0.0, d = 0.0;
 #pragma omp parallel for schedule(static) reduction(+ : a, c, d)
     for (std::size_t i = 0; i < n; ++i) {
-      a += v[i].dot(b.forces.hourglass[i]);
+      if (hourglass) a += v[i].dot(b.forces.hourglass[i]);
       c += v[i].dot(b.forces.viscous[i]);
       d += v[i].dot(b.contactForce[i]);
     }

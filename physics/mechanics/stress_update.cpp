@@ -1,6 +1,8 @@
 #include "physics/mechanics/stress_update.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "framework/lanes.hpp"
 
@@ -70,6 +72,17 @@ Real smallestStretch(const Mat3& F) {
   Eigen::SelfAdjointEigenSolver<Mat3> es;
   es.computeDirect(F.transpose() * F, Eigen::EigenvaluesOnly);
   return std::sqrt(std::max(es.eigenvalues()(0), 0.0));
+}
+
+Real smallestStretchBound(const Mat3& F) {
+  const Mat3 C = F.transpose() * F;
+  const Real tr = C.trace(), J = F.determinant();
+  Real gershgorin = std::numeric_limits<Real>::infinity();
+  for (int r = 0; r < 3; ++r)
+    gershgorin = std::min(gershgorin, C(r, r) - std::abs(C(r, (r + 1) % 3)) -
+                                          std::abs(C(r, (r + 2) % 3)));
+  const Real amgm = tr > 0.0 ? 2.0 * std::abs(J) / tr : 0.0;  // tr C = |F|^2
+  return std::max(amgm, std::sqrt(std::max(gershgorin, 0.0)));
 }
 
 Real StressUpdate::returnMapping(Real qTrial, Real ep, Real dt, Real T, Real& flowStress,

@@ -46,6 +46,13 @@ struct StressUpdateResult {
 
 // Smallest principal stretch of F: the square root of C = F^T F's smallest eigenvalue (1).
 Real smallestStretch(const Mat3& F);
+// A lower bound of smallestStretch(F) without an eigen solve (1): the larger of
+//  - 2 |det F| / |F|^2 (lambda_min(C) >= 4 det C / tr(C)^2: the two larger eigenvalues'
+//    product is at most (tr C / 2)^2), close when one stretch is much smaller than the others;
+//  - the square root of Gershgorin's bound on C, min_r (C_rr - sum_{c != r} |C_rc|), exact
+//    for a C that is diagonal in the reference axes: an undeformed particle, or one stretched
+//    along the axes of the lattice, where the first bound gives only sqrt(2/3) of the truth.
+Real smallestStretchBound(const Mat3& F);
 
 class StressUpdate {
  public:

@@ -455,14 +455,37 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
     const auto n = static_cast<Eigen::Index>(self->scale_.size());
     const Eigen::Map<const Eigen::VectorXd> rv(rr, n);
     Eigen::Map<Eigen::VectorXd> zv(zz, n);
-    if (self->preconditioner_ == Prec::Cholesky) zv = self->llt_.solve(rv);
-    else zv = self->ic_.solve(rv);
+    self->applyFactor(rv, zv);
     return 0;
+  }
+  // z = P^-1 r with the current factorisation: Eigen's solve() of both factorisations, with the
+  // same steps, permutes its result in place, which allocates a mask on every call (Eigen 3.4
+  // permutation_matrix_product); here the permutations go through a work vector instead.
+  void applyFactor(const Eigen::Map<const Eigen::VectorXd>& r, Eigen::Map<Eigen::VectorXd>& z) {
+    Eigen::VectorXd& w = factorWork_;
+    if (preconditioner_ == Prec::Cholesky) {  // P A P^T = L L^T
+      w = llt_.permutationP() * r;
+      llt_.matrixL().solveInPlace(w);
+      llt_.matrixU().solveInPlace(w);
+      z = llt_.permutationPinv() * w;
+      return;
+    }
+    // S P A P^T S = L L^T (S the scaling of IncompleteCholesky)
+    const bool permuted = ic_.permutationP().size() == r.size();
+    if (permuted) w = ic_.permutationP() * r;
+    else w = r;
+    w.array() *= ic_.scalingS().array();
+    ic_.matrixL().triangularView<Eigen::Lower>().solveInPlace(w);
+    ic_.matrixL().adjoint().triangularView<Eigen::Upper>().solveInPlace(w);
+    w.array() *= ic_.scalingS().array();
+    if (permuted) z = ic_.permutationP().inverse() * w;
+    else z = w;
   }
   // P = I + gamma S^-1 A1 S^-1 (the scaled Newton matrix I - gamma S J S^-1 with A1 for A),
   // factorised; the fill-reducing ordering and symbolic analysis run once per pattern.
   bool factorise(Real gamma) {
     factorGamma_ = gamma;
+    factorWork_.resize(A1_.rows());  // allocates on the first call only
     if (P_.rows() != A1_.rows()) {
       P_ = A1_;
       analysed_ = false;
@@ -558,6 +581,7 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
   Eigen::SparseMatrix<Real> A1_, P_;
   Eigen::SimplicialLLT<Eigen::SparseMatrix<Real>, Eigen::Lower, Eigen::AMDOrdering<int>> llt_;
   Eigen::IncompleteCholesky<Real, Eigen::Lower, Eigen::AMDOrdering<int>> ic_;
+  Eigen::VectorXd factorWork_;  // applyFactor's permuted vector
   bool analysed_ = false;
   Real factorGamma_ = 0.0;  // the gamma of the current factorisation
   bool stale_ = false;      // problemChanged() since the preconditioner was computed

@@ -1,5 +1,7 @@
 #include "physics/thermal/conduction_operator.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -70,6 +72,8 @@ void ConductionOperator::build(const Body& body, const std::vector<char>& prescr
   // Dirichlet row correction: free particles with prescribed particles within 4h (found
   // through the two-ring of the graph, which contains every particle within 4h on a lattice).
   corrRow_.clear();
+  corrValid_ = false;
+  diagValid_ = false;
   corrOffset_.assign(1, 0);
   corrPartner_.clear();
   corrC_.clear();
@@ -113,6 +117,7 @@ void ConductionOperator::build(const Body& body, const std::vector<char>& prescr
 
 void ConductionOperator::update(const Body& body, const std::vector<Mat3>* F) {
   diagValid_ = false;
+  corrValid_ = false;
   const Index n = static_cast<Index>(n_);
   const auto& graph = body.graph();
   const auto& V = body.V();
@@ -140,12 +145,11 @@ void ConductionOperator::update(const Body& body, const std::vector<Mat3>* F) {
   weakRows_ = 0;
   weakRow_.assign(corrRow_.size(), 0);
   if (corrRow_.empty()) return;
-  const std::vector<Real> unit(n_, 1.0);
-  std::vector<Offset> pos(n_, -1);
-  std::vector<Vec3> c;
+  unit_.assign(n_, 1.0);
+  reserveRowWork();
   for (std::size_t r = 0; r < corrRow_.size(); ++r) {
-    if (correctionDiagonal(r, unit.data()) <
-        -0.5 * diagonalEntry(corrRow_[r], unit.data(), pos, c)) {
+    if (correctionDiagonal(r, unit_.data()) <
+        -0.5 * diagonalEntry(corrRow_[r], unit_.data(), rowPos_[0], rowC_[0])) {
       weakRow_[r] = 1;
       ++weakRows_;
     }
@@ -205,11 +209,13 @@ void ConductionOperator::apply(const Real* T, const Real* k, Real* Q) {
   }
   // Rows next to prescribed temperatures: linear fields made exactly steady.
   const long rows = static_cast<long>(corrRow_.size());
+  if (rows == 0) return;
+  const std::vector<Vec3>& Y = rowCorrections(k);
 #pragma omp parallel for schedule(static)
   for (long r = 0; r < rows; ++r) {
     if (weakRow_[r]) continue;
     const Index i = corrRow_[r];
-    const Vec3 y = corrMinv_[r] * rowMoment(r, k);
+    const Vec3& y = Y[r];
     Vec3 s = Vec3::Zero();
     for (Offset q = corrOffset_[r]; q < corrOffset_[r + 1]; ++q)
       s.noalias() += (T[corrPartner_[q]] - T[i]) * corrC_[q];
@@ -259,11 +265,35 @@ Real ConductionOperator::diagonalEntry(Index i, const Real* k, std::vector<Offse
   return a;
 }
 
+const std::vector<Vec3>& ConductionOperator::rowCorrections(const Real* k) {
+  if (corrValid_ && std::equal(k, k + n_, corrK_.begin())) return corrY_;
+  corrK_.assign(k, k + n_);
+  corrY_.resize(corrRow_.size());
+  const long rows = static_cast<long>(corrRow_.size());
+#pragma omp parallel for schedule(static)
+  for (long r = 0; r < rows; ++r) corrY_[r] = corrMinv_[r] * rowMoment(r, k);
+  corrValid_ = true;
+  return corrY_;
+}
+
 Real ConductionOperator::correctionDiagonal(std::size_t r, const Real* k) const {
   const Vec3 y = corrMinv_[r] * rowMoment(r, k);
   Vec3 s = Vec3::Zero();
   for (Offset q = corrOffset_[r]; q < corrOffset_[r + 1]; ++q) s += corrC_[q];
   return y.dot(s);
+}
+
+void ConductionOperator::reserveRowWork() {
+  const std::size_t threads = static_cast<std::size_t>(omp_get_max_threads());
+  if (rowPos_.size() < threads) rowPos_.resize(threads), rowC_.resize(threads);
+  const auto& graph = body_->graph();
+  Offset longest = 0;
+  for (Index i = 0; i < static_cast<Index>(n_); ++i)
+    longest = std::max(longest, graph.end(i) - graph.begin(i));
+  for (std::size_t t = 0; t < threads; ++t) {
+    if (rowPos_[t].size() != n_) rowPos_[t].assign(n_, -1);
+    rowC_[t].reserve(static_cast<std::size_t>(longest));
+  }
 }
 
 // The diagonal is O(deg^2) per particle (about 20 right-hand sides): it is cached and
@@ -273,10 +303,11 @@ void ConductionOperator::diagonal(const Real* k, Real* Aii) {
   if (!diagValid_ || !std::equal(k, k + n_, diagK_.begin())) {
     diagK_.assign(k, k + n_);
     diag_.resize(n_);
+    reserveRowWork();
 #pragma omp parallel
     {
-      std::vector<Offset> pos(n_, -1);  // position of a particle in i's row
-      std::vector<Vec3> c;
+      std::vector<Offset>& pos = rowPos_[omp_get_thread_num()];
+      std::vector<Vec3>& c = rowC_[omp_get_thread_num()];
 #pragma omp for schedule(dynamic, 64)
       for (Index i = 0; i < n; ++i) diag_[i] = diagonalEntry(i, k, pos, c);
     }

@@ -107,6 +107,10 @@ class ConductionOperator {
   Real correctionDiagonal(std::size_t r, const Real* k) const;
   // m_i = Q_galerkin(X)_i of corrected row r for conductivities k.
   Vec3 rowMoment(std::size_t r, const Real* k) const;
+  // y_r = M_r^-1 m_r of every corrected row for conductivities k, cached like the diagonal:
+  // a row's moment is a second pass over its neighbours, and the rows do not change while
+  // the operator and k do not (every right-hand side of a window).
+  const std::vector<Vec3>& rowCorrections(const Real* k);
 
   std::size_t n_ = 0;
   Real c_ = kDefaultStabilisation;
@@ -129,10 +133,19 @@ class ConductionOperator {
   std::vector<Mat3> corrMinv_;
   std::vector<char> weakRow_;
   long weakRows_ = 0;
+  std::vector<Vec3> corrY_;   // rowCorrections() for the conductivities corrK_
+  std::vector<Real> corrK_;
+  bool corrValid_ = false;
   // work arrays (no allocation per call)
   std::vector<Vec3> grad_, b_;
   std::vector<Real> diag_, diagK_;
   bool diagValid_ = false;
+  // diagonalEntry's work per thread (a particle's position in the row, -1 elsewhere; the
+  // row's c_ji), kept so that refreshing the diagonal every window does not allocate.
+  std::vector<std::vector<Offset>> rowPos_;
+  std::vector<std::vector<Vec3>> rowC_;
+  std::vector<Real> unit_;  // unit conductivities, for the weak-row test of update()
+  void reserveRowWork();
 };
 
 }  // namespace tlsph

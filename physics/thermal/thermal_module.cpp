@@ -455,12 +455,16 @@ void ThermalModule::capacity(const Real* T, Real* C) {
 // i.e. about 1.8 / lambda_max: forward Euler's 0.9 safety factor then keeps a margin.
 Real ThermalModule::explicitStableStep(const Real* T) {
   const std::size_t n = size_;
-  std::vector<Real> C(n), d(n), q(n), qPrev(n, 0.0), z(n), Jz(n);
+  LanczosWork& w = lanczos_;
+  for (std::vector<Real>* v : {&w.C, &w.d, &w.q, &w.z, &w.Jz}) v->resize(n);
+  w.qPrev.assign(n, 0.0);
+  std::vector<Real>&C = w.C, &d = w.d, &q = w.q, &qPrev = w.qPrev, &z = w.z, &Jz = w.Jz;
   capacity(T, C.data());
   jacobianDiagonal(0.0, T, d.data());
   Real worstDiag = 0.0;
   for (Real v : d) worstDiag = std::max(worstDiag, -v);
-  std::vector<char> free(n, 1);
+  std::vector<char>& free = w.free;
+  free.assign(n, 1);
   for (const ThermalBody& tb : bodies_)
     for (std::size_t i = 0; i < tb.body->size(); ++i)
       if (tb.prescribed[i]) free[tb.offset + i] = 0;
@@ -473,9 +477,11 @@ Real ThermalModule::explicitStableStep(const Real* T) {
   if (norm == 0.0) return std::numeric_limits<Real>::infinity();
   norm = std::sqrt(norm);
   for (Real& v : q) v /= norm;
-  std::vector<Real> alpha, beta;
+  constexpr int kIterations = 24;
+  Real alpha[kIterations], beta[kIterations];
+  int m = 0;
   Real betaPrev = 0.0;
-  for (int it = 0; it < 24; ++it) {
+  for (int it = 0; it < kIterations; ++it) {
     for (std::size_t i = 0; i < n; ++i) z[i] = q[i] / std::sqrt(C[i]);
     jacobianTimes(0.0, T, z.data(), Jz.data());  // w = -C^1/2 J C^-1/2 q
     Real a = 0.0;
@@ -483,7 +489,7 @@ Real ThermalModule::explicitStableStep(const Real* T) {
       Jz[i] = -Jz[i] * std::sqrt(C[i]);
       a += q[i] * Jz[i];
     }
-    alpha.push_back(a);
+    alpha[m++] = a;
     Real b = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
       Jz[i] -= a * q[i] + betaPrev * qPrev[i];
@@ -491,20 +497,21 @@ Real ThermalModule::explicitStableStep(const Real* T) {
     }
     b = std::sqrt(b);
     if (!(b > 1e-12 * std::abs(a))) break;
-    beta.push_back(b);
+    beta[m - 1] = b;
     for (std::size_t i = 0; i < n; ++i) {
       qPrev[i] = q[i];
       q[i] = Jz[i] / b;
     }
     betaPrev = b;
   }
-  const int m = static_cast<int>(alpha.size());
-  Eigen::MatrixXd Tm = Eigen::MatrixXd::Zero(m, m);
+  // The tridiagonal matrix on the stack (at most kIterations square): no allocation.
+  using Small = Eigen::Matrix<Real, Eigen::Dynamic, Eigen::Dynamic, 0, kIterations, kIterations>;
+  Small Tm = Small::Zero(m, m);
   for (int i = 0; i < m; ++i) {
     Tm(i, i) = alpha[i];
     if (i + 1 < m) Tm(i, i + 1) = Tm(i + 1, i) = beta[i];
   }
-  const Real lanczos = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Tm).eigenvalues().maxCoeff();
+  const Real lanczos = Eigen::SelfAdjointEigenSolver<Small>(Tm).eigenvalues().maxCoeff();
   const Real lambda = std::max(1.1 * lanczos, worstDiag);
   return lambda > 0.0 ? 2.0 / lambda : std::numeric_limits<Real>::infinity();
 }

@@ -129,6 +129,11 @@ class ThermalModule : public Module, public ThermalRhs {
   bool linear_ = true;
   bool hasContact_ = false;
   std::vector<Real> state_;
+  // explicitStableStep's Lanczos vectors, kept: it runs every window.
+  struct LanczosWork {
+    std::vector<Real> C, d, q, qPrev, z, Jz;
+    std::vector<char> free;
+  } lanczos_;
   std::vector<std::ptrdiff_t> pairwiseDiagonal_;  // pairwiseOperator: value index of (i, i)
   long windows_ = 0;
   Real lastStableStep_ = 0.0;

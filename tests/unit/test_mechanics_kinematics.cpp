@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "physics/mechanics/deformation_gradient.hpp"
 #include "physics/mechanics/stress_update.hpp"
@@ -187,6 +188,35 @@ TEST(MechanicsStressUpdate, HomogeneousCompressionFollowsJohnsonCook) {
   EXPECT_NEAR(mp[n / 2].plasticStrain, ep, 0.01 * ep);
   // 50 % true strain reached, with hardening beyond A.
   EXPECT_GT(q, 175e6 + 380e6 * std::pow(0.45, 0.32));
+}
+
+// Requirement: the stable step's cheap stretch bound is a lower bound of the smallest principal
+// stretch for any F (else the two-pass minimum could miss the smallest step), exact for a
+// C = F^T F diagonal in the reference axes (F = I, stretches along the axes, any rotation of
+// them), and within 2 % for small strains (else every undeformed particle needs the eigen
+// solve). Reference: Eigen's symmetric eigen solve of C (smallestStretch).
+TEST(MechanicsKinematics, StretchBoundIsALowerBoundExactOnAxes) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<Real> u(-1.0, 1.0);
+  auto randomMatrix = [&] {
+    Mat3 A;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) A(r, c) = u(rng);
+    return A;
+  };
+  for (int k = 0; k < 2000; ++k) {
+    const Mat3 F = Mat3::Identity() + (k % 2 ? 1.5 : 0.3) * randomMatrix();
+    const Real exact = smallestStretch(F);
+    EXPECT_LE(smallestStretchBound(F), exact * (1.0 + 1e-12) + 1e-15) << F;
+  }
+  for (const Vec3 d : {Vec3(1, 1, 1), Vec3(1.3, 1.3, 0.2), Vec3(0.5, 2.0, 1.1)}) {
+    const Mat3 F = rotationZ(0.7) * d.asDiagonal();
+    EXPECT_NEAR(smallestStretchBound(F), d.minCoeff(), 1e-14 * d.maxCoeff()) << d.transpose();
+  }
+  for (int k = 0; k < 200; ++k) {  // elastic strains of at most 0.5 %
+    const Mat3 F = rotationZ(u(rng)) * (Mat3::Identity() + 5e-3 * randomMatrix());
+    EXPECT_GE(smallestStretchBound(F), 0.98 * smallestStretch(F)) << F;
+  }
 }
 
 }  // namespace
