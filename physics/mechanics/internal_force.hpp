@@ -11,8 +11,10 @@
 // Threads: each thread takes a static block of rows and accumulates into its own force arrays
 // (in the general loop the first thread writes straight into the output), summed after the
 // pair loop. The symmetric update writes to j outside the thread's rows, so shared
-// accumulation would race; per-thread arrays cost one extra pass over the particles per thread
-// and keep the result independent of scheduling for a given thread count.
+// accumulation would race; per-thread arrays keep the result independent of scheduling for a
+// given thread count. The general loop zeroes and sums every thread's arrays over all
+// particles; the vectorised loop only over the particles each thread's rows reach (about
+// (T + 1) / 2 arrays for T threads instead of T).
 #include <vector>
 
 #include "framework/simd.hpp"

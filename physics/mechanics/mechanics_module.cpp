@@ -300,6 +300,9 @@ void MechanicsModule::kick(BodyState& b, Real halfDt) {
   b.constraints.apply(v);
 }
 
+// The relative slack of the stable step's two-pass minimum (see stableStep).
+constexpr Real kBoundMargin = 1e-6;
+
 Real MechanicsModule::stableStep(const Scene&) const {
   // A compressed neighbourhood is a shorter one. The linearised bound scales h with the
   // smallest principal stretch lambda; in the Taylor impact (lambda ~ 0.2 at the face) that is
@@ -311,8 +314,12 @@ Real MechanicsModule::stableStep(const Scene&) const {
   // the exact minimum is found in two passes: a cheap lower bound of lambda_i
   // (smallestStretchBound) for every particle, then the exact lambda only where the bound
   // could undercut the best exact step found so far. The bound must be tight where the body is
-  // barely deformed: with 2 |J| / |F|^2 alone (sqrt(2/3) at F = I) every particle ahead of the
-  // impact's wave front needed the exact solve while the front's step was the minimum.
+  // barely deformed: with 2 |J| / |F|^2 alone (2/3 of the stretch at F = I) every particle
+  // ahead of the impact's wave front needed the exact solve while the front's step was the
+  // minimum. Gershgorin's part is exact to round-off for a diagonal C, while the closed-form
+  // eigen solve is only good to ~1e-9 when two stretches nearly coincide, so a computed bound
+  // can exceed the computed exact value by that much: the candidates are those within
+  // kBoundMargin of the best step, or such a particle's exact step could be missed.
   Real dt = std::numeric_limits<Real>::infinity();
   for (const auto& bp : bodies_) {
     const BodyState& b = *bp;
@@ -346,7 +353,7 @@ Real MechanicsModule::stableStep(const Scene&) const {
     Real local = first;
 #pragma omp parallel for schedule(static) reduction(min : local)
     for (Index i = 0; i < n; ++i)
-      if (bound(i) < first) local = std::min(local, exact(i));
+      if (bound(i) * (1.0 - kBoundMargin) < first) local = std::min(local, exact(i));
     dt = std::min(dt, cfl_ * local);
   }
   return dt;

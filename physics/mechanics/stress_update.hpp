@@ -51,7 +51,7 @@ Real smallestStretch(const Mat3& F);
 //    product is at most (tr C / 2)^2), close when one stretch is much smaller than the others;
 //  - the square root of Gershgorin's bound on C, min_r (C_rr - sum_{c != r} |C_rc|), exact
 //    for a C that is diagonal in the reference axes: an undeformed particle, or one stretched
-//    along the axes of the lattice, where the first bound gives only sqrt(2/3) of the truth.
+//    along the axes of the lattice, where the first bound gives only 2/3 of the stretch.
 Real smallestStretchBound(const Mat3& F);
 
 class StressUpdate {

@@ -204,10 +204,17 @@ TEST(MechanicsKinematics, StretchBoundIsALowerBoundExactOnAxes) {
       for (int c = 0; c < 3; ++c) A(r, c) = u(rng);
     return A;
   };
+  // smallestStretch's closed-form eigen solve is good to ~1e-9 relative where two stretches
+  // nearly coincide (the stable step allows for it): the bound may exceed it by that much.
   for (int k = 0; k < 2000; ++k) {
     const Mat3 F = Mat3::Identity() + (k % 2 ? 1.5 : 0.3) * randomMatrix();
     const Real exact = smallestStretch(F);
-    EXPECT_LE(smallestStretchBound(F), exact * (1.0 + 1e-12) + 1e-15) << F;
+    EXPECT_LE(smallestStretchBound(F), exact * (1.0 + 1e-8) + 1e-15) << F;
+  }
+  for (int k = 0; k < 200; ++k) {  // two nearly equal stretches, rotated
+    const Vec3 d(1.0, 1.0 + 1e-10 * (1 + u(rng)), 1.1);
+    const Mat3 F = rotationZ(u(rng)) * d.asDiagonal() * rotationZ(u(rng)).transpose();
+    EXPECT_LE(smallestStretchBound(F), smallestStretch(F) * (1.0 + 1e-8)) << F;
   }
   for (const Vec3 d : {Vec3(1, 1, 1), Vec3(1.3, 1.3, 0.2), Vec3(0.5, 2.0, 1.1)}) {
     const Mat3 F = rotationZ(0.7) * d.asDiagonal();

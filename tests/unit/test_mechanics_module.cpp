@@ -172,6 +172,26 @@ TEST(MechanicsModule, StableStepIsTheExactMinimumOverParticles) {
   EXPECT_LT(2.0 / F[3].squaredNorm(), 2.0 * 0.2 / F[8].squaredNorm());
 }
 
+// Requirement: the two-pass minimum holds where the cheap bound is exact to round-off and the
+// eigen solve is not: C diagonal with two nearly equal stretches (the closed-form solve is good
+// to ~1e-9 there). Particle 2 has the smallest exact stretch but a bound (1, exact to round-off)
+// above particle 5's exact one; without the margin it was skipped (review of 3431c4e).
+// Reference: the exact step of every particle.
+TEST(MechanicsModule, StableStepFindsTheMinimumWhenStretchesNearlyCoincide) {
+  Scene scene = blockScene();
+  Body& b = *scene.bodies[0];
+  auto m = makeMechanics(scene, "{cfl: 0.3}");
+  auto& F = b.fields.require<Mat3>("deformation_gradient", "test");
+  F[2] = Vec3(1.0, 1.0 + 1e-10, 1.1).asDiagonal();
+  F[5] = Vec3(1.0 - 1e-10, 1.1, 1.2).asDiagonal();
+  const Real c0 = std::sqrt((200e9 * 0.7 / (1.3 * 0.4)) / 7850.0);
+  Real expect = std::numeric_limits<Real>::infinity();
+  for (Index i = 0; i < static_cast<Index>(b.size()); ++i)
+    expect = std::min(expect, b.h() * std::sqrt(smallestStretch(F[i])) /
+                                  (c0 + velocity(b, i).norm()));
+  EXPECT_NEAR(m->stableStep(scene), 0.3 * expect, 1e-14 * expect);
+}
+
 // Requirement: a body the module does not act on keeps no mechanics fields.
 TEST(MechanicsModule, BodiesSelection) {
   Scene scene = blockScene();

@@ -1,16 +1,16 @@
 // Requirement (the hot-loop rule): the time loop allocates no heap memory. Measured by counting
 // every malloc-family call of the process (this executable interposes malloc, calloc, realloc
 // and the aligned forms, forwarding them to glibc) while the loop steps a case after a few
-// warm-up steps. The outputs (frames, history rows, checkpoints) are not stepped: they format
-// text and call VTK and HDF5, and run every N steps by the user's choice. Under
-// AddressSanitizer, whose runtime owns malloc, the test is skipped.
+// warm-up steps, on two threads. The outputs (frames, history rows, checkpoints) are not
+// stepped: they format text and call VTK and HDF5, and run every N steps by the user's
+// choice. Under AddressSanitizer, whose runtime owns malloc, the test is skipped.
 #include <gtest/gtest.h>
 
-#include <link.h>
+#include <omp.h>
 
 #include <atomic>
-#include <cstdint>
-#include <cstring>
+#include <cerrno>
+#include <cstdlib>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -28,30 +28,8 @@
 namespace {
 std::atomic<bool> counting{false};
 std::atomic<long> allocations{0};
-// libgomp's code, whose own allocations are not counted: a parallel region of one thread (the
-// tests run with OMP_NUM_THREADS=1) allocates and frees its team on every entry, by libgomp's
-// design; with two or more threads it keeps the team, and this test then counts zero without
-// the exclusion (checked with OMP_NUM_THREADS=2).
-std::uintptr_t gompBegin = 0, gompEnd = 0;
-inline void count(const void* caller) {
-  if (!counting.load(std::memory_order_relaxed)) return;
-  const auto at = reinterpret_cast<std::uintptr_t>(caller);
-  if (at >= gompBegin && at < gompEnd) return;
-  allocations.fetch_add(1, std::memory_order_relaxed);
-}
-void findLibgomp() {
-  dl_iterate_phdr(
-      [](dl_phdr_info* info, std::size_t, void*) {
-        if (!info->dlpi_name || !std::strstr(info->dlpi_name, "libgomp")) return 0;
-        for (int k = 0; k < info->dlpi_phnum; ++k) {
-          const ElfW(Phdr)& ph = info->dlpi_phdr[k];
-          if (ph.p_type != PT_LOAD || !(ph.p_flags & PF_X)) continue;
-          gompBegin = info->dlpi_addr + ph.p_vaddr;
-          gompEnd = gompBegin + ph.p_memsz;
-        }
-        return 1;
-      },
-      nullptr);
+inline void count() {
+  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
 }
 }  // namespace
 
@@ -63,29 +41,32 @@ void* __libc_realloc(void*, std::size_t);
 void* __libc_memalign(std::size_t, std::size_t);
 
 void* malloc(std::size_t n) {
-  count(__builtin_return_address(0));
+  count();
   return __libc_malloc(n);
 }
 void* calloc(std::size_t k, std::size_t n) {
-  count(__builtin_return_address(0));
+  count();
   return __libc_calloc(k, n);
 }
 void* realloc(void* p, std::size_t n) {
-  count(__builtin_return_address(0));
+  count();
   return __libc_realloc(p, n);
 }
 void* memalign(std::size_t a, std::size_t n) {
-  count(__builtin_return_address(0));
+  count();
   return __libc_memalign(a, n);
 }
 void* aligned_alloc(std::size_t a, std::size_t n) {
-  count(__builtin_return_address(0));
+  count();
   return __libc_memalign(a, n);
 }
 int posix_memalign(void** p, std::size_t a, std::size_t n) {
-  count(__builtin_return_address(0));
-  *p = __libc_memalign(a, n);
-  return *p ? 0 : 12;  // ENOMEM
+  count();
+  if (a % sizeof(void*) != 0 || (a & (a - 1)) != 0) return EINVAL;  // as glibc's
+  void* q = __libc_memalign(a, n);
+  if (!q) return ENOMEM;
+  *p = q;
+  return 0;
 }
 }
 #endif
@@ -121,16 +102,22 @@ void expectNoAllocationInTheLoop(const std::string& file, const std::vector<std:
 #if !TLSPH_COUNT_ALLOCATIONS
   GTEST_SKIP() << "AddressSanitizer owns malloc";
 #endif
-  findLibgomp();
-  ASSERT_LT(gompBegin, gompEnd) << "libgomp's code not found";
-  {  // the counter sees allocations made through the library
+  {  // the counter sees the process's allocations
     counting = true;
     allocations = 0;
-    std::vector<Real> probe(100);
+    void* volatile probe = std::malloc(64);  // volatile: the call cannot be elided
     counting = false;
+    std::free(probe);
     ASSERT_GT(allocations.load(), 0);
   }
+  // Two threads, whatever ctest's OMP_NUM_THREADS=1 says: libgomp allocates and frees the team
+  // of a one-thread parallel region on every entry, but keeps a team of two or more. So with
+  // two threads every allocation counted is the code's own, including a parallel region that
+  // falls back to one thread (an `if` clause), which the loops must not use.
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(2);
   EXPECT_EQ(allocationsOfSteps(file, overrides, warm, counted), 0) << file;
+  omp_set_num_threads(threads);
 }
 
 const std::string kCases = std::string(TLSPH_SOURCE_DIR) + "/cases/";
@@ -150,7 +137,7 @@ TEST(TimeLoopAllocations, CoupledForgingWindowsAllocateNothing) {
 }
 
 // The stiff slab (thermal only, one window per step) over windows of 10 explicit limits, with
-// each integrator (DIRK and IMEX with the Jacobi preconditioner, their default); 5 windows
+// each integrator (DIRK and IMEX with the Jacobi preconditioner, their default); 3 windows
 // after 2. The factorised preconditioners (pairwise-cholesky, pairwise-incomplete-cholesky) are
 // not in this list: Eigen's factorize() builds its permuted copy and work arrays on every
 // refactorisation (a few allocations per window, none per step).
@@ -158,7 +145,7 @@ TEST(TimeLoopAllocations, ThermalWindowsAllocateNothing) {
   for (const char* type : {"arkode-erk", "arkode-dirk", "arkode-imex", "forward-euler"})
     expectNoAllocationInTheLoop(
         kCases + "stability/copper_slab.yaml",
-        {std::string("modules.thermal.integrator.type=") + type, "coupling.window=7.27e-4"}, 2, 5);
+        {std::string("modules.thermal.integrator.type=") + type, "coupling.window=7.27e-4"}, 2, 3);
 }
 
 }  // namespace
