@@ -219,6 +219,13 @@ nlohmann::json Simulation::baseSummary() const {
   return s;
 }
 
+void Simulation::step(Real dt, bool last) {
+  coupling_->advance(scene_, dt, last);
+  scene_.time += dt;
+  ++scene_.step;
+  coupling_->checkState(scene_);
+}
+
 nlohmann::json Simulation::run(const RunOptions& options) {
   namespace fs = std::filesystem;
   const fs::path dir(options.outDir);
@@ -336,10 +343,7 @@ nlohmann::json Simulation::run(const RunOptions& options) {
       }
       const bool last = scene_.time + dt >= endTime_ - 1e-12 * duration;
       if (last) dt = endTime_ - scene_.time;
-      coupling_->advance(scene_, dt, last);
-      scene_.time += dt;
-      ++scene_.step;
-      coupling_->checkState(scene_);
+      step(dt, last);
       const bool stopping = interruptSignal != 0;
       out.afterStep(scene_, modules_, stopping);
       if (checkpointRequest.exchange(0) && !stopping) {

@@ -47,6 +47,10 @@ class Simulation {
   // build and thread count; the ARKODE integrators only with reset_every_window, see
   // arkode_integrators.cpp); summary.json then covers the whole run, with restarted_from_step.
   nlohmann::json run(const RunOptions& options);
+  // One step of run()'s loop without the outputs: the coupling advances the scene by dt (the
+  // last step of the run when `last`), the clock moves, the modules check their state (throws
+  // InstabilityError). The step proposed for it is coupling().proposeStep(scene()).
+  void step(Real dt, bool last);
 
   Scene& scene() { return scene_; }
   const std::vector<std::unique_ptr<Module>>& modules() const { return modules_; }

@@ -48,18 +48,20 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
     // writes only the particles r0 .. reach[t]: only those slots of its accumulators are
     // zeroed and summed. With T threads that is about (T + 1) / 2 arrays of slots, not T.
 #pragma omp single
-    if (reach_.size() != static_cast<std::size_t>(team) + 1) {
-      reach_.assign(team + 1, 0);
+    if (rowBegin_.size() != static_cast<std::size_t>(team) + 1) {
+      rowBegin_.resize(team + 1);
+      reach_.resize(team);
+      for (int o = 0; o <= team; ++o)  // contiguous, as equal as can be
+        rowBegin_[o] = static_cast<Index>(static_cast<long long>(n) * o / team);
       for (int o = 0; o < team; ++o) {
-        const Index r0 = rowSplit(n, team, o), r1 = rowSplit(n, team, o + 1);
-        Index last = r1 - 1;
-        for (Index i = r0; i < r1; ++i)
+        Index last = rowBegin_[o + 1] - 1;
+        for (Index i = rowBegin_[o]; i < rowBegin_[o + 1]; ++i)
           if (graph.end(i) > pairs_.first[i])  // a row is sorted: its last neighbour is largest
             last = std::max(last, graph.neighbours[graph.end(i) - 1]);
         reach_[o] = last;
       }
-    }  // implicit barrier: reach_ is complete
-    const Index r0 = rowSplit(n, team, t), r1 = rowSplit(n, team, t + 1);
+    }  // implicit barrier: the split is complete
+    const Index r0 = rowBegin_[t], r1 = rowBegin_[t + 1];
     Vec4Slot* __restrict fs = padded_[t].stress.data();
     Vec4Slot* __restrict fv = padded_[t].viscous.data();
     std::fill(fs + r0, fs + reach_[t] + 1, Vec4Slot{});
@@ -157,7 +159,7 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
 #pragma omp for schedule(static)
     for (Index i = 0; i < n; ++i) {
       __m256d st = _mm256_setzero_pd(), a = st;
-      for (int o = 0; o < team && rowSplit(n, team, o) <= i; ++o) {
+      for (int o = 0; o < team && rowBegin_[o] <= i; ++o) {
         if (i > reach_[o]) continue;
         st = _mm256_add_pd(st, _mm256_load_pd(padded_[o].stress[i].v));
         a = _mm256_add_pd(a, _mm256_load_pd(padded_[o].viscous[i].v));

@@ -73,13 +73,10 @@ class InternalForce {
     Vec4Array stress, viscous;
   };
   mutable std::vector<PaddedForces> padded_;
-  // The last particle each thread's rows write to (a team of T threads: T entries, plus one
-  // so that the size also records T); recomputed when the team changes.
-  mutable std::vector<Index> reach_;
-  // First row of thread t of a team of T over n rows (contiguous, as equal as can be).
-  static Index rowSplit(Index n, int T, int t) {
-    return static_cast<Index>(static_cast<long long>(n) * t / T);
-  }
+  // The vectorised loop's rows of each thread of a team of T: thread t takes rows
+  // [rowBegin_[t], rowBegin_[t + 1]) and writes to particles up to reach_[t]. Recomputed when
+  // the team changes (the graph is static).
+  mutable std::vector<Index> rowBegin_, reach_;
   void computeStressAndViscosity(const Body& body, const ForceState& s, ParticleForces& out) const;
   HourglassControl hourglass_;
   ArtificialViscosity viscosity_;

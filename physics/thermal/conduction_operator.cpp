@@ -68,6 +68,9 @@ void ConductionOperator::build(const Body& body, const std::vector<char>& prescr
     }
     S_[i] = S;
   }
+  longestRow_ = 0;
+  for (Index i = 0; i < n; ++i) longestRow_ = std::max(longestRow_, graph.end(i) - graph.begin(i));
+  unit_.assign(n_, 1.0);
 
   // Dirichlet row correction: free particles with prescribed particles within 4h (found
   // through the two-ring of the graph, which contains every particle within 4h on a lattice).
@@ -145,10 +148,10 @@ void ConductionOperator::update(const Body& body, const std::vector<Mat3>* F) {
   weakRows_ = 0;
   weakRow_.assign(corrRow_.size(), 0);
   if (corrRow_.empty()) return;
-  unit_.assign(n_, 1.0);
   reserveRowWork();
   for (std::size_t r = 0; r < corrRow_.size(); ++r) {
-    if (correctionDiagonal(r, unit_.data()) <
+    const Vec3 y = corrMinv_[r] * rowMoment(r, unit_.data());
+    if (correctionDiagonal(r, y) <
         -0.5 * diagonalEntry(corrRow_[r], unit_.data(), rowPos_[0], rowC_[0])) {
       weakRow_[r] = 1;
       ++weakRows_;
@@ -276,8 +279,7 @@ const std::vector<Vec3>& ConductionOperator::rowCorrections(const Real* k) {
   return corrY_;
 }
 
-Real ConductionOperator::correctionDiagonal(std::size_t r, const Real* k) const {
-  const Vec3 y = corrMinv_[r] * rowMoment(r, k);
+Real ConductionOperator::correctionDiagonal(std::size_t r, const Vec3& y) const {
   Vec3 s = Vec3::Zero();
   for (Offset q = corrOffset_[r]; q < corrOffset_[r + 1]; ++q) s += corrC_[q];
   return y.dot(s);
@@ -286,13 +288,9 @@ Real ConductionOperator::correctionDiagonal(std::size_t r, const Real* k) const 
 void ConductionOperator::reserveRowWork() {
   const std::size_t threads = static_cast<std::size_t>(omp_get_max_threads());
   if (rowPos_.size() < threads) rowPos_.resize(threads), rowC_.resize(threads);
-  const auto& graph = body_->graph();
-  Offset longest = 0;
-  for (Index i = 0; i < static_cast<Index>(n_); ++i)
-    longest = std::max(longest, graph.end(i) - graph.begin(i));
   for (std::size_t t = 0; t < threads; ++t) {
     if (rowPos_[t].size() != n_) rowPos_[t].assign(n_, -1);
-    rowC_[t].reserve(static_cast<std::size_t>(longest));
+    rowC_[t].reserve(static_cast<std::size_t>(longestRow_));
   }
 }
 
@@ -311,8 +309,9 @@ void ConductionOperator::diagonal(const Real* k, Real* Aii) {
 #pragma omp for schedule(dynamic, 64)
       for (Index i = 0; i < n; ++i) diag_[i] = diagonalEntry(i, k, pos, c);
     }
+    const std::vector<Vec3>& Y = rowCorrections(k);  // the same rows apply() uses
     for (std::size_t r = 0; r < corrRow_.size(); ++r)
-      if (!weakRow_[r]) diag_[corrRow_[r]] += correctionDiagonal(r, k);
+      if (!weakRow_[r]) diag_[corrRow_[r]] += correctionDiagonal(r, Y[r]);
     diagValid_ = true;
   }
   std::copy(diag_.begin(), diag_.end(), Aii);

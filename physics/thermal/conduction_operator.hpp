@@ -104,7 +104,8 @@ class ConductionOperator {
   void gradients(const Real* T);
   Real diagonalEntry(Index i, const Real* k, std::vector<Offset>& pos,
                      std::vector<Vec3>& c) const;
-  Real correctionDiagonal(std::size_t r, const Real* k) const;
+  // The diagonal entry the correction of row r adds, for its y = M_r^-1 m_r.
+  Real correctionDiagonal(std::size_t r, const Vec3& y) const;
   // m_i = Q_galerkin(X)_i of corrected row r for conductivities k.
   Vec3 rowMoment(std::size_t r, const Real* k) const;
   // y_r = M_r^-1 m_r of every corrected row for conductivities k, cached like the diagonal:
@@ -145,6 +146,7 @@ class ConductionOperator {
   std::vector<std::vector<Offset>> rowPos_;
   std::vector<std::vector<Vec3>> rowC_;
   std::vector<Real> unit_;  // unit conductivities, for the weak-row test of update()
+  Offset longestRow_ = 0;   // the most neighbours of any particle
   void reserveRowWork();
 };
 

@@ -74,21 +74,13 @@ int posix_memalign(void** p, std::size_t a, std::size_t n) {
 namespace tlsph {
 namespace {
 
-// Steps the scene of `file` as Simulation::run's loop does, without its outputs: `warm` steps
-// (the modules initialise and size their work arrays on the first), then counts the
-// allocations of the next `counted`.
+// Steps the scene of `file` with Simulation::step, the loop body of run() without its outputs:
+// `warm` steps (the modules initialise and size their work arrays on the first), then counts
+// the allocations of the next `counted`.
 long allocationsOfSteps(const std::string& file, const std::vector<std::string>& overrides,
                         int warm, int counted) {
   Simulation sim(Input::loadFile(file, overrides));
-  Scene& scene = sim.scene();
-  CouplingManager& coupling = sim.coupling();
-  auto step = [&] {
-    const Real dt = coupling.proposeStep(scene);
-    coupling.advance(scene, dt, false);
-    scene.time += dt;
-    ++scene.step;
-    coupling.checkState(scene);
-  };
+  auto step = [&] { sim.step(sim.coupling().proposeStep(sim.scene()), false); };
   for (int k = 0; k < warm; ++k) step();
   allocations = 0;
   counting = true;
