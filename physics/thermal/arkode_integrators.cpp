@@ -50,6 +50,7 @@
 #include <vector>
 
 #include "framework/errors.hpp"
+#include "physics/thermal/rhs_memo.hpp"
 #include "physics/thermal/thermal_integrator.hpp"
 
 namespace tlsph {
@@ -335,6 +336,9 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
       }
     }
     if (stale_) refreshPreconditioner(rhs, t, T);
+    // The window's g is new (its sources at least): nothing evaluated before it holds.
+    memoImplicit_.clear();
+    memoExplicit_.clear();
     long st0, nfe0, nfi0, li0, ni0, ef0, cf0;
     counters(st0, nfe0, nfi0, li0, ni0, ef0, cf0);
     // ARKODE 6.4 clears the stop time once it has been reached: set it for every window.
@@ -392,16 +396,24 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
   void fromScaled(const Real* u, std::vector<Real>& T) const {
     for (std::size_t i = 0; i < T.size(); ++i) T[i] = u[i] / scale_[i];
   }
-  // g evaluated on the scaled state: du/dt = S g(S^-1 u).
+  // g evaluated on the scaled state: du/dt = S g(S^-1 u), through the part's memo
+  // (rhs_memo.hpp) when g does not depend on t.
   template <void (ThermalRhs::*part)(Real, const Real*, Real*)>
   static int scaledRhs(Real t, N_Vector y, N_Vector ydot, void* data) {
     auto* self = static_cast<ArkStepIntegrator*>(data);
     const Real* u = N_VGetArrayPointer(y);
     Real* du = N_VGetArrayPointer(ydot);
+    RhsMemo& memo = part == &ThermalRhs::rhsExplicit ? self->memoExplicit_ : self->memoImplicit_;
+    const bool memoised = self->rhs_->autonomous();
+    if (memoised && memo.lookup(u, du)) {
+      ++self->stats_.rhsReused;
+      return 0;
+    }
     const std::size_t n = self->scale_.size();
     for (std::size_t i = 0; i < n; ++i) self->T_[i] = u[i] / self->scale_[i];
     (self->rhs_->*part)(t, self->T_.data(), du);
     for (std::size_t i = 0; i < n; ++i) du[i] *= self->scale_[i];
+    if (memoised) memo.store(u, du);
     return 0;
   }
   static int jacTimes(N_Vector v, N_Vector Jv, Real t, N_Vector y, N_Vector, void* data,
@@ -532,6 +544,8 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
     sun_.create(n);
     T_.resize(n);
     work_.resize(n);
+    memoImplicit_.reset(n);
+    memoExplicit_.reset(n);
     diag_.clear();
     A1_.resize(0, 0);
     stale_ = false;
@@ -576,6 +590,7 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
   ThermalRhs* rhs_ = nullptr;
   SundialsState sun_;
   std::vector<Real> scale_, T_, work_, diag_;
+  RhsMemo memoImplicit_, memoExplicit_;  // of fi (the full g in arkode-dirk) and of fe
   // The factorised preconditioners: A1 (ThermalRhs::pairwiseOperator), P = I + gamma S^-1 A1
   // S^-1 with the same pattern, and its factorisations.
   Eigen::SparseMatrix<Real> A1_, P_;

@@ -5,6 +5,7 @@ namespace tlsph {
 nlohmann::json IntegratorStats::toJson() const {
   return nlohmann::json{{"steps", steps},
                         {"rhs_evaluations", rhsEvaluations},
+                        {"rhs_reused", rhsReused},
                         {"linear_iterations", linearIterations},
                         {"nonlinear_iterations", nonlinearIterations},
                         {"failed_steps", failedSteps},
@@ -14,6 +15,7 @@ nlohmann::json IntegratorStats::toJson() const {
 void IntegratorStats::save(StateWriter& w) const {
   w.put("stats.steps", steps);
   w.put("stats.rhs_evaluations", rhsEvaluations);
+  w.put("stats.rhs_reused", rhsReused);
   w.put("stats.linear_iterations", linearIterations);
   w.put("stats.nonlinear_iterations", nonlinearIterations);
   w.put("stats.failed_steps", failedSteps);
@@ -23,6 +25,7 @@ void IntegratorStats::save(StateWriter& w) const {
 void IntegratorStats::restore(const StateReader& r) {
   steps = r.integer("stats.steps");
   rhsEvaluations = r.integer("stats.rhs_evaluations");
+  rhsReused = r.has("stats.rhs_reused") ? r.integer("stats.rhs_reused") : 0;  // older files
   linearIterations = r.integer("stats.linear_iterations");
   nonlinearIterations = r.integer("stats.nonlinear_iterations");
   failedSteps = r.integer("stats.failed_steps");

@@ -46,13 +46,18 @@ class ThermalRhs {
   virtual Real explicitStableStep(const Real* T) = 0;
   // True when g is linear in T (constant properties): implicit solvers need one Newton step.
   virtual bool linear() const = 0;
+  // True when g does not depend on t within one ThermalIntegrator::advance call (the
+  // sources and boundary data are frozen over the window): an integrator may then reuse
+  // g(T) for a state T it has evaluated before in the same call.
+  virtual bool autonomous() const { return false; }
   // For error messages: which body, particle and position entry i of T is.
   virtual std::string describe(std::size_t i) const = 0;
 };
 
 struct IntegratorStats {
   long steps = 0;
-  long rhsEvaluations = 0;
+  long rhsEvaluations = 0;  // as the integrator asked for them
+  long rhsReused = 0;       // of those, answered from a memo (no evaluation)
   long linearIterations = 0;
   long nonlinearIterations = 0;
   long failedSteps = 0;  // error-test and convergence failures

@@ -386,32 +386,45 @@ void ThermalModule::jacobianDiagonal(Real, const Real* T, Real* diag) {
 
 void ThermalModule::pairwiseOperator(Real, const Real* T, Eigen::SparseMatrix<Real>& A1) {
   const auto n = static_cast<Eigen::Index>(size_);
-  if (A1.rows() != n || A1.cols() != n) {  // the pattern: the diagonal and every graph pair
-    std::vector<Eigen::Triplet<Real>> entries;
-    for (const ThermalBody& tb : bodies_) {
-      const NeighbourGraph& graph = tb.body->graph();
-      const auto o = static_cast<Eigen::Index>(tb.offset);
-      for (Index i = 0; i < static_cast<Index>(tb.body->size()); ++i) {
-        entries.emplace_back(o + i, o + i, 0.0);
-        for (Offset p = graph.begin(i); p < graph.end(i); ++p)
-          entries.emplace_back(o + i, o + graph.neighbours[p], 0.0);
-      }
-    }
+  if (A1.rows() != n || A1.cols() != n) {
+    // The pattern: the diagonal and every graph pair. It is symmetric, so column c holds the
+    // entries of row c, which are the graph's row c (sorted ascending) with c put in order:
+    // the compressed arrays are written directly, and each pair's and each diagonal entry's
+    // place in them is known as it is written (setFromTriplets and a coeffRef search per
+    // entry took 10 ms on the 1296-particle slab, most of a one-window DIRK run's set-up).
+    Eigen::Index nonZeros = n;
+    for (const ThermalBody& tb : bodies_)
+      nonZeros += static_cast<Eigen::Index>(tb.body->graph().numPairs());
     A1.resize(n, n);
-    A1.setFromTriplets(entries.begin(), entries.end());
-    A1.makeCompressed();
-    // Where each pair's and each diagonal entry is stored in this pattern.
+    A1.resizeNonZeros(nonZeros);
+    int* outer = A1.outerIndexPtr();
+    int* inner = A1.innerIndexPtr();
     pairwiseDiagonal_.resize(size_);
+    int next = 0;
     for (ThermalBody& tb : bodies_) {
       const NeighbourGraph& graph = tb.body->graph();
-      const auto o = static_cast<Eigen::Index>(tb.offset);
+      const auto o = static_cast<int>(tb.offset);
       tb.pairwiseEntry.resize(graph.numPairs());
       for (Index i = 0; i < static_cast<Index>(tb.body->size()); ++i) {
-        pairwiseDiagonal_[o + i] = &A1.coeffRef(o + i, o + i) - A1.valuePtr();
-        for (Offset p = graph.begin(i); p < graph.end(i); ++p)
-          tb.pairwiseEntry[p] = &A1.coeffRef(o + i, o + graph.neighbours[p]) - A1.valuePtr();
+        outer[o + i] = next;
+        bool diagonalPlaced = false;
+        for (Offset p = graph.begin(i); p < graph.end(i); ++p) {
+          const Index j = graph.neighbours[p];
+          if (!diagonalPlaced && j > i) {
+            pairwiseDiagonal_[o + i] = next;
+            inner[next++] = o + i;
+            diagonalPlaced = true;
+          }
+          tb.pairwiseEntry[p] = next;
+          inner[next++] = o + j;
+        }
+        if (!diagonalPlaced) {
+          pairwiseDiagonal_[o + i] = next;
+          inner[next++] = o + i;
+        }
       }
     }
+    outer[n] = next;
   }
   Real* a = A1.valuePtr();
   std::fill(a, a + A1.nonZeros(), 0.0);

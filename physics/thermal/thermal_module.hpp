@@ -69,6 +69,9 @@ class ThermalModule : public Module, public ThermalRhs {
   void capacity(const Real* T, Real* C) override;
   Real explicitStableStep(const Real* T) override;
   bool linear() const override { return linear_; }
+  // The window's operator, boundary terms and sources are set before the integrator runs
+  // (advance) and g ignores t.
+  bool autonomous() const override { return true; }
   std::string describe(std::size_t i) const override;
 
  private:

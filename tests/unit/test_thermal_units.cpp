@@ -2,6 +2,7 @@
 // the Jacobian's symmetry, forward Euler's instability report, the registries.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -458,6 +459,20 @@ TEST(ThermalPreconditioner, PairwiseOperatorSymmetricConservativeAndCloseToA) {
   Eigen::SparseMatrix<Real> A1;
   thermal->pairwiseOperator(0.0, T.data(), A1);
   ASSERT_EQ(A1.rows(), static_cast<Eigen::Index>(n));
+  // The pattern (written directly, not by Eigen's assembly): compressed, each column's rows
+  // strictly ascending (Eigen's lookups and factorisations assume it), and column c exactly
+  // c and its graph neighbours.
+  const NeighbourGraph& graph = scene.bodies[0]->graph();
+  ASSERT_TRUE(A1.isCompressed());
+  ASSERT_EQ(A1.nonZeros(), static_cast<Eigen::Index>(n + graph.numPairs()));
+  for (Index c = 0; c < static_cast<Index>(n); ++c) {
+    std::vector<int> expected{c};
+    for (Offset p = graph.begin(c); p < graph.end(c); ++p) expected.push_back(graph.neighbours[p]);
+    std::sort(expected.begin(), expected.end());
+    std::vector<int> stored;
+    for (Eigen::SparseMatrix<Real>::InnerIterator it(A1, c); it; ++it) stored.push_back(it.row());
+    ASSERT_EQ(stored, expected) << "column " << c;
+  }
   const Eigen::SparseMatrix<Real> At = A1.transpose();
   const Real scale = A1.cwiseAbs().sum();
   EXPECT_LT((A1 - At).cwiseAbs().sum(), 1e-12 * scale);
