@@ -85,6 +85,8 @@ Real smallestStretchBound(const Mat3& F) {
   return std::max(amgm, std::sqrt(std::max(gershgorin, 0.0)));
 }
 
+constexpr Real kReturnTolerance = 1e-3;  // the converged Newton step, relative to dep
+
 Real StressUpdate::returnMapping(Real qTrial, Real ep, Real dt, Real T, Real& flowStress,
                                  Real* hardening, YieldCache* cache, Real guess) const {
   const FlowStress& flow = *m_.flowStress;
@@ -152,12 +154,15 @@ Real StressUpdate::returnMapping(Real qTrial, Real ep, Real dt, Real T, Real& fl
     }
     const bool step = next > lo && next < hi;  // else it left the bracket: bisect
     if (!step) next = 0.5 * (lo + hi);
-    // Converged. Newton and the model step converge quadratically, so a step of at most
-    // 1e-6 dep puts next within about 1e-12 dep of the root: next is returned, with the flow
-    // stress the return condition gives it, q_trial - 3 G next (the law at next to first
-    // order in the step). Verifying at next instead, as before, cost one more evaluation per
-    // return for a stress change below 1e-3 Pa.
-    if (step && std::abs(next - dep) <= 1e-6 * dep) {
+    // Converged. Newton and the model step converge quadratically (|f''/2f'| dep is below 0.1
+    // for Johnson-Cook iron even at first yield), so a step of at most 1e-3 dep puts next
+    // within about 1e-7 dep of the root: next is returned, with the flow stress the return
+    // condition gives it, q_trial - 3 G next (the law at next to first order in the step).
+    // That is a flow-stress error of 3 G 1e-7 dep, under 100 Pa for a step's dep of 2.5e-3
+    // (10^5 /s over 25 ns) against a flow stress of 10^8 Pa or more. Against 1e-6 dep, as
+    // before: 33.6M -> 28.9M evaluations over the 11.1M plastic returns of the Taylor run,
+    // its first 30 us 4.4 -> 4.1 s on one thread, and H, D and W moved by under 1e-9.
+    if (step && std::abs(next - dep) <= kReturnTolerance * dep) {
       flowStress = qTrial - 3.0 * G * next;
       if (hardening) *hardening = y.dStrain;
       return next;

@@ -142,6 +142,9 @@ TEST(MechanicsStressUpdate, RadialReturnIsConsistent) {
 // without a guess; guesses left and right of the root, far and near, and outside the bracket
 // [0, q / 3G] (ignored). Johnson-Cook never softens, so guesses right of the root take the path
 // that decides plasticity from the law at the guess, and those left of it the yield test.
+// Tolerances: the consistency condition and the returned stress to 1e-9 q; the increment to
+// the return's convergence bound, 1e-7 dep (a converged step of at most 1e-3 dep,
+// stress_update.cpp kReturnTolerance; measured 3e-9 dep at q = 300 MPa).
 TEST(MechanicsStressUpdate, FirstGuessDoesNotChangeTheRoot) {
   const MechanicalMaterial m = armcoIronLinearEos();
   StressUpdate su(m);
@@ -153,7 +156,8 @@ TEST(MechanicsStressUpdate, FirstGuessDoesNotChangeTheRoot) {
       const Real guess = factor * root;
       Real sy;
       const Real dep = su.returnMapping(q, 0.1, dt, 400.0, sy, nullptr, nullptr, guess);
-      EXPECT_NEAR(dep, root, 1e-9 * root) << "q " << q << " guess " << guess;
+      EXPECT_NEAR(dep, root, 1e-7 * root) << "q " << q << " guess " << guess;
+      EXPECT_NEAR(sy, sy0, 1e-9 * q) << "q " << q << " guess " << guess;
       EXPECT_NEAR(q - 3 * G * dep, m.flowStress->stress(0.1 + dep, dep / dt, 400.0), 1e-9 * q);
       EXPECT_NEAR(sy, q - 3 * G * dep, 1e-9 * q);
     }
