@@ -39,6 +39,7 @@ struct MechanicsModule::BodyState {
   std::vector<Real> hourglassModulus;     // M_i of hourglass_control.hpp
   std::vector<Real> thermalJ, energyDensity, pressureOffset;
   std::vector<YieldCache> yieldCache;     // stress_update.hpp (not state: a memo)
+  mutable std::vector<Real> stepBound;    // stableStep's pass 1 for its pass 2 (scratch)
   ParticleForces forces;                  // f^{n+1} (stress + hourglass + viscosity)
   std::vector<Vec3> contactForce;         // contact part
   std::vector<Vec3> total;                // all forces
@@ -206,6 +207,7 @@ MechanicsModule::MechanicsModule(const Input& in, Scene& scene)
     b->energyDensity.assign(n, 0.0);
     b->pressureOffset.assign(n, 0.0);
     b->yieldCache.assign(n, YieldCache{});
+    b->stepBound.assign(n, 0.0);
     b->forces.resize(n);
     b->contactForce.assign(n, Vec3::Zero());
     b->total.assign(n, Vec3::Zero());
@@ -334,6 +336,8 @@ Real MechanicsModule::stableStep(const Scene&) const {
     auto bound = [&](Index i) { return scale(i) * std::sqrt(smallestStretchBound(F[i])); };
     auto exact = [&](Index i) { return scale(i) * std::sqrt(smallestStretch(F[i])); };
     // Pass 1: the particle with the smallest bound; its exact step is the first candidate.
+    // The bounds are kept for pass 2 (recomputing them there was half of this function).
+    Real* lbs = b.stepBound.data();
     Real lowest = std::numeric_limits<Real>::infinity();
     Index arg = 0;
 #pragma omp parallel
@@ -343,6 +347,7 @@ Real MechanicsModule::stableStep(const Scene&) const {
 #pragma omp for schedule(static) nowait
       for (Index i = 0; i < n; ++i) {
         const Real lb = bound(i);
+        lbs[i] = lb;
         if (lb < myLowest) myLowest = lb, myArg = i;
       }
 #pragma omp critical
@@ -353,7 +358,7 @@ Real MechanicsModule::stableStep(const Scene&) const {
     Real local = first;
 #pragma omp parallel for schedule(static) reduction(min : local)
     for (Index i = 0; i < n; ++i)
-      if (bound(i) * (1.0 - kBoundMargin) < first) local = std::min(local, exact(i));
+      if (lbs[i] * (1.0 - kBoundMargin) < first) local = std::min(local, exact(i));
     dt = std::min(dt, cfl_ * local);
   }
   return dt;
