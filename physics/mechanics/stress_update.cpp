@@ -154,14 +154,16 @@ Real StressUpdate::returnMapping(Real qTrial, Real ep, Real dt, Real T, Real& fl
     }
     const bool step = next > lo && next < hi;  // else it left the bracket: bisect
     if (!step) next = 0.5 * (lo + hi);
-    // Converged. Newton and the model step converge quadratically (|f''/2f'| dep is below 0.1
-    // for Johnson-Cook iron even at first yield), so a step of at most 1e-3 dep puts next
-    // within about 1e-7 dep of the root: next is returned, with the flow stress the return
-    // condition gives it, q_trial - 3 G next (the law at next to first order in the step).
-    // That is a flow-stress error of 3 G 1e-7 dep, under 100 Pa for a step's dep of 2.5e-3
-    // (10^5 /s over 25 ns) against a flow stress of 10^8 Pa or more. Against 1e-6 dep, as
-    // before: 33.6M -> 28.9M evaluations over the 11.1M plastic returns of the Taylor run,
-    // its first 30 us 4.4 -> 4.1 s on one thread, and H, D and W moved by under 1e-9.
+    // Converged. Newton and the model step converge quadratically: the next error is about
+    // |f''/2f'| e^2, and |f''/2f'| dep is at most about 1/2 for Johnson-Cook (the log-rate
+    // term gives up to 1/2, the strain term (1 - n)/2 at first yield). So a step of at most
+    // 1e-3 dep puts next within about 5e-7 dep of the root: next is returned, with the flow
+    // stress the return condition gives it, q_trial - 3 G next (the law at next to first
+    // order in the step). That is a flow-stress error of at most |f'| 5e-7 dep, about 300 Pa
+    // for a step's dep of 2.5e-3 (10^5 /s over 25 ns), 3e-6 of a 10^8 Pa flow stress.
+    // Against a step of 1e-6 dep, as before: 33.6M -> 28.9M evaluations over the 11.1M
+    // plastic returns of the Taylor run, its first 30 us 4.4 -> 4.1 s on one thread, and H,
+    // D and W moved by 2e-10 relative.
     if (step && std::abs(next - dep) <= kReturnTolerance * dep) {
       flowStress = qTrial - 3.0 * G * next;
       if (hardening) *hardening = y.dStrain;

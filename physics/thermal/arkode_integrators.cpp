@@ -337,8 +337,7 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
     }
     if (stale_) refreshPreconditioner(rhs, t, T);
     // The window's g is new (its sources at least): nothing evaluated before it holds.
-    memoImplicit_.clear();
-    memoExplicit_.clear();
+    memo_.clear();
     long st0, nfe0, nfi0, li0, ni0, ef0, cf0;
     counters(st0, nfe0, nfi0, li0, ni0, ef0, cf0);
     // ARKODE 6.4 clears the stop time once it has been reached: set it for every window.
@@ -396,15 +395,18 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
   void fromScaled(const Real* u, std::vector<Real>& T) const {
     for (std::size_t i = 0; i < T.size(); ++i) T[i] = u[i] / scale_[i];
   }
-  // g evaluated on the scaled state: du/dt = S g(S^-1 u), through the part's memo
-  // (rhs_memo.hpp) when g does not depend on t.
+  // g evaluated on the scaled state: du/dt = S g(S^-1 u). The implicit part (the full g in
+  // arkode-dirk) goes through the memo (rhs_memo.hpp) when g does not depend on t. IMEX's
+  // explicit part is asked at the solved stages only, which never repeat (measured: no hit).
   template <void (ThermalRhs::*part)(Real, const Real*, Real*)>
   static int scaledRhs(Real t, N_Vector y, N_Vector ydot, void* data) {
     auto* self = static_cast<ArkStepIntegrator*>(data);
     const Real* u = N_VGetArrayPointer(y);
     Real* du = N_VGetArrayPointer(ydot);
-    RhsMemo& memo = part == &ThermalRhs::rhsExplicit ? self->memoExplicit_ : self->memoImplicit_;
-    const bool memoised = self->rhs_->autonomous();
+    RhsMemo& memo = self->memo_;
+    // (u == du would store g under its own bits; ARKODE does not do that, but then no memo.)
+    const bool memoised =
+        part != &ThermalRhs::rhsExplicit && self->rhs_->autonomous() && u != du;
     if (memoised && memo.lookup(u, du)) {
       ++self->stats_.rhsReused;
       return 0;
@@ -544,8 +546,7 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
     sun_.create(n);
     T_.resize(n);
     work_.resize(n);
-    memoImplicit_.reset(n);
-    memoExplicit_.reset(n);
+    memo_.reset(n);
     diag_.clear();
     A1_.resize(0, 0);
     stale_ = false;
@@ -590,7 +591,7 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
   ThermalRhs* rhs_ = nullptr;
   SundialsState sun_;
   std::vector<Real> scale_, T_, work_, diag_;
-  RhsMemo memoImplicit_, memoExplicit_;  // of fi (the full g in arkode-dirk) and of fe
+  RhsMemo memo_;  // of fi (the full g in arkode-dirk)
   // The factorised preconditioners: A1 (ThermalRhs::pairwiseOperator), P = I + gamma S^-1 A1
   // S^-1 with the same pattern, and its factorisations.
   Eigen::SparseMatrix<Real> A1_, P_;

@@ -3,10 +3,10 @@
 //
 // Why: ARKStep's Newton solver evaluates the implicit part at each stage's predictor before
 // it solves, and its default (trivial) predictor is the step's starting state y_n for every
-// stage. With the stiffly accurate SDIRK tables y_n is also the last stage of the previous
-// step, so one step of the order-3 table asks for g(y_n) four times and for three new states
-// once each. Measured on cases/stability/copper_slab.yaml (order 3, rtol 1e-2): 73 requests,
-// 42 distinct states. ARKStep offers no way to reuse them: ARKStepSetDeduceImplicitRhs
+// stage. One step of the order-3 table (an explicit first stage and three implicit ones) so
+// asks for g(y_n) four times and for its three solved stages once each: 3 of its 7 requests
+// repeat a state. Measured on cases/stability/copper_slab.yaml (order 3, rtol 1e-2): 73
+// requests, 30 answered here. ARKStep offers no way to reuse them: ARKStepSetDeduceImplicitRhs
 // replaces g(z_i) by (z_i - a_i) / gamma, which carries the Krylov residual and breaks the
 // operator's conservation to round-off; a memo answers with the evaluation itself.
 //

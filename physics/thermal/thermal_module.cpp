@@ -388,43 +388,39 @@ void ThermalModule::pairwiseOperator(Real, const Real* T, Eigen::SparseMatrix<Re
   const auto n = static_cast<Eigen::Index>(size_);
   if (A1.rows() != n || A1.cols() != n) {
     // The pattern: the diagonal and every graph pair. It is symmetric, so column c holds the
-    // entries of row c, which are the graph's row c (sorted ascending) with c put in order:
-    // the compressed arrays are written directly, and each pair's and each diagonal entry's
-    // place in them is known as it is written (setFromTriplets and a coeffRef search per
-    // entry took 10 ms on the 1296-particle slab, most of a one-window DIRK run's set-up).
+    // entries of row c: the graph's row c (sorted ascending) with c put in order. They are
+    // appended column by column through Eigen's ordered-insertion API (startVec/insertBack),
+    // so each pair's and each diagonal entry's place in the values is its insertion count
+    // (setFromTriplets and a coeffRef search per entry took 10 ms on the 1296-particle slab,
+    // most of a one-window DIRK run's set-up).
     Eigen::Index nonZeros = n;
     for (const ThermalBody& tb : bodies_)
       nonZeros += static_cast<Eigen::Index>(tb.body->graph().numPairs());
     A1.resize(n, n);
-    A1.resizeNonZeros(nonZeros);
-    int* outer = A1.outerIndexPtr();
-    int* inner = A1.innerIndexPtr();
+    A1.reserve(nonZeros);
     pairwiseDiagonal_.resize(size_);
-    int next = 0;
+    std::ptrdiff_t next = 0;
     for (ThermalBody& tb : bodies_) {
       const NeighbourGraph& graph = tb.body->graph();
-      const auto o = static_cast<int>(tb.offset);
+      const auto o = static_cast<Eigen::Index>(tb.offset);
       tb.pairwiseEntry.resize(graph.numPairs());
       for (Index i = 0; i < static_cast<Index>(tb.body->size()); ++i) {
-        outer[o + i] = next;
+        A1.startVec(o + i);
+        auto diagonal = [&] {
+          pairwiseDiagonal_[o + i] = next++;
+          A1.insertBack(o + i, o + i) = 0.0;
+        };
         bool diagonalPlaced = false;
         for (Offset p = graph.begin(i); p < graph.end(i); ++p) {
           const Index j = graph.neighbours[p];
-          if (!diagonalPlaced && j > i) {
-            pairwiseDiagonal_[o + i] = next;
-            inner[next++] = o + i;
-            diagonalPlaced = true;
-          }
-          tb.pairwiseEntry[p] = next;
-          inner[next++] = o + j;
+          if (!diagonalPlaced && j > i) diagonal(), diagonalPlaced = true;
+          tb.pairwiseEntry[p] = next++;
+          A1.insertBack(o + j, o + i) = 0.0;
         }
-        if (!diagonalPlaced) {
-          pairwiseDiagonal_[o + i] = next;
-          inner[next++] = o + i;
-        }
+        if (!diagonalPlaced) diagonal();
       }
     }
-    outer[n] = next;
+    A1.finalize();
   }
   Real* a = A1.valuePtr();
   std::fill(a, a + A1.nonZeros(), 0.0);
@@ -434,7 +430,7 @@ void ThermalModule::pairwiseOperator(Real, const Real* T, Eigen::SparseMatrix<Re
     const Real* Tb = T + tb.offset;
     const std::ptrdiff_t* diagonal = pairwiseDiagonal_.data() + tb.offset;
     conductivities(tb.material, Tb, nb, tb.k);
-    // Row i's entries are written by row i only (entry (i, j) and the diagonal (i, i)).
+    // Row i's pairs are written by row i only: the entries (j, i) of column i and (i, i).
 #pragma omp parallel for schedule(static)
     for (Index i = 0; i < nb; ++i) {
       if (tb.prescribed[i]) continue;

@@ -119,8 +119,9 @@ MechanicalMaterial armcoIronLinearEos() {
 
 // Requirement: the radial return lands on the yield surface, q = sigma_y(ep + dep, dep/dt, T),
 // with the rate-dependent Johnson-Cook law. Reference: the consistency condition itself;
-// tolerance 1e-9 relative (the iteration stops at a Newton step of 1e-6 dep and returns the
-// point it steps to, about 1e-12 dep from the root: a stress error far below 1e-9 q).
+// tolerance 1e-9 relative (the iteration stops at a Newton step of 1e-3 dep and returns the
+// point it steps to, within about 5e-7 dep of the root: a stress error of 3G 5e-7 dep, below
+// 1e-9 q for these states).
 TEST(MechanicsStressUpdate, RadialReturnIsConsistent) {
   const MechanicalMaterial m = armcoIronLinearEos();
   StressUpdate su(m);
@@ -142,9 +143,11 @@ TEST(MechanicsStressUpdate, RadialReturnIsConsistent) {
 // without a guess; guesses left and right of the root, far and near, and outside the bracket
 // [0, q / 3G] (ignored). Johnson-Cook never softens, so guesses right of the root take the path
 // that decides plasticity from the law at the guess, and those left of it the yield test.
-// Tolerances: the consistency condition and the returned stress to 1e-9 q; the increment to
-// the return's convergence bound, 1e-7 dep (a converged step of at most 1e-3 dep,
-// stress_update.cpp kReturnTolerance; measured 3e-9 dep at q = 300 MPa).
+// Tolerances: the consistency condition to 1e-9 q; the returned stress against the guess-free
+// one to 1e-11 q (measured at most 4.5e-12 q); the increment to 1e-7 dep. The return stops at
+// a Newton step of 1e-3 dep (stress_update.cpp kReturnTolerance), which by the quadratic
+// convergence argument there leaves at most about 5e-7 dep; measured here at most 3e-9 dep
+// (q = 300 MPa, where dep is 5e-8), so 1e-7 rests on the measurement, with a margin of 30.
 TEST(MechanicsStressUpdate, FirstGuessDoesNotChangeTheRoot) {
   const MechanicalMaterial m = armcoIronLinearEos();
   StressUpdate su(m);
@@ -157,7 +160,7 @@ TEST(MechanicsStressUpdate, FirstGuessDoesNotChangeTheRoot) {
       Real sy;
       const Real dep = su.returnMapping(q, 0.1, dt, 400.0, sy, nullptr, nullptr, guess);
       EXPECT_NEAR(dep, root, 1e-7 * root) << "q " << q << " guess " << guess;
-      EXPECT_NEAR(sy, sy0, 1e-9 * q) << "q " << q << " guess " << guess;
+      EXPECT_NEAR(sy, sy0, 1e-11 * q) << "q " << q << " guess " << guess;
       EXPECT_NEAR(q - 3 * G * dep, m.flowStress->stress(0.1 + dep, dep / dt, 400.0), 1e-9 * q);
       EXPECT_NEAR(sy, q - 3 * G * dep, 1e-9 * q);
     }

@@ -57,8 +57,10 @@ TEST(RhsMemo, KeepsTheTwoMostRecentlyUsedStatesBitForBit) {
 // says it is autonomous or not as told (so the same integrator runs with and without memo).
 class ChainRhs : public ThermalRhs {
  public:
-  ChainRhs(int n, bool autonomous) : n_(n), autonomous_(autonomous), b_(n) {
-    for (int i = 0; i < n; ++i) b_[i] = 50.0 * std::sin(3.0 * i / n);  // W
+  ChainRhs(int n, bool autonomous) : n_(n), autonomous_(autonomous), b_(n) { setSource(1.0); }
+  // b_i = a 50 sin(3 i / n) W: the problem a window is given (frozen over it).
+  void setSource(Real a) {
+    for (int i = 0; i < n_; ++i) b_[i] = a * 50.0 * std::sin(3.0 * i / n_);
   }
   std::size_t size() const override { return static_cast<std::size_t>(n_); }
   void rhs(Real, const Real* T, Real* g) override {
@@ -135,9 +137,13 @@ class ChainRhs : public ThermalRhs {
 // preconditioners) and arkode-imex answer repeated states from the memo: the temperatures are
 // bit for bit those of the same integrator evaluating every request, the evaluations it
 // saves are the ones it reports as reused, and it does save some (the SDIRK predictor asks
-// for the step's start at every stage). References: the same run without memo; the analytic
-// solution of the linear ODE (eigen decomposition) to 1e-5 of the temperature range, which
-// rtol 1e-8 over 3 windows of 400 explicit limits easily meets.
+// for the step's start at every stage). A new window is a new problem: a steady window (a
+// uniform body, no source: one state throughout) followed by one with a source from that
+// same state must not be answered with the old g = 0 (the memo is cleared per window), as
+// in a coupled run whose first windows bring no heat.
+// References: the same runs without memo; the analytic solution of the linear ODE (eigen
+// decomposition) to 1e-5 of the temperature range, which rtol 1e-8 over windows of 400
+// explicit limits easily meets.
 TEST(ThermalIntegrators, MemoAnswersWhatEvaluationGivesWithFewerEvaluations) {
   for (const char* type : {"{type: arkode-dirk, rtol: 1e-8, order: 3}",
                            "{type: arkode-dirk, rtol: 1e-8, preconditioner: pairwise-cholesky}",
@@ -152,16 +158,28 @@ TEST(ThermalIntegrators, MemoAnswersWhatEvaluationGivesWithFewerEvaluations) {
       for (int i = 0; i < n; ++i) T[i] = i < n / 2 ? 400.0 : 300.0;  // a step: stiff start
       const Real window = 1.0;                                        // s
       for (int w = 0; w < 3; ++w) integrator->advance(rhs, w * window, window, T);
+      Eigen::VectorXd T0(n);
+      for (int i = 0; i < n; ++i) T0[i] = i < n / 2 ? 400.0 : 300.0;
+      if (memoised) {
+        const Eigen::VectorXd exact = rhs.exact(T0, 3.0 * window);
+        for (int i = 0; i < n; ++i) EXPECT_NEAR(T[i], exact[i], 1e-5 * 100.0) << type << i;
+      }
+      // Then a uniform body without source (steady: every state of the window is the same
+      // bits), and the next window turns the source on from that same state.
+      std::fill(T.begin(), T.end(), 350.0);
+      rhs.setSource(0.0);
+      integrator->advance(rhs, 3.0 * window, window, T);
+      for (int i = 0; i < n; ++i) ASSERT_EQ(T[i], 350.0) << type << i;
+      rhs.setSource(2.0);
+      integrator->advance(rhs, 4.0 * window, window, T);
+      if (memoised) {
+        const Eigen::VectorXd exact = rhs.exact(Eigen::VectorXd::Constant(n, 350.0), window);
+        for (int i = 0; i < n; ++i) EXPECT_NEAR(T[i], exact[i], 1e-5 * 100.0) << type << i;
+      }
       answer[memoised] = T;
       evaluations[memoised] = rhs.evaluations;
       requests[memoised] = integrator->stats().rhsEvaluations;
       reused[memoised] = integrator->stats().rhsReused;
-      if (memoised) {
-        Eigen::VectorXd T0(n);
-        for (int i = 0; i < n; ++i) T0[i] = i < n / 2 ? 400.0 : 300.0;
-        const Eigen::VectorXd exact = rhs.exact(T0, 3.0 * window);
-        for (int i = 0; i < n; ++i) EXPECT_NEAR(T[i], exact[i], 1e-5 * 100.0) << type << i;
-      }
     }
     for (int i = 0; i < n; ++i) EXPECT_EQ(answer[0][i], answer[1][i]) << type << " node " << i;
     EXPECT_EQ(reused[0], 0) << type;

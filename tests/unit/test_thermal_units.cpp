@@ -22,13 +22,14 @@ Input yaml(const std::string& text, const std::string& path = "test") {
 
 // A box of nx x ny x nz particles of spacing dr (steel-like thermal data).
 std::unique_ptr<Body> box(int nx, int ny, int nz, Real dr, const std::string& thermal =
-                              "{conductivity: 50, specific_heat: 500}") {
+                              "{conductivity: 50, specific_heat: 500}",
+                          const std::string& name = "block") {
   auto geometry = GeometryRegistry::instance().create(yaml(
       "{type: box, min: [0, 0, 0], max: [" + std::to_string(nx * dr) + ", " +
       std::to_string(ny * dr) + ", " + std::to_string(nz * dr) + "]}"));
   Input material = yaml("{name: steel, density: 7800, thermal: " + thermal + "}", "material")
                        .validated(Body::materialSchema());
-  auto body = std::make_unique<Body>("block", geometry->fill(dr), dr, 1.2,
+  auto body = std::make_unique<Body>(name, geometry->fill(dr), dr, 1.2,
                                      KernelType::WendlandC2, material, 300.0);
   body->buildReference();
   return body;
@@ -459,20 +460,6 @@ TEST(ThermalPreconditioner, PairwiseOperatorSymmetricConservativeAndCloseToA) {
   Eigen::SparseMatrix<Real> A1;
   thermal->pairwiseOperator(0.0, T.data(), A1);
   ASSERT_EQ(A1.rows(), static_cast<Eigen::Index>(n));
-  // The pattern (written directly, not by Eigen's assembly): compressed, each column's rows
-  // strictly ascending (Eigen's lookups and factorisations assume it), and column c exactly
-  // c and its graph neighbours.
-  const NeighbourGraph& graph = scene.bodies[0]->graph();
-  ASSERT_TRUE(A1.isCompressed());
-  ASSERT_EQ(A1.nonZeros(), static_cast<Eigen::Index>(n + graph.numPairs()));
-  for (Index c = 0; c < static_cast<Index>(n); ++c) {
-    std::vector<int> expected{c};
-    for (Offset p = graph.begin(c); p < graph.end(c); ++p) expected.push_back(graph.neighbours[p]);
-    std::sort(expected.begin(), expected.end());
-    std::vector<int> stored;
-    for (Eigen::SparseMatrix<Real>::InnerIterator it(A1, c); it; ++it) stored.push_back(it.row());
-    ASSERT_EQ(stored, expected) << "column " << c;
-  }
   const Eigen::SparseMatrix<Real> At = A1.transpose();
   const Real scale = A1.cwiseAbs().sum();
   EXPECT_LT((A1 - At).cwiseAbs().sum(), 1e-12 * scale);
@@ -507,6 +494,47 @@ TEST(ThermalPreconditioner, PairwiseOperatorSymmetricConservativeAndCloseToA) {
     EXPECT_GT(q, 0.5) << label;
     EXPECT_LT(q, 2.0) << label;
   }
+}
+
+// Requirement: A1's pattern (written in order, not by Eigen's assembly) is compressed, each
+// column's rows strictly ascending (Eigen's lookups and factorisations assume it), and column
+// c exactly c and its graph neighbours, at each body's offset in the unknowns; the values
+// are the definition's: -g_ij off the diagonal (pairConductance, symmetric to round-off).
+// Reference: the graphs and the definition; two bodies, so that an offset is exercised.
+TEST(ThermalPreconditioner, PairwisePatternIsEachBodysGraphAtItsOffset) {
+  Scene scene;
+  scene.bodies.push_back(box(4, 4, 4, 1e-3, "{conductivity: 50, specific_heat: 500}", "a"));
+  scene.bodies.push_back(box(5, 3, 2, 1e-3, "{conductivity: 50, specific_heat: 500}", "b"));
+  auto thermal = module(scene, "{}");
+  const std::size_t n = thermal->size();
+  ASSERT_EQ(n, scene.bodies[0]->size() + scene.bodies[1]->size());
+  std::vector<Real> T(n, 400.0);
+  Eigen::SparseMatrix<Real> A1;
+  thermal->pairwiseOperator(0.0, T.data(), A1);
+  ASSERT_TRUE(A1.isCompressed());
+  std::size_t pairs = 0;
+  Index offset = 0;
+  for (const auto& body : scene.bodies) {
+    const NeighbourGraph& graph = body->graph();
+    pairs += graph.numPairs();
+    for (Index c = 0; c < static_cast<Index>(body->size()); ++c) {
+      std::vector<int> expected{offset + c};
+      for (Offset p = graph.begin(c); p < graph.end(c); ++p)
+        expected.push_back(offset + graph.neighbours[p]);
+      std::sort(expected.begin(), expected.end());
+      std::vector<int> stored;
+      for (Eigen::SparseMatrix<Real>::InnerIterator it(A1, offset + c); it; ++it) {
+        stored.push_back(it.row());
+        if (it.row() != it.col()) {
+          EXPECT_LT(it.value(), 0.0);
+          EXPECT_NEAR(it.value(), A1.coeff(it.col(), it.row()), 1e-12 * -it.value());
+        }
+      }
+      ASSERT_EQ(stored, expected) << body->name() << " column " << c;
+    }
+    offset += static_cast<Index>(body->size());
+  }
+  EXPECT_EQ(A1.nonZeros(), static_cast<Eigen::Index>(n + pairs));
 }
 
 // Requirement: rows and columns of prescribed particles are zero in A1 (their Newton
