@@ -150,8 +150,7 @@ void ConductionOperator::update(const Body& body, const std::vector<Mat3>* F) {
   if (corrRow_.empty()) return;
   reserveRowWork();
   for (std::size_t r = 0; r < corrRow_.size(); ++r) {
-    const Vec3 y = corrMinv_[r] * rowMoment(r, unit_.data());
-    if (correctionDiagonal(r, y) <
+    if (correctionDiagonal(r, rowCorrection(r, unit_.data())) <
         -0.5 * diagonalEntry(corrRow_[r], unit_.data(), rowPos_[0], rowC_[0])) {
       weakRow_[r] = 1;
       ++weakRows_;
@@ -274,7 +273,7 @@ const std::vector<Vec3>& ConductionOperator::rowCorrections(const Real* k) {
   corrY_.resize(corrRow_.size());
   const long rows = static_cast<long>(corrRow_.size());
 #pragma omp parallel for schedule(static)
-  for (long r = 0; r < rows; ++r) corrY_[r] = corrMinv_[r] * rowMoment(r, k);
+  for (long r = 0; r < rows; ++r) corrY_[r] = rowCorrection(r, k);
   corrValid_ = true;
   return corrY_;
 }

@@ -108,7 +108,9 @@ class ConductionOperator {
   Real correctionDiagonal(std::size_t r, const Vec3& y) const;
   // m_i = Q_galerkin(X)_i of corrected row r for conductivities k.
   Vec3 rowMoment(std::size_t r, const Real* k) const;
-  // y_r = M_r^-1 m_r of every corrected row for conductivities k, cached like the diagonal:
+  // y_r = M_r^-1 m_r of corrected row r for conductivities k.
+  Vec3 rowCorrection(std::size_t r, const Real* k) const { return corrMinv_[r] * rowMoment(r, k); }
+  // rowCorrection of every corrected row for conductivities k, cached like the diagonal:
   // a row's moment is a second pass over its neighbours, and the rows do not change while
   // the operator and k do not (every right-hand side of a window).
   const std::vector<Vec3>& rowCorrections(const Real* k);

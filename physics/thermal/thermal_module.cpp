@@ -406,18 +406,19 @@ void ThermalModule::pairwiseOperator(Real, const Real* T, Eigen::SparseMatrix<Re
       tb.pairwiseEntry.resize(graph.numPairs());
       for (Index i = 0; i < static_cast<Index>(tb.body->size()); ++i) {
         A1.startVec(o + i);
-        auto diagonal = [&] {
+        bool diagonalPlaced = false;
+        auto placeDiagonal = [&] {
           pairwiseDiagonal_[o + i] = next++;
           A1.insertBack(o + i, o + i) = 0.0;
+          diagonalPlaced = true;
         };
-        bool diagonalPlaced = false;
         for (Offset p = graph.begin(i); p < graph.end(i); ++p) {
           const Index j = graph.neighbours[p];
-          if (!diagonalPlaced && j > i) diagonal(), diagonalPlaced = true;
+          if (!diagonalPlaced && j > i) placeDiagonal();
           tb.pairwiseEntry[p] = next++;
           A1.insertBack(o + j, o + i) = 0.0;
         }
-        if (!diagonalPlaced) diagonal();
+        if (!diagonalPlaced) placeDiagonal();
       }
     }
     A1.finalize();
