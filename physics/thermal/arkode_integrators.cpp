@@ -444,7 +444,7 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
       for (std::size_t i = 0; i < n; ++i) self->T_[i] = u[i] / self->scale_[i];
       if (jacobi) {
         self->diag_.resize(n);
-        self->rhs_->jacobianDiagonal(t, self->T_.data(), self->diag_.data());
+        self->rhs_->preconditionerDiagonal(t, self->T_.data(), self->diag_.data());
       } else {
         self->rhs_->pairwiseOperator(t, self->T_.data(), self->A1_);
       }
@@ -529,7 +529,7 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
   void refreshPreconditioner(ThermalRhs& rhs, Real t, const std::vector<Real>& T) {
     stale_ = false;
     if (preconditioner_ == Prec::Jacobi && !diag_.empty()) {
-      rhs.jacobianDiagonal(t, T.data(), diag_.data());
+      rhs.preconditionerDiagonal(t, T.data(), diag_.data());
     } else if (A1_.rows() > 0) {
       rhs.pairwiseOperator(t, T.data(), A1_);
       if (!factorise(factorGamma_))

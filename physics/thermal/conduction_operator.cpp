@@ -119,7 +119,7 @@ void ConductionOperator::build(const Body& body, const std::vector<char>& prescr
 }
 
 void ConductionOperator::update(const Body& body, const std::vector<Mat3>* F) {
-  diagValid_ = false;
+  diagCurrent_ = false;
   corrValid_ = false;
   const Index n = static_cast<Index>(n_);
   const auto& graph = body.graph();
@@ -295,10 +295,21 @@ void ConductionOperator::reserveRowWork() {
 
 // The diagonal is O(deg^2) per particle (about 20 right-hand sides): it is cached and
 // recomputed only when update() ran or the conductivities changed.
-void ConductionOperator::diagonal(const Real* k, Real* Aii) {
+bool ConductionOperator::diagonalHolds(const Real* k, Real drift) const {
+  if (!diagValid_) return false;
+  if (drift <= 0.0) return diagCurrent_ && std::equal(k, k + n_, diagK_.begin());
+  for (std::size_t i = 0; i < n_; ++i)
+    if (std::abs(k[i] - diagK_[i]) > drift * diagK_[i] ||
+        (Khat_[i] - diagKhat_[i]).norm() > drift * diagKhat_[i].norm())
+      return false;
+  return true;
+}
+
+void ConductionOperator::diagonal(const Real* k, Real* Aii, Real drift) {
   const Index n = static_cast<Index>(n_);
-  if (!diagValid_ || !std::equal(k, k + n_, diagK_.begin())) {
+  if (!diagonalHolds(k, drift)) {
     diagK_.assign(k, k + n_);
+    diagKhat_.assign(Khat_.begin(), Khat_.end());
     diag_.resize(n_);
     reserveRowWork();
 #pragma omp parallel
@@ -311,7 +322,7 @@ void ConductionOperator::diagonal(const Real* k, Real* Aii) {
     const std::vector<Vec3>& Y = rowCorrections(k);  // the same rows apply() uses
     for (std::size_t r = 0; r < corrRow_.size(); ++r)
       if (!weakRow_[r]) diag_[corrRow_[r]] += correctionDiagonal(r, Y[r]);
-    diagValid_ = true;
+    diagValid_ = diagCurrent_ = true;
   }
   std::copy(diag_.begin(), diag_.end(), Aii);
 }

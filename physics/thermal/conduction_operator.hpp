@@ -76,7 +76,12 @@ class ConductionOperator {
   // The diagonal of A (Q = -A T + const, A_ii >= 0 normally) for fixed k: exact, including
   // the stabilisation's second-ring terms and the Dirichlet row correction.
   // Cached: recomputed after update() or when k changed.
-  void diagonal(const Real* k, Real* Aii);
+  //   drift > 0: the cached diagonal is kept while every k_i and Khat_i (Frobenius norm) is
+  //   within that fraction of the values it was computed with. Each term of A_ii is linear in
+  //   k times Khat (or a harmonic mean of two), so it is then within about that fraction of
+  //   the exact one: for a preconditioner, which needs no more (see ThermalRhs::
+  //   preconditionerDiagonal).
+  void diagonal(const Real* k, Real* Aii, Real drift = 0.0);
 
   // The pairwise approximation of A for the sparse preconditioners of the implicit
   // integrators: A1 = sum over pairs of g_ij (e_i - e_j)(e_i - e_j)^T, with the conductance of
@@ -142,7 +147,10 @@ class ConductionOperator {
   // work arrays (no allocation per call)
   std::vector<Vec3> grad_, b_;
   std::vector<Real> diag_, diagK_;
-  bool diagValid_ = false;
+  std::vector<Mat3> diagKhat_;  // Khat_ when diag_ was computed
+  bool diagValid_ = false;      // diag_ is A's diagonal for diagK_ and diagKhat_
+  bool diagCurrent_ = false;    // ... and no update() has run since
+  bool diagonalHolds(const Real* k, Real drift) const;
   // diagonalEntry's work per thread (a particle's position in the row, -1 elsewhere; the
   // row's c_ji), kept so that refreshing the diagonal every window does not allocate.
   std::vector<std::vector<Offset>> rowPos_;

@@ -30,8 +30,14 @@ class ThermalRhs {
   virtual void rhsExplicit(Real t, const Real* T, Real* dTdt) = 0;
   // J v with J = d gImplicit / dT at T (properties frozen at T: exact when they are constant).
   virtual void jacobianTimes(Real t, const Real* T, const Real* v, Real* Jv) = 0;
-  // The diagonal of J (<= 0), for the Jacobi preconditioner.
+  // The diagonal of J (<= 0).
   virtual void jacobianDiagonal(Real t, const Real* T, Real* diag) = 0;
+  // The diagonal the Jacobi preconditioner uses: J's, or one computed recently, within a few
+  // per cent of it. Any positive diagonal keeps the preconditioner SPD, so only the Krylov
+  // iteration counts depend on how close it is, never the converged solution.
+  virtual void preconditionerDiagonal(Real t, const Real* T, Real* diag) {
+    jacobianDiagonal(t, T, diag);
+  }
   // A sparse symmetric positive semi-definite approximation A1 of A (J = -C^-1 A), for the
   // factorised preconditioners: the pairwise conductances of ConductionOperator::
   // pairConductance plus the linear surface exchange on the diagonal, both triangles stored.

@@ -252,9 +252,17 @@ void ThermalModule::advance(Scene& scene, Real t, Real dt) {
   for (const ThermalBody& tb : bodies_)  // prescribed temperatures hold exactly
     for (std::size_t i = 0; i < tb.body->size(); ++i)
       if (tb.prescribed[i]) state_[tb.offset + i] = tb.prescribedValue[i];
-  lastStableStep_ = explicitStableStep(state_.data());
+  // The explicit limit costs about 45 right-hand sides (24 Lanczos products and the O(deg^2)
+  // diagonal), more than an implicit integrator's whole work on a short coupled window (37 on
+  // the hot forging's windows of 50 steps). An explicit integrator needs it every window (forward
+  // Euler's substeps, the instability hint); for an unconditionally stable one it only
+  // reports (the stiffness ratio, the hint), so it is sampled on the first window and every
+  // kImplicitLimitEvery-th after.
+  limitCached_ = false;  // the operator and the boundary terms were just updated
+  const bool sample = !integrator_->unconditionallyStable() || windows_ % kImplicitLimitEvery == 0;
+  if (sample) lastStableStep_ = explicitStableStep(state_.data());
   lastWindow_ = dt;
-  if (lastStableStep_ > 0.0) maxRatio_ = std::max(maxRatio_, dt / lastStableStep_);
+  if (sample && lastStableStep_ > 0.0) maxRatio_ = std::max(maxRatio_, dt / lastStableStep_);
   updatePhysicalRange(dt);
   const auto start = std::chrono::steady_clock::now();
   integrator_->advance(*this, t, dt, state_);
@@ -369,13 +377,23 @@ void ThermalModule::jacobianTimes(Real, const Real* T, const Real* v, Real* Jv) 
 }
 
 void ThermalModule::jacobianDiagonal(Real, const Real* T, Real* diag) {
+  diagonalOfJ(T, diag, 0.0);
+}
+
+// The conduction part within kPreconditionerDrift: on the coupled hot forging (windows of 50
+// steps) the exact diagonal every window cost as much as the integration itself.
+void ThermalModule::preconditionerDiagonal(Real, const Real* T, Real* diag) {
+  diagonalOfJ(T, diag, kPreconditionerDrift);
+}
+
+void ThermalModule::diagonalOfJ(const Real* T, Real* diag, Real drift) {
   for (ThermalBody& tb : bodies_) {
     const Body& body = *tb.body;
     const Index n = static_cast<Index>(body.size());
     const Real* Tb = T + tb.offset;
     const auto& m = body.m();
     conductivities(tb.material, Tb, n, tb.k);
-    tb.conduction.diagonal(tb.k.data(), tb.Q.data());
+    tb.conduction.diagonal(tb.k.data(), tb.Q.data(), drift);
 #pragma omp parallel for schedule(static)
     for (Index i = 0; i < n; ++i)
       diag[tb.offset + i] = tb.prescribed[i] ? 0.0
@@ -464,6 +482,17 @@ void ThermalModule::capacity(const Real* T, Real* C) {
 // max_i |J_ii| (Rayleigh quotient of a unit vector). The result is the limit 2 / lambda,
 // i.e. about 1.8 / lambda_max: forward Euler's 0.9 safety factor then keeps a margin.
 Real ThermalModule::explicitStableStep(const Real* T) {
+  const std::size_t n = size_;
+  // Forward Euler and the auto integrator ask again for the state advance() just estimated.
+  if (limitCached_ && std::equal(T, T + n, limitT_.begin())) return limitCache_;
+  limitCache_ = estimateStableStep(T);
+  ++limitEstimates_;
+  limitT_.assign(T, T + n);
+  limitCached_ = true;
+  return limitCache_;
+}
+
+Real ThermalModule::estimateStableStep(const Real* T) {
   const std::size_t n = size_;
   LanczosWork& w = lanczos_;
   for (std::vector<Real>* v : {&w.C, &w.d, &w.q, &w.z, &w.Jz}) v->resize(n);
@@ -631,6 +660,7 @@ void ThermalModule::saveState(ModuleArrays& state) const {
 void ThermalModule::restoreState(const ModuleArrays& state) {
   const StateReader r(state, "module 'thermal'");
   windows_ = r.integer("windows");
+  limitCached_ = false;
   lastStableStep_ = r.real("last_stable_step");
   lastWindow_ = r.real("last_window");
   const std::vector<Real>& range = r.array("range", 7);
@@ -654,6 +684,8 @@ void ThermalModule::writeSummary(nlohmann::json& summary) const {
   j["heat_content_change_J"] = range_.set ? heatContent() - initialHeat_ : 0.0;
   j["window_s"] = lastWindow_;
   j["stiffness_ratio"] = maxRatio_;  // the largest window / explicit limit of the run
+  // (sampled every kImplicitLimitEvery windows with an unconditionally stable integrator)
+  j["explicit_limit_estimates"] = limitEstimates_;
   j["physical_range_K"] = {range_.low(), range_.high()};
   for (const ThermalBody& tb : bodies_) {
     nlohmann::json& b = j["bodies"][tb.body->name()];

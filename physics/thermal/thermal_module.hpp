@@ -65,8 +65,10 @@ class ThermalModule : public Module, public ThermalRhs {
   void rhsExplicit(Real t, const Real* T, Real* dTdt) override;
   void jacobianTimes(Real t, const Real* T, const Real* v, Real* Jv) override;
   void jacobianDiagonal(Real t, const Real* T, Real* diag) override;
+  void preconditionerDiagonal(Real t, const Real* T, Real* diag) override;
   void pairwiseOperator(Real t, const Real* T, Eigen::SparseMatrix<Real>& A1) override;
   void capacity(const Real* T, Real* C) override;
+  // The limit at T, from a memo of the last estimate while the window's operator holds.
   Real explicitStableStep(const Real* T) override;
   bool linear() const override { return linear_; }
   // The window's operator, boundary terms and sources are set before the integrator runs
@@ -102,6 +104,12 @@ class ThermalModule : public Module, public ThermalRhs {
   void scatter(const std::vector<Real>& T);
   Real paperStableStep() const;
   void updatePhysicalRange(Real window);
+  Real estimateStableStep(const Real* T);  // Lanczos, see the .cpp
+  // J's diagonal with the conduction part from ConductionOperator::diagonal(k, Aii, drift).
+  void diagonalOfJ(const Real* T, Real* diag, Real drift);
+  // How far the conductivities and pulled-back conductivity factors may move before the
+  // preconditioner's diagonal is recomputed.
+  static constexpr Real kPreconditionerDrift = 0.02;
 
   // The physical range guard (checkState): every temperature must stay within the range of
   // the data (initial, prescribed, ambient and tool temperatures, the range at the first
@@ -132,13 +140,20 @@ class ThermalModule : public Module, public ThermalRhs {
   bool linear_ = true;
   bool hasContact_ = false;
   std::vector<Real> state_;
-  // explicitStableStep's Lanczos vectors, kept: it runs every window.
+  // estimateStableStep's Lanczos vectors, kept: it runs in the time loop.
   struct LanczosWork {
     std::vector<Real> C, d, q, qPrev, z, Jz;
     std::vector<char> free;
   } lanczos_;
   std::vector<std::ptrdiff_t> pairwiseDiagonal_;  // pairwiseOperator: value index of (i, i)
   long windows_ = 0;
+  // With an unconditionally stable integrator the explicit limit is estimated every this
+  // many windows (advance()).
+  static constexpr long kImplicitLimitEvery = 16;
+  long limitEstimates_ = 0;    // explicit limit estimates this process made (memo misses)
+  bool limitCached_ = false;   // limitCache_ is the limit at limitT_ under the current operator
+  Real limitCache_ = 0.0;
+  std::vector<Real> limitT_;
   Real lastStableStep_ = 0.0;
   Real lastWindow_ = 0.0;
   Real maxRatio_ = 0.0;  // largest window / explicit limit so far

@@ -370,6 +370,84 @@ TEST(ThermalJacobian, DiagonalMatchesFiniteDifferencesEverywhere) {
   }
 }
 
+// Requirement: the Jacobi preconditioner's diagonal (ThermalRhs::preconditionerDiagonal) is
+// recomputed only when the pulled-back conductivity factors Khat = J F^-1 F^-T (or the
+// conductivities) have moved by more than the module's drift, 2 %, since it was; in between
+// it is the last exact one, within that drift of J's diagonal. Reference: J's diagonal probed
+// with unit vectors, (J e_i)_i, independent of the diagonal's own evaluation; and F -> s F
+// scales Khat, hence A and J (no boundary terms here), by s exactly. Tolerances: round-off
+// (1e-12 relative) and the drift.
+TEST(ThermalPreconditioner, DiagonalKeptWithinItsDriftRecomputedBeyond) {
+  Scene scene;
+  scene.bodies.push_back(box(6, 5, 5, 1e-3));
+  Body& body = *scene.bodies[0];
+  deform(body);
+  auto& F = *body.fields.find<Mat3>("deformation_gradient");
+  auto thermal = module(scene, "{integrator: {type: arkode-dirk}}");
+  randomTemperatures(body, 3);
+  const std::size_t n = thermal->size();
+  const auto& T = *body.fields.find<Real>("temperature");
+  std::vector<Real> first(n), kept(n), e(n, 0.0), Je(n);
+  auto probed = [&](std::size_t i) {  // (J e_i)_i at the current temperatures
+    e[i] = 1.0;
+    thermal->jacobianTimes(0, T.data(), e.data(), Je.data());
+    e[i] = 0.0;
+    return Je[i];
+  };
+  auto scale = [&](Real s) {
+    for (Mat3& f : F) f *= s;
+  };
+  thermal->advance(scene, 0.0, 1e-3);  // window 0: the exact diagonal at F
+  thermal->preconditionerDiagonal(0, T.data(), first.data());
+  scale(1.01);                          // Khat moves by 1 %
+  thermal->advance(scene, 1e-3, 1e-3);  // the integrator's preconditioner keeps it
+  thermal->preconditionerDiagonal(0, T.data(), kept.data());
+  for (std::size_t i = 0; i < n; ++i) {
+    ASSERT_EQ(kept[i], first[i]) << i;  // the last exact one (constant k and c)
+    const Real exact = probed(i);
+    EXPECT_NEAR(exact, 1.01 * first[i], 1e-12 * std::abs(exact)) << i;
+    EXPECT_NEAR(kept[i], exact, 0.02 * std::abs(exact)) << i;
+  }
+  scale(1.02);                          // 3.02 % from where it was computed
+  thermal->advance(scene, 2e-3, 1e-3);
+  thermal->preconditionerDiagonal(0, T.data(), kept.data());
+  for (std::size_t i = 0; i < n; ++i) {
+    const Real exact = probed(i);
+    EXPECT_NEAR(kept[i], exact, 1e-12 * std::abs(exact)) << i;
+  }
+}
+
+// Requirement: the explicit limit (about 45 right-hand sides) is estimated every window for
+// an explicit integrator, forward Euler's own request for the same state served by the
+// module's memo, and on the first and every 16th window for an implicit one, where it only
+// reports; the memo is dropped when the operator changes. Reference: the counts from that
+// rule; F -> s F scales J by s exactly (see above), so the limit by 1/s, at a uniform
+// temperature that the windows leave bit for bit unchanged (the memo's key then still
+// matches, and only the operator change may refresh the estimate). Tolerance: round-off.
+TEST(ThermalStableStep, EstimatedPerWindowExplicitSampledImplicitRenewedWithTheOperator) {
+  for (const char* integrator : {"forward-euler", "arkode-dirk"}) {
+    Scene scene;
+    scene.bodies.push_back(box(6, 5, 5, 1e-3));
+    auto& F = scene.bodies[0]->fields.declare<Mat3>("deformation_gradient", "test", "1",
+                                                      Mat3::Identity());
+    auto thermal = module(scene, std::string("{integrator: {type: ") + integrator + "}}");
+    const Real limit = thermal->stableStep(scene);  // 1 estimate
+    for (int w = 0; w < 20; ++w) thermal->advance(scene, w * 0.5 * limit, 0.5 * limit);
+    nlohmann::json s;
+    thermal->writeSummary(s);
+    const bool fe = std::string(integrator) == "forward-euler";
+    EXPECT_EQ(s["thermal"]["explicit_limit_estimates"].get<long>(), fe ? 21 : 3) << integrator;
+    for (Real T : *scene.bodies[0]->fields.find<Real>("temperature")) ASSERT_EQ(T, 300.0);
+    for (Mat3& f : F) f *= 1.1;
+    // Window 20: forward Euler estimates again (the new operator), DIRK does not (20 % 16).
+    thermal->advance(scene, 10.0 * limit, 0.5 * limit);
+    thermal->writeSummary(s);
+    const Real reported = s["thermal"]["explicit_stable_step_s"].get<Real>();
+    EXPECT_NEAR(reported, fe ? limit / 1.1 : limit, 1e-12 * limit) << integrator;
+    EXPECT_NEAR(thermal->stableStep(scene), limit / 1.1, 1e-12 * limit) << integrator;
+  }
+}
+
 // Requirement: forward Euler beyond its limit is stopped with a clear InstabilityError that
 // names the step, the particle and the quantity and hints at arkode-dirk.
 TEST(ThermalForwardEuler, BeyondLimitThrowsInstabilityError) {
