@@ -76,6 +76,7 @@ void ConductionOperator::build(const Body& body, const std::vector<char>& prescr
   // through the two-ring of the graph, which contains every particle within 4h on a lattice).
   corrRow_.clear();
   corrValid_ = false;
+  kappaValid_ = false;
   diagValid_ = false;
   corrOffset_.assign(1, 0);
   corrPartner_.clear();
@@ -121,6 +122,7 @@ void ConductionOperator::build(const Body& body, const std::vector<char>& prescr
 void ConductionOperator::update(const Body& body, const std::vector<Mat3>* F) {
   diagCurrent_ = false;
   corrValid_ = false;
+  kappaValid_ = false;
   const Index n = static_cast<Index>(n_);
   const auto& graph = body.graph();
   const auto& V = body.V();
@@ -149,9 +151,10 @@ void ConductionOperator::update(const Body& body, const std::vector<Mat3>* F) {
   weakRow_.assign(corrRow_.size(), 0);
   if (corrRow_.empty()) return;
   reserveRowWork();
+  const Real* unitKappa = pairKappas(unit_.data()).data();
   for (std::size_t r = 0; r < corrRow_.size(); ++r) {
     if (correctionDiagonal(r, rowCorrection(r, unit_.data())) <
-        -0.5 * diagonalEntry(corrRow_[r], unit_.data(), rowPos_[0], rowC_[0])) {
+        -0.5 * diagonalEntry(corrRow_[r], unit_.data(), unitKappa, rowPos_[0], rowC_[0])) {
       weakRow_[r] = 1;
       ++weakRows_;
     }
@@ -186,16 +189,17 @@ void ConductionOperator::apply(const Real* T, const Real* k, Real* Q) {
     grad_[i] = s;
   }
   // Pass 2: stabilisation pair terms and the flux-like vectors b_i = L_i^-T phi_i.
+  const Real* kappa = pairKappas(k).data();
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
-    const Real Ti = T[i], ki = k[i];
+    const Real Ti = T[i];
     const Vec3 gi = grad_[i];
-    Vec3 phi = (-w_[i] * V[i] * ki) * (Khat_[i] * gi);
+    Vec3 phi = (-w_[i] * V[i] * k[i]) * (Khat_[i] * gi);
     Real q = 0.0;
     for (Offset p = graph.begin(i); p < graph.end(i); ++p) {
       const Index j = graph.neighbours[p];
       const Real r = (T[j] - Ti) - 0.5 * (gi + grad_[j]).dot(dX_[p]);
-      const Real s = beta_[p] * harmonic(ki * ai_[p], k[j] * aj_[p]) * r;
+      const Real s = kappa[p] * r;
       q += s;
       phi.noalias() += (0.5 * s) * dX_[p];
     }
@@ -231,8 +235,8 @@ void ConductionOperator::apply(const Real* T, const Real* k, Real* Q) {
 //   pair (p, q), p,q != i:   dr_pq/dT_i = -(c_pi + c_qi) . X_pq / 2   (c_qi = 0 unless q ~ i).
 // The second ring (pairs of neighbours p of i with their neighbours q) makes this O(deg^2)
 // per particle: it is computed for the preconditioner, not per right-hand side.
-Real ConductionOperator::diagonalEntry(Index i, const Real* k, std::vector<Offset>& pos,
-                                       std::vector<Vec3>& c) const {
+Real ConductionOperator::diagonalEntry(Index i, const Real* k, const Real* kappa,
+                                       std::vector<Offset>& pos, std::vector<Vec3>& c) const {
   const auto& graph = body_->graph();
   const CorrectedGradient& g = body_->gradient();
   const auto& V = body_->V();
@@ -250,21 +254,34 @@ Real ConductionOperator::diagonalEntry(Index i, const Real* k, std::vector<Offse
     const Vec3& cji = c[p - b0];
     a += w_[j] * V[j] * k[j] * cji.dot(Khat_[j] * cji);
     // the pair (i, j)
-    const Real kij = beta_[p] * harmonic(k[i] * ai_[p], k[j] * aj_[p]);
+    const Real kij = kappa[p];
     const Real dri = -1.0 - 0.5 * (cii + cji).dot(dX_[p]);
     a += kij * dri * dri;
     // the pairs (j, q), q != i: weight 1/2 when q ~ i too (visited from j and from q)
-    const Real kj = k[j];
     for (Offset t = graph.begin(j); t < graph.end(j); ++t) {
       const Index q = graph.neighbours[t];
       if (q == i) continue;
       const Offset pq = pos[q];
       const Real dr = pq >= 0 ? -0.5 * (cji + c[pq]).dot(dX_[t]) : -0.5 * cji.dot(dX_[t]);
-      a += (pq >= 0 ? 0.5 : 1.0) * beta_[t] * harmonic(kj * ai_[t], k[q] * aj_[t]) * dr * dr;
+      a += (pq >= 0 ? 0.5 : 1.0) * kappa[t] * dr * dr;
     }
   }
   for (Offset p = b0; p < b1; ++p) pos[graph.neighbours[p]] = -1;
   return a;
+}
+
+const std::vector<Real>& ConductionOperator::pairKappas(const Real* k) {
+  if (kappaValid_ && std::equal(k, k + n_, kappaK_.begin())) return kappa_;
+  kappaK_.assign(k, k + n_);
+  kappa_.resize(beta_.size());
+  const Index n = static_cast<Index>(n_);
+  const auto& graph = body_->graph();
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i)
+    for (Offset p = graph.begin(i); p < graph.end(i); ++p)
+      kappa_[p] = beta_[p] * harmonic(k[i] * ai_[p], k[graph.neighbours[p]] * aj_[p]);
+  kappaValid_ = true;
+  return kappa_;
 }
 
 const std::vector<Vec3>& ConductionOperator::rowCorrections(const Real* k) {
@@ -312,12 +329,13 @@ void ConductionOperator::diagonal(const Real* k, Real* Aii, Real drift) {
     diagKhat_.assign(Khat_.begin(), Khat_.end());
     diag_.resize(n_);
     reserveRowWork();
+    const Real* kappa = pairKappas(k).data();
 #pragma omp parallel
     {
       std::vector<Offset>& pos = rowPos_[omp_get_thread_num()];
       std::vector<Vec3>& c = rowC_[omp_get_thread_num()];
 #pragma omp for schedule(dynamic, 64)
-      for (Index i = 0; i < n; ++i) diag_[i] = diagonalEntry(i, k, pos, c);
+      for (Index i = 0; i < n; ++i) diag_[i] = diagonalEntry(i, k, kappa, pos, c);
     }
     const std::vector<Vec3>& Y = rowCorrections(k);  // the same rows apply() uses
     for (std::size_t r = 0; r < corrRow_.size(); ++r)

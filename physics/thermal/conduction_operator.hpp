@@ -107,7 +107,8 @@ class ConductionOperator {
  private:
   static Real harmonic(Real a, Real b) { return a + b > 0.0 ? 2.0 * a * b / (a + b) : 0.0; }
   void gradients(const Real* T);
-  Real diagonalEntry(Index i, const Real* k, std::vector<Offset>& pos,
+  // kappa: pairKappas(k)
+  Real diagonalEntry(Index i, const Real* k, const Real* kappa, std::vector<Offset>& pos,
                      std::vector<Vec3>& c) const;
   // The diagonal entry the correction of row r adds, for its y = M_r^-1 m_r.
   Real correctionDiagonal(std::size_t r, const Vec3& y) const;
@@ -119,6 +120,10 @@ class ConductionOperator {
   // a row's moment is a second pass over its neighbours, and the rows do not change while
   // the operator and k do not (every right-hand side of a window).
   const std::vector<Vec3>& rowCorrections(const Real* k);
+  // kappa_p = beta_p k_ij of every directed pair, the stabilisation's pair conductance,
+  // cached the same way: a division per pair per operator and k instead of per right-hand
+  // side (and per second-ring term of the diagonal).
+  const std::vector<Real>& pairKappas(const Real* k);
 
   std::size_t n_ = 0;
   Real c_ = kDefaultStabilisation;
@@ -144,6 +149,8 @@ class ConductionOperator {
   std::vector<Vec3> corrY_;   // rowCorrections() for the conductivities corrK_
   std::vector<Real> corrK_;
   bool corrValid_ = false;
+  std::vector<Real> kappa_, kappaK_;  // pairKappas() for the conductivities kappaK_
+  bool kappaValid_ = false;
   // work arrays (no allocation per call)
   std::vector<Vec3> grad_, b_;
   std::vector<Real> diag_, diagK_;
