@@ -444,7 +444,7 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
       for (std::size_t i = 0; i < n; ++i) self->T_[i] = u[i] / self->scale_[i];
       if (jacobi) {
         self->diag_.resize(n);
-        self->rhs_->preconditionerDiagonal(t, self->T_.data(), self->diag_.data());
+        self->jacobiDiagonal(*self->rhs_, t, self->T_.data());
       } else {
         self->rhs_->pairwiseOperator(t, self->T_.data(), self->A1_);
       }
@@ -524,12 +524,19 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
     analysed_ = true;
     return f.info() == Eigen::Success;
   }
+  // The Jacobi preconditioner's diagonal into diag_. A kept one (ThermalRhs::
+  // preconditionerDiagonal) depends on when it was last computed, which a checkpoint does not
+  // hold: with reset_every_window, whose point is a bit-exact restart, always the exact one.
+  void jacobiDiagonal(ThermalRhs& rhs, Real t, const Real* T) {
+    if (resetEveryWindow_) rhs.jacobianDiagonal(t, T, diag_.data());
+    else rhs.preconditionerDiagonal(t, T, diag_.data());
+  }
   // After problemChanged(): the preconditioner of the new operator, at the last gamma, before
   // the window starts (ARKODE would keep the old one until it next calls precSetup).
   void refreshPreconditioner(ThermalRhs& rhs, Real t, const std::vector<Real>& T) {
     stale_ = false;
     if (preconditioner_ == Prec::Jacobi && !diag_.empty()) {
-      rhs.preconditionerDiagonal(t, T.data(), diag_.data());
+      jacobiDiagonal(rhs, t, T.data());
     } else if (A1_.rows() > 0) {
       rhs.pairwiseOperator(t, T.data(), A1_);
       if (!factorise(factorGamma_))

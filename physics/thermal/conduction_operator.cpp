@@ -311,10 +311,12 @@ void ConductionOperator::reserveRowWork() {
 }
 
 // The diagonal is O(deg^2) per particle (about 20 right-hand sides): it is cached and
-// recomputed only when update() ran or the conductivities changed.
+// recomputed only when update() ran or the conductivities changed (exact requests), or when
+// they have drifted beyond `drift` (diagonalHolds).
 bool ConductionOperator::diagonalHolds(const Real* k, Real drift) const {
   if (!diagValid_) return false;
   if (drift <= 0.0) return diagCurrent_ && std::equal(k, k + n_, diagK_.begin());
+  if (weakRow_ != diagWeak_) return false;  // a row's correction switched on or off
   for (std::size_t i = 0; i < n_; ++i)
     if (std::abs(k[i] - diagK_[i]) > drift * diagK_[i] ||
         (Khat_[i] - diagKhat_[i]).norm() > drift * diagKhat_[i].norm())
@@ -327,6 +329,7 @@ void ConductionOperator::diagonal(const Real* k, Real* Aii, Real drift) {
   if (!diagonalHolds(k, drift)) {
     diagK_.assign(k, k + n_);
     diagKhat_.assign(Khat_.begin(), Khat_.end());
+    diagWeak_ = weakRow_;
     diag_.resize(n_);
     reserveRowWork();
     const Real* kappa = pairKappas(k).data();

@@ -77,9 +77,11 @@ class ConductionOperator {
   // the stabilisation's second-ring terms and the Dirichlet row correction.
   // Cached: recomputed after update() or when k changed.
   //   drift > 0: the cached diagonal is kept while every k_i and Khat_i (Frobenius norm) is
-  //   within that fraction of the values it was computed with. Each term of A_ii is linear in
-  //   k times Khat (or a harmonic mean of two), so it is then within about that fraction of
-  //   the exact one: for a preconditioner, which needs no more (see ThermalRhs::
+  //   within that fraction of the values it was computed with and the same Dirichlet rows
+  //   are weak. Each term of A_ii is a conductivity times a quadratic form of Khat (or a
+  //   harmonic mean of two such), so it moves by roughly the two fractions together (more
+  //   for a strongly anisotropic Khat, whose smallest directional factor e.Khat e can move
+  //   by up to drift |Khat|_F): for a preconditioner, which needs no more (see ThermalRhs::
   //   preconditionerDiagonal).
   void diagonal(const Real* k, Real* Aii, Real drift = 0.0);
 
@@ -95,6 +97,8 @@ class ConductionOperator {
   // on an 8^3 box with its surfaces (test_thermal_units, ThermalPreconditioner): Rayleigh
   // quotients v.A v / v.A1 v of 1.53 (smooth), 0.80 (checkerboard), 0.92 (random); on the
   // copper slab the PCG iterations change by under 10 % for 0.67 to 1.33 times this scale.
+  // (Evaluated here rather than read from pairKappas: the caller fills A1 in a parallel
+  // loop, where filling that cache would race.)
   Real pairConductance(Offset p, Index i, Index j, const Real* k) const {
     return (1.0 / c_ + 0.5) * beta_[p] * harmonic(k[i] * ai_[p], k[j] * aj_[p]);
   }
@@ -155,6 +159,7 @@ class ConductionOperator {
   std::vector<Vec3> grad_, b_;
   std::vector<Real> diag_, diagK_;
   std::vector<Mat3> diagKhat_;  // Khat_ when diag_ was computed
+  std::vector<char> diagWeak_;  // weakRow_ when diag_ was computed
   bool diagValid_ = false;      // diag_ is A's diagonal for diagK_ and diagKhat_
   bool diagCurrent_ = false;    // ... and no update() has run since
   bool diagonalHolds(const Real* k, Real drift) const;

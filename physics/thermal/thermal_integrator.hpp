@@ -33,8 +33,9 @@ class ThermalRhs {
   // The diagonal of J (<= 0).
   virtual void jacobianDiagonal(Real t, const Real* T, Real* diag) = 0;
   // The diagonal the Jacobi preconditioner uses: J's, or one computed recently, within a few
-  // per cent of it. Any positive diagonal keeps the preconditioner SPD, so only the Krylov
-  // iteration counts depend on how close it is, never the converged solution.
+  // per cent of it. Any positive diagonal keeps the preconditioner SPD; how close it is
+  // changes the Krylov iterations, hence the answer only within the linear solver's
+  // tolerance (not bit for bit: see reset_every_window).
   virtual void preconditionerDiagonal(Real t, const Real* T, Real* diag) {
     jacobianDiagonal(t, T, diag);
   }

@@ -402,14 +402,57 @@ TEST(ThermalPreconditioner, DiagonalKeptWithinItsDriftRecomputedBeyond) {
   scale(1.01);                          // Khat moves by 1 %
   thermal->advance(scene, 1e-3, 1e-3);  // the integrator's preconditioner keeps it
   thermal->preconditionerDiagonal(0, T.data(), kept.data());
+  std::vector<Real> exactDiag(n);
   for (std::size_t i = 0; i < n; ++i) {
     ASSERT_EQ(kept[i], first[i]) << i;  // the last exact one (constant k and c)
     const Real exact = probed(i);
     EXPECT_NEAR(exact, 1.01 * first[i], 1e-12 * std::abs(exact)) << i;
     EXPECT_NEAR(kept[i], exact, 0.02 * std::abs(exact)) << i;
   }
-  scale(1.02);                          // 3.02 % from where it was computed
+  // An exact request (the stable-step estimate's) is never served the kept one.
+  thermal->jacobianDiagonal(0, T.data(), exactDiag.data());
+  for (std::size_t i = 0; i < n; ++i)
+    EXPECT_NEAR(exactDiag[i], probed(i), 1e-12 * std::abs(exactDiag[i])) << i;
+  scale(1.03);                          // 3 % from where it was last computed
   thermal->advance(scene, 2e-3, 1e-3);
+  thermal->preconditionerDiagonal(0, T.data(), kept.data());
+  for (std::size_t i = 0; i < n; ++i) {
+    const Real exact = probed(i);
+    EXPECT_NEAR(kept[i], exact, 1e-12 * std::abs(exact)) << i;
+  }
+}
+
+// Requirement: the same rule for temperature-dependent conductivities: the preconditioner's
+// diagonal is kept while every k_i is within 2 % of the k it was computed with, recomputed
+// beyond. Reference: J's diagonal probed with unit vectors at the new temperatures (k frozen
+// there); the table's slope makes +2 K a 0.7 % change of k near 450 K and +20 K a 6.7 % one.
+TEST(ThermalPreconditioner, DiagonalKeptWhileConductivitiesDriftLessThanItsBound) {
+  Scene scene;
+  scene.bodies.push_back(
+      box(6, 5, 5, 1e-3,
+          "{conductivity_table: {temperature: [300, 600], value: [60, 20]}, specific_heat: 500}"));
+  auto thermal = module(scene, "{integrator: {type: arkode-dirk}}");
+  const std::size_t n = thermal->size();
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<Real> u(-1.0, 1.0);
+  std::vector<Real> T0(n), T(n), first(n), kept(n), e(n, 0.0), Je(n);
+  for (Real& t : T0) t = 450.0 + u(gen);
+  auto probed = [&](std::size_t i) {
+    e[i] = 1.0;
+    thermal->jacobianTimes(0, T.data(), e.data(), Je.data());
+    e[i] = 0.0;
+    return Je[i];
+  };
+  thermal->preconditionerDiagonal(0, T0.data(), first.data());
+  for (std::size_t i = 0; i < n; ++i) T[i] = T0[i] + 2.0;
+  thermal->preconditionerDiagonal(0, T.data(), kept.data());
+  for (std::size_t i = 0; i < n; ++i) {
+    ASSERT_EQ(kept[i], first[i]) << i;  // kept (constant c)
+    const Real exact = probed(i);
+    EXPECT_NE(kept[i], exact) << i;
+    EXPECT_NEAR(kept[i], exact, 0.02 * std::abs(exact)) << i;
+  }
+  for (std::size_t i = 0; i < n; ++i) T[i] = T0[i] + 20.0;
   thermal->preconditionerDiagonal(0, T.data(), kept.data());
   for (std::size_t i = 0; i < n; ++i) {
     const Real exact = probed(i);

@@ -257,6 +257,18 @@ TEST(Restart, CoupledArkodeWithResetEveryWindowIsBitExact) {
   }
 }
 
+// The same under a slow punch, where the Jacobi preconditioner would keep its diagonal over
+// many windows (ThermalRhs::preconditionerDiagonal: a history a checkpoint does not hold);
+// with reset_every_window the exact diagonal is used instead. Without that, this restart
+// differed in the last bits of the heat content (found in review).
+TEST(Restart, CoupledDirkWithResetEveryWindowIsBitExactUnderSlowDeformation) {
+  Scratch s;
+  const auto r = runAndRestart(
+      s, writeCase(s, "block", blockCase("{type: arkode-dirk, reset_every_window: true}", 4.0)),
+      800);
+  expectBitExactRestart(r, 800);
+}
+
 // Measured, not bit-exact: the controller history of ERKStep is lost at the restart.
 TEST(Restart, CoupledArkodeErkWithoutResetIsCloseButNotExact) {
   Scratch s;
