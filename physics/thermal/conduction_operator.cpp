@@ -75,6 +75,7 @@ void ConductionOperator::build(const Body& body, const std::vector<char>& prescr
   // Dirichlet row correction: free particles with prescribed particles within 4h (found
   // through the two-ring of the graph, which contains every particle within 4h on a lattice).
   corrRow_.clear();
+  cacheKSet_ = false;  // the k-keyed caches: a new size and operator
   corrValid_ = false;
   kappaValid_ = false;
   diagValid_ = false;
@@ -270,23 +271,30 @@ Real ConductionOperator::diagonalEntry(Index i, const Real* k, const Real* kappa
   return a;
 }
 
+void ConductionOperator::keyConductivities(const Real* k) {
+  if (cacheKSet_ && std::equal(k, k + n_, cacheK_.begin())) return;
+  cacheK_.assign(k, k + n_);
+  cacheKSet_ = true;
+  kappaValid_ = corrValid_ = false;
+}
+
 const std::vector<Real>& ConductionOperator::pairKappas(const Real* k) {
-  if (kappaValid_ && std::equal(k, k + n_, kappaK_.begin())) return kappa_;
-  kappaK_.assign(k, k + n_);
+  keyConductivities(k);
+  if (kappaValid_) return kappa_;
   kappa_.resize(beta_.size());
   const Index n = static_cast<Index>(n_);
   const auto& graph = body_->graph();
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i)
     for (Offset p = graph.begin(i); p < graph.end(i); ++p)
-      kappa_[p] = beta_[p] * harmonic(k[i] * ai_[p], k[graph.neighbours[p]] * aj_[p]);
+      kappa_[p] = pairKappa(p, i, graph.neighbours[p], k);
   kappaValid_ = true;
   return kappa_;
 }
 
 const std::vector<Vec3>& ConductionOperator::rowCorrections(const Real* k) {
-  if (corrValid_ && std::equal(k, k + n_, corrK_.begin())) return corrY_;
-  corrK_.assign(k, k + n_);
+  keyConductivities(k);
+  if (corrValid_) return corrY_;
   corrY_.resize(corrRow_.size());
   const long rows = static_cast<long>(corrRow_.size());
 #pragma omp parallel for schedule(static)

@@ -100,7 +100,7 @@ class ConductionOperator {
   // (Evaluated here rather than read from pairKappas: the caller fills A1 in a parallel
   // loop, where filling that cache would race.)
   Real pairConductance(Offset p, Index i, Index j, const Real* k) const {
-    return (1.0 / c_ + 0.5) * beta_[p] * harmonic(k[i] * ai_[p], k[j] * aj_[p]);
+    return (1.0 / c_ + 0.5) * pairKappa(p, i, j, k);
   }
 
   std::size_t size() const { return n_; }
@@ -110,6 +110,10 @@ class ConductionOperator {
 
  private:
   static Real harmonic(Real a, Real b) { return a + b > 0.0 ? 2.0 * a * b / (a + b) : 0.0; }
+  // kappa_p = beta_p k_ij of directed pair p = (i, j), the stabilisation's pair conductance.
+  Real pairKappa(Offset p, Index i, Index j, const Real* k) const {
+    return beta_[p] * harmonic(k[i] * ai_[p], k[j] * aj_[p]);
+  }
   void gradients(const Real* T);
   // kappa: pairKappas(k)
   Real diagonalEntry(Index i, const Real* k, const Real* kappa, std::vector<Offset>& pos,
@@ -124,10 +128,12 @@ class ConductionOperator {
   // a row's moment is a second pass over its neighbours, and the rows do not change while
   // the operator and k do not (every right-hand side of a window).
   const std::vector<Vec3>& rowCorrections(const Real* k);
-  // kappa_p = beta_p k_ij of every directed pair, the stabilisation's pair conductance,
-  // cached the same way: a division per pair per operator and k instead of per right-hand
-  // side (and per second-ring term of the diagonal).
+  // pairKappa of every directed pair, cached the same way: a division per pair per operator
+  // and k instead of per right-hand side (and per second-ring term of the diagonal).
   const std::vector<Real>& pairKappas(const Real* k);
+  // Makes k the conductivities of those two caches, dropping both when it differs from the
+  // ones they hold.
+  void keyConductivities(const Real* k);
 
   std::size_t n_ = 0;
   Real c_ = kDefaultStabilisation;
@@ -150,10 +156,11 @@ class ConductionOperator {
   std::vector<Mat3> corrMinv_;
   std::vector<char> weakRow_;
   long weakRows_ = 0;
-  std::vector<Vec3> corrY_;   // rowCorrections() for the conductivities corrK_
-  std::vector<Real> corrK_;
+  std::vector<Real> cacheK_;  // the conductivities of the k-keyed caches (keyConductivities)
+  bool cacheKSet_ = false;
+  std::vector<Vec3> corrY_;   // rowCorrections() for cacheK_
   bool corrValid_ = false;
-  std::vector<Real> kappa_, kappaK_;  // pairKappas() for the conductivities kappaK_
+  std::vector<Real> kappa_;   // pairKappas() for cacheK_
   bool kappaValid_ = false;
   // work arrays (no allocation per call)
   std::vector<Vec3> grad_, b_;

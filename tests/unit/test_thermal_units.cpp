@@ -109,6 +109,16 @@ void randomTemperatures(Body& body, unsigned seed) {
   for (Real& T : *body.fields.find<Real>("temperature")) T = u(gen);
 }
 
+// (J e_i)_i: J's diagonal entry i probed with a unit vector, a reference independent of the
+// diagonal's own evaluation. e is all zero on entry and on return; Je is scratch.
+Real probedDiagonal(ThermalRhs& rhs, const std::vector<Real>& T, std::size_t i,
+                    std::vector<Real>& e, std::vector<Real>& Je) {
+  e[i] = 1.0;
+  rhs.jacobianTimes(0, T.data(), e.data(), Je.data());
+  e[i] = 0.0;
+  return Je[i];
+}
+
 // Requirement: total heat conserved to round-off with adiabatic boundaries. The operator is
 // -A T with A symmetric and A 1 = 0 (conduction_operator.hpp), so sum_i Q_i = 0 and
 // sum_i C_i T_i changes only by round-off: 1e-12 relative over many steps, for an implicit
@@ -185,10 +195,8 @@ TEST(ThermalJacobian, SymmetricInCapacityInnerProductAndExact) {
   thermal->jacobianDiagonal(0, T.data(), diag.data());
   std::vector<Real> e(n, 0.0), Je(n);
   for (std::size_t k : {std::size_t{40}, std::size_t{100}, n - 1}) {
-    std::fill(e.begin(), e.end(), 0.0);
-    e[k] = 1.0;
-    thermal->jacobianTimes(0, T.data(), e.data(), Je.data());
-    EXPECT_NEAR(Je[k], diag[k], 1e-12 * std::abs(diag[k]) + 1e-300) << k;
+    const Real probed = probedDiagonal(*thermal, T, k, e, Je);
+    EXPECT_NEAR(probed, diag[k], 1e-12 * std::abs(diag[k]) + 1e-300) << k;
   }
 }
 
@@ -361,10 +369,7 @@ TEST(ThermalJacobian, DiagonalMatchesFiniteDifferencesEverywhere) {
         thermal->rhs(0, Tp.data(), g1.data());
         EXPECT_NEAR((g1[i] - g0[i]) / eps, diag[i], 1e-7 * worst) << i;
       } else {
-        e[i] = 1.0;
-        thermal->jacobianTimes(0, T.data(), e.data(), Je.data());
-        e[i] = 0.0;
-        EXPECT_NEAR(Je[i], diag[i], 1e-12 * worst) << i;
+        EXPECT_NEAR(probedDiagonal(*thermal, T, i, e, Je), diag[i], 1e-12 * worst) << i;
       }
     }
   }
@@ -388,12 +393,7 @@ TEST(ThermalPreconditioner, DiagonalKeptWithinItsDriftRecomputedBeyond) {
   const std::size_t n = thermal->size();
   const auto& T = *body.fields.find<Real>("temperature");
   std::vector<Real> first(n), kept(n), e(n, 0.0), Je(n);
-  auto probed = [&](std::size_t i) {  // (J e_i)_i at the current temperatures
-    e[i] = 1.0;
-    thermal->jacobianTimes(0, T.data(), e.data(), Je.data());
-    e[i] = 0.0;
-    return Je[i];
-  };
+  auto probed = [&](std::size_t i) { return probedDiagonal(*thermal, T, i, e, Je); };
   auto scale = [&](Real s) {
     for (Mat3& f : F) f *= s;
   };
@@ -437,12 +437,7 @@ TEST(ThermalPreconditioner, DiagonalKeptWhileConductivitiesDriftLessThanItsBound
   std::uniform_real_distribution<Real> u(-1.0, 1.0);
   std::vector<Real> T0(n), T(n), first(n), kept(n), e(n, 0.0), Je(n);
   for (Real& t : T0) t = 450.0 + u(gen);
-  auto probed = [&](std::size_t i) {
-    e[i] = 1.0;
-    thermal->jacobianTimes(0, T.data(), e.data(), Je.data());
-    e[i] = 0.0;
-    return Je[i];
-  };
+  auto probed = [&](std::size_t i) { return probedDiagonal(*thermal, T, i, e, Je); };
   thermal->preconditionerDiagonal(0, T0.data(), first.data());
   for (std::size_t i = 0; i < n; ++i) T[i] = T0[i] + 2.0;
   thermal->preconditionerDiagonal(0, T.data(), kept.data());
