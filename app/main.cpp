@@ -11,6 +11,7 @@
 #include "framework/errors.hpp"
 #include "framework/huge_pages.hpp"
 #include "framework/registry.hpp"
+#include "framework/section_timer.hpp"
 #include "framework/simulation.hpp"
 #include "framework/study.hpp"
 
@@ -119,6 +120,7 @@ int main(int argc, char** argv) {
     options.overwrite = overwrite;
     options.showProgress = !quiet;
     const auto summary = sim.run(options);
+    if (!quiet) std::cout << SectionTimer::table(summary["timing"]);
     std::cout << "completed: " << summary["steps"] << " steps, " << summary["particles"]
               << " particles, wall time " << summary["wall_time_s"].get<double>() << " s; outputs in "
               << outDir << "/\n";

@@ -72,10 +72,17 @@ void CouplingManager::initialize(Scene& scene) {
   }
   exchanges_ = std::move(kept);
   orderByDataFlow(exchanges_);
+  // Timing sections, in the order of the loop: the step, each module, each exchange, checks.
+  stableStepSlot_ = timer_.section("stable step");
+  for (const auto* m : stepped_) steppedSlots_.push_back(timer_.section(m->name()));
+  for (const auto* m : windowed_) windowedSlots_.push_back(timer_.section(m->name()));
+  for (const auto& e : exchanges_) exchangeSlots_.push_back(timer_.section(e->name()));
+  checkSlot_ = timer_.section("state checks");
 }
 
 Real CouplingManager::proposeStep(const Scene& scene) const {
   if (stepped_.empty()) return fixedWindow_;
+  const SectionTimer::Scope timed(timer_, stableStepSlot_);
   Real dt = std::numeric_limits<Real>::infinity();
   for (const auto* m : stepped_) dt = std::min(dt, m->stableStep(scene));
   return dt;
@@ -85,10 +92,23 @@ void CouplingManager::advance(Scene& scene, Real dt, bool last) {
   // Rigid tools follow their prescribed motion whatever the modules: to t + dt before the
   // step, so that contact within the step sees them where they are at its end.
   for (auto& tool : scene.tools) tool->move(dt);
+  // The exchanges' hooks and the modules' advances, each timed in its own section.
+  auto exchangesDo = [&](auto&& hook) {
+    for (std::size_t i = 0; i < exchanges_.size(); ++i) {
+      const SectionTimer::Scope timed(timer_, exchangeSlots_[i]);
+      hook(*exchanges_[i]);
+    }
+  };
+  auto windowedAdvance = [&](Real t0, Real length) {
+    for (std::size_t i = 0; i < windowed_.size(); ++i) {
+      const SectionTimer::Scope timed(timer_, windowedSlots_[i]);
+      windowed_[i]->advance(scene, t0, length);
+    }
+  };
   if (stepped_.empty()) {
-    for (auto& e : exchanges_) e->beforeWindow(scene, scene.time, dt);
-    for (auto* m : windowed_) m->advance(scene, scene.time, dt);
-    for (auto& e : exchanges_) e->afterWindow(scene, dt);
+    exchangesDo([&](Exchange& e) { e.beforeWindow(scene, scene.time, dt); });
+    windowedAdvance(scene.time, dt);
+    exchangesDo([&](Exchange& e) { e.afterWindow(scene, dt); });
     ++windows_;
     return;
   }
@@ -96,6 +116,7 @@ void CouplingManager::advance(Scene& scene, Real dt, bool last) {
     windowStart_ = scene.time;
     windowLength_ = 0.0;
     if (automaticWindow_ && !windowed_.empty()) {
+      const SectionTimer::Scope timed(timer_, stableStepSlot_);
       Real limit = std::numeric_limits<Real>::infinity();
       for (const auto* m : windowed_) limit = std::min(limit, m->stableStep(scene));
       stepsPerWindow_ = std::isfinite(limit)
@@ -103,8 +124,11 @@ void CouplingManager::advance(Scene& scene, Real dt, bool last) {
                             : 1000L;
     }
   }
-  for (auto* m : stepped_) m->advance(scene, scene.time, dt);
-  for (auto& e : exchanges_) e->afterStep(scene, dt);
+  for (std::size_t i = 0; i < stepped_.size(); ++i) {
+    const SectionTimer::Scope timed(timer_, steppedSlots_[i]);
+    stepped_[i]->advance(scene, scene.time, dt);
+  }
+  exchangesDo([&](Exchange& e) { e.afterStep(scene, dt); });
   ++stepInWindow_;
   windowLength_ += dt;
   if (windowed_.empty()) {
@@ -112,15 +136,16 @@ void CouplingManager::advance(Scene& scene, Real dt, bool last) {
     return;
   }
   if (stepInWindow_ >= stepsPerWindow_ || last) {
-    for (auto& e : exchanges_) e->beforeWindow(scene, windowStart_, windowLength_);
-    for (auto* m : windowed_) m->advance(scene, windowStart_, windowLength_);
-    for (auto& e : exchanges_) e->afterWindow(scene, windowLength_);
+    exchangesDo([&](Exchange& e) { e.beforeWindow(scene, windowStart_, windowLength_); });
+    windowedAdvance(windowStart_, windowLength_);
+    exchangesDo([&](Exchange& e) { e.afterWindow(scene, windowLength_); });
     stepInWindow_ = 0;
     ++windows_;
   }
 }
 
 void CouplingManager::checkState(const Scene& scene) const {
+  const SectionTimer::Scope timed(timer_, checkSlot_);
   for (const auto* m : stepped_) m->checkState(scene);
   for (const auto* m : windowed_) m->checkState(scene);
 }

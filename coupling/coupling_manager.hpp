@@ -23,6 +23,7 @@
 #include "coupling/exchange.hpp"
 #include "framework/input.hpp"
 #include "framework/module.hpp"
+#include "framework/section_timer.hpp"
 
 namespace tlsph {
 
@@ -52,6 +53,9 @@ class CouplingManager {
   void restoreState(const ModuleArrays& state);
   std::vector<std::string> exchangeNames() const;
   const std::vector<std::unique_ptr<Exchange>>& exchanges() const { return exchanges_; }
+  // Wall time per section of the loop: "stable step", each module and exchange by its name,
+  // "state checks" (sections registered by initialize()); the simulation adds its own (output).
+  SectionTimer& timer() const { return timer_; }
 
  private:
   std::vector<Module*> stepped_, windowed_;
@@ -64,6 +68,9 @@ class CouplingManager {
   Real windowStart_ = 0.0;
   Real windowLength_ = 0.0;
   long windows_ = 0;
+  mutable SectionTimer timer_;  // mutable: proposeStep and checkState are const, and timed
+  int stableStepSlot_ = 0, checkSlot_ = 0;
+  std::vector<int> steppedSlots_, windowedSlots_, exchangeSlots_;  // parallel to the lists
 };
 
 }  // namespace tlsph

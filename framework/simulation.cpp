@@ -306,6 +306,19 @@ nlohmann::json Simulation::run(const RunOptions& options) {
     }
   } restore{previousInt, previousTerm, previousUsr1};
 
+  // The time loop's wall time (this process only, as wall_time_since_restart_s), broken down
+  // into the coupling manager's sections and the outputs (summary.json `timing`).
+  SectionTimer& timer = coupling_->timer();
+  const int outputSlot = timer.section("output");
+  const auto loopStart = std::chrono::steady_clock::now();
+  auto loopSeconds = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - loopStart).count();
+  };
+  auto output = [&](bool force) {
+    const SectionTimer::Scope timed(timer, outputSlot);
+    out.afterStep(scene_, modules_, force);
+  };
+
   nlohmann::json summary = baseSummary();
   auto finish = [&](const std::string& status) {
     summary["status"] = status;
@@ -322,6 +335,7 @@ nlohmann::json Simulation::run(const RunOptions& options) {
     }
     for (const auto& m : modules_) m->writeSummary(summary);
     coupling_->writeSummary(summary);
+    summary["timing"] = coupling_->timer().summary(loopSeconds());
   };
 
   const bool progress = options.showProgress && isatty(STDERR_FILENO);
@@ -330,7 +344,7 @@ nlohmann::json Simulation::run(const RunOptions& options) {
   // A step this small relative to the run means the explicit step has collapsed.
   const Real minStep = 1e-12 * duration;
   try {
-    if (!restart) out.afterStep(scene_, modules_, true);  // a restart's step is on disk already
+    if (!restart) output(true);  // a restart's step is on disk already
     while (scene_.time < endTime_ - 1e-12 * duration &&
            (maxSteps_ == 0 || scene_.step < maxSteps_)) {
       Real dt = coupling_->proposeStep(scene_);
@@ -345,8 +359,9 @@ nlohmann::json Simulation::run(const RunOptions& options) {
       if (last) dt = endTime_ - scene_.time;
       step(dt, last);
       const bool stopping = interruptSignal != 0;
-      out.afterStep(scene_, modules_, stopping);
+      output(stopping);
       if (checkpointRequest.exchange(0) && !stopping) {
+        const SectionTimer::Scope timed(timer, outputSlot);
         out.writeCheckpoint(scene_);
         if (options.showProgress)
           std::fprintf(stderr, "%scheckpoint written at step %ld (t = %.6g s) on request\n",
@@ -377,7 +392,7 @@ nlohmann::json Simulation::run(const RunOptions& options) {
     throw;
   }
   if (progress) std::fprintf(stderr, "\n");
-  out.afterStep(scene_, modules_, true);
+  output(true);
   finish("completed");
   for (const auto& m : metrics_)
     m->evaluate(scene_, RunInfo{previousWall + wall(), options.outDir}, summary["metrics"]);

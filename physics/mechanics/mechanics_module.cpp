@@ -1,6 +1,7 @@
 #include "physics/mechanics/mechanics_module.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -366,6 +367,11 @@ Real MechanicsModule::stableStep(const Scene&) const {
 
 void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
   if (!initialized_) initialize(scene);
+  using Clock = std::chrono::steady_clock;
+  auto since = [](Clock::time_point a) {
+    return std::chrono::duration<double>(Clock::now() - a).count();
+  };
+  const Clock::time_point start = Clock::now();
   const Real half = 0.5 * dt;
   // Half of the trapezoidal work of the forces f^n over this step, with v^{n+1/2}.
   auto powers = [](const BodyState& b, Real& hg, Real& av, Real& con) {
@@ -406,6 +412,7 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
   // The tools are already at t + dt: the coupling manager moves them before the step.
 
   // 3. kinematics and stress.
+  const Clock::time_point stressStart = Clock::now();
   for (auto& bp : bodies_) {
     BodyState& b = *bp;
     const Body& body = *b.body;
@@ -491,6 +498,8 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
     energy_.plastic += plastic;
   }
 
+  stressSeconds_ += since(stressStart);
+
   // 4-5. forces at t + dt, work, kick.
   for (auto& tool : scene.tools) tool->force.setZero();
   std::vector<Vec3>& toolNow = toolSumNow_;
@@ -498,7 +507,9 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
   for (auto& bp : bodies_) {
     BodyState& b = *bp;
     const Real normBefore = b.forceNorm;
+    const Clock::time_point forceStart = Clock::now();
     computeForces(b, scene, dt);
+    forceSeconds_ += since(forceStart);
     energy_.integrationDefect += dt * dt / 8.0 * (b.forceNorm - normBefore);
     account(b);
     for (std::size_t t = 0; t < scene.tools.size(); ++t)
@@ -529,6 +540,7 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
   energy_.updateMaxInput();
   lastDt_ = dt;
   ++steps_;
+  advanceSeconds_ += since(start);
   (void)t;
 }
 
@@ -682,6 +694,10 @@ void MechanicsModule::writeSummary(nlohmann::json& summary) const {
   s["last_time_step_s"] = lastDt_;
   s["energy"] = energy_.summary();
   s["energy_balance_error"] = energy_.balanceError();
+  // The module's part of summary.json `timing` (its section "mechanics"), by phase.
+  s["time_s"] = {{"kinematics_and_stress", stressSeconds_},
+                 {"internal_and_contact_forces", forceSeconds_},
+                 {"kicks_drift_energy", advanceSeconds_ - stressSeconds_ - forceSeconds_}};
   for (const auto& bp : bodies_) {
     const BodyState& b = *bp;
     Real epMax = 0.0, Jmin = std::numeric_limits<Real>::infinity();

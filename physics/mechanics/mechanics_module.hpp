@@ -89,6 +89,9 @@ class MechanicsModule : public Module {
   std::vector<Vec3> toolSumNow_;   // per tool: the same at this step
   long steps_ = 0;
   Real lastDt_ = 0.0;
+  // Wall time of advance() in its two big parts and the rest (kicks, drift, energy), for the
+  // summary's breakdown (s, this process only: not restart state).
+  double stressSeconds_ = 0.0, forceSeconds_ = 0.0, advanceSeconds_ = 0.0;
   bool initialized_ = false;
 };
 
