@@ -73,7 +73,7 @@ void CouplingManager::initialize(Scene& scene) {
   exchanges_ = std::move(kept);
   orderByDataFlow(exchanges_);
   // Timing sections, in the order of the loop: the step, each module, each exchange, checks.
-  stableStepSlot_ = timer_.section("stable step");
+  if (!stepped_.empty()) stableStepSlot_ = timer_.section("stable step");  // else fixed windows
   for (const auto* m : stepped_) steppedSlots_.push_back(timer_.section(m->name()));
   for (const auto* m : windowed_) windowedSlots_.push_back(timer_.section(m->name()));
   for (const auto& e : exchanges_) exchangeSlots_.push_back(timer_.section(e->name()));

@@ -1,7 +1,8 @@
 #pragma once
 // Wall-clock time per section of the time loop: where a run's time went, without a profiler
 // (what LAMMPS prints after a run as its timing breakdown, and LS-DYNA as its timing summary).
-// summary.json gets it as `timing` and `tlsph run` prints it as a table.
+// summary.json gets it as `timing` and `tlsph run` prints it as a table. A module may add its
+// own phases there under its name (the mechanics module does).
 //
 // Sections are registered by name during set-up (that allocates); the time loop only adds to
 // a slot, so timing allocates nothing per step. A clock read costs about 20 ns, against a

@@ -335,7 +335,8 @@ nlohmann::json Simulation::run(const RunOptions& options) {
     }
     for (const auto& m : modules_) m->writeSummary(summary);
     coupling_->writeSummary(summary);
-    summary["timing"] = coupling_->timer().summary(loopSeconds());
+    // Beside what the modules wrote under `timing` (their own phases).
+    summary["timing"].update(timer.summary(loopSeconds()));
   };
 
   const bool progress = options.showProgress && isatty(STDERR_FILENO);

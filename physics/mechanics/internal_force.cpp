@@ -138,8 +138,11 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
         const float* g = grad[k].data();
         const Real* Bj = B[j].data();
         const __m256d Vj = _mm256_set1_pd(Vp[j]);
-        const __m256d m0 = simd::fma(Vi, simd::load3(Bj), _mm256_mul_pd(Vj, bi0));
-        const __m256d m1 = simd::fma(Vi, simd::load3(Bj + 3), _mm256_mul_pd(Vj, bi1));
+        // Columns 0 and 1 of B_j by plain loads, whose lane 3 is the next column's first entry
+        // (inside the matrix; it only reaches the accumulators' padding lane), instead of
+        // masked loads: force pass 1.33 -> 1.09 ms (bench_pair_loops, best of 12), same bits.
+        const __m256d m0 = simd::fma(Vi, _mm256_loadu_pd(Bj), _mm256_mul_pd(Vj, bi0));
+        const __m256d m1 = simd::fma(Vi, _mm256_loadu_pd(Bj + 3), _mm256_mul_pd(Vj, bi1));
         const __m256d m2 = simd::fma(Vi, simd::load3(Bj + 6), _mm256_mul_pd(Vj, bi2));
         const __m256d f = simd::fma(m2, _mm256_set1_pd(g[2]),
                                     simd::fma(m1, _mm256_set1_pd(g[1]),

@@ -694,10 +694,12 @@ void MechanicsModule::writeSummary(nlohmann::json& summary) const {
   s["last_time_step_s"] = lastDt_;
   s["energy"] = energy_.summary();
   s["energy_balance_error"] = energy_.balanceError();
-  // The module's part of summary.json `timing` (its section "mechanics"), by phase.
-  s["time_s"] = {{"kinematics_and_stress", stressSeconds_},
-                 {"internal_and_contact_forces", forceSeconds_},
-                 {"kicks_drift_energy", advanceSeconds_ - stressSeconds_ - forceSeconds_}};
+  // Its section of summary.json `timing` by phase (s). Under `timing`, not here: wall times
+  // are no part of the state (a restarted run reproduces this section bit for bit).
+  summary["timing"]["mechanics"] = {
+      {"kinematics_and_stress", stressSeconds_},
+      {"internal_and_contact_forces", forceSeconds_},
+      {"kicks_drift_energy", advanceSeconds_ - stressSeconds_ - forceSeconds_}};
   for (const auto& bp : bodies_) {
     const BodyState& b = *bp;
     Real epMax = 0.0, Jmin = std::numeric_limits<Real>::infinity();

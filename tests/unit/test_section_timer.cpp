@@ -97,7 +97,7 @@ void expectDisjointWithinTheLoop(const nlohmann::json& summary) {
   EXPECT_LE(loop, summary["wall_time_s"].get<double>() - summary["setup_time_s"].get<double>());
   // The mechanics module's own phases lie inside its section.
   double phases = 0.0;
-  for (const auto& [name, v] : summary["mechanics"]["time_s"].items()) {
+  for (const auto& [name, v] : t["mechanics"].items()) {
     EXPECT_GE(v.get<double>(), 0.0) << name;
     phases += v.get<double>();
   }
