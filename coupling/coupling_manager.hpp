@@ -55,7 +55,7 @@ class CouplingManager {
   const std::vector<std::unique_ptr<Exchange>>& exchanges() const { return exchanges_; }
   // Wall time per section of the loop: "stable step", each module and exchange by its name,
   // "state checks" (sections registered by initialize()); the simulation adds its own (output).
-  SectionTimer& timer() const { return timer_; }
+  SectionTimer& timer() { return timer_; }
 
  private:
   std::vector<Module*> stepped_, windowed_;
