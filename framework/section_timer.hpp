@@ -23,7 +23,6 @@ class SectionTimer {
   int section(const std::string& name);
   void add(int slot, double seconds) { seconds_[slot] += seconds; }
   double seconds(int slot) const { return seconds_[slot]; }
-  const std::vector<std::string>& names() const { return names_; }
 
   // Adds the time from construction to destruction to a slot.
   class Scope {
@@ -38,7 +37,6 @@ class SectionTimer {
     int slot_;
     Clock::time_point start_;
   };
-  Scope scope(int slot) { return Scope(*this, slot); }
 
   // {"time_loop_s": loop, "sections": {name: {"seconds", "share"}}, "other_s", "other_share"}:
   // each section's seconds and share of `loopSeconds`, the time loop's wall time; "other" is
