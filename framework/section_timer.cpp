@@ -49,6 +49,11 @@ std::string SectionTimer::table(const nlohmann::json& timing) {
   }
   std::snprintf(line, sizeof line, "  %-30s %10.4f %7.1f %%\n", "time loop", loop, 100.0);
   out += line;
+  if (timing.contains("particle_steps_per_s")) {
+    std::snprintf(line, sizeof line, "  %.2e particle-steps/s\n",
+                  timing["particle_steps_per_s"].get<double>());
+    out += line;
+  }
   return out;
 }
 

@@ -311,6 +311,7 @@ nlohmann::json Simulation::run(const RunOptions& options) {
   SectionTimer& timer = coupling_->timer();
   const int outputSlot = timer.section("output");
   const auto loopStart = std::chrono::steady_clock::now();
+  const long loopFirstStep = scene_.step;  // a restart's loop starts at its checkpoint's step
   auto loopSeconds = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - loopStart).count();
   };
@@ -336,7 +337,13 @@ nlohmann::json Simulation::run(const RunOptions& options) {
     for (const auto& m : modules_) m->writeSummary(summary);
     coupling_->writeSummary(summary);
     // Beside what the modules wrote under `timing` (their own phases).
-    summary["timing"].update(timer.summary(loopSeconds()));
+    const double loop = loopSeconds();
+    summary["timing"].update(timer.summary(loop));
+    // Throughput of this process's loop: the mechanics benchmarks' unit (issue targets).
+    summary["timing"]["particle_steps_per_s"] =
+        loop > 0.0 ? static_cast<double>(scene_.particleCount()) *
+                         static_cast<double>(scene_.step - loopFirstStep) / loop
+                   : 0.0;
   };
 
   const bool progress = options.showProgress && isatty(STDERR_FILENO);

@@ -95,6 +95,8 @@ void expectDisjointWithinTheLoop(const nlohmann::json& summary) {
   EXPECT_LE(covered, loop);
   EXPECT_GE(t["other_s"].get<double>(), 0.0);
   EXPECT_LE(loop, summary["wall_time_s"].get<double>() - summary["setup_time_s"].get<double>());
+  EXPECT_DOUBLE_EQ(t["particle_steps_per_s"].get<double>(),
+                   summary["particles"].get<double>() * summary["steps"].get<double>() / loop);
   // The mechanics module's own phases lie inside its section.
   double phases = 0.0;
   for (const auto& [name, v] : t["mechanics"].items()) {
