@@ -1,7 +1,6 @@
 #include "physics/mechanics/mechanics_module.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -367,11 +366,7 @@ Real MechanicsModule::stableStep(const Scene&) const {
 
 void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
   if (!initialized_) initialize(scene);
-  using Clock = std::chrono::steady_clock;
-  auto since = [](Clock::time_point a) {
-    return std::chrono::duration<double>(Clock::now() - a).count();
-  };
-  const Clock::time_point start = Clock::now();
+  const SectionTimer::Scope timedAdvance(phases_, advanceSlot_);
   const Real half = 0.5 * dt;
   // Half of the trapezoidal work of the forces f^n over this step, with v^{n+1/2}.
   auto powers = [](const BodyState& b, Real& hg, Real& av, Real& con) {
@@ -412,8 +407,8 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
   // The tools are already at t + dt: the coupling manager moves them before the step.
 
   // 3. kinematics and stress.
-  const Clock::time_point stressStart = Clock::now();
   for (auto& bp : bodies_) {
+    const SectionTimer::Scope timedStress(phases_, stressSlot_);
     BodyState& b = *bp;
     const Body& body = *b.body;
     const Index n = static_cast<Index>(body.size());
@@ -498,8 +493,6 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
     energy_.plastic += plastic;
   }
 
-  stressSeconds_ += since(stressStart);
-
   // 4-5. forces at t + dt, work, kick.
   for (auto& tool : scene.tools) tool->force.setZero();
   std::vector<Vec3>& toolNow = toolSumNow_;
@@ -507,9 +500,10 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
   for (auto& bp : bodies_) {
     BodyState& b = *bp;
     const Real normBefore = b.forceNorm;
-    const Clock::time_point forceStart = Clock::now();
-    computeForces(b, scene, dt);
-    forceSeconds_ += since(forceStart);
+    {
+      const SectionTimer::Scope timedForces(phases_, forceSlot_);
+      computeForces(b, scene, dt);
+    }
     energy_.integrationDefect += dt * dt / 8.0 * (b.forceNorm - normBefore);
     account(b);
     for (std::size_t t = 0; t < scene.tools.size(); ++t)
@@ -540,7 +534,6 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
   energy_.updateMaxInput();
   lastDt_ = dt;
   ++steps_;
-  advanceSeconds_ += since(start);
   (void)t;
 }
 
@@ -696,10 +689,11 @@ void MechanicsModule::writeSummary(nlohmann::json& summary) const {
   s["energy_balance_error"] = energy_.balanceError();
   // Its section of summary.json `timing` by phase (s). Under `timing`, not here: wall times
   // are no part of the state (a restarted run reproduces this section bit for bit).
+  const double stress = phases_.seconds(stressSlot_), forces = phases_.seconds(forceSlot_);
   summary["timing"]["mechanics"] = {
-      {"kinematics_and_stress", stressSeconds_},
-      {"internal_and_contact_forces", forceSeconds_},
-      {"kicks_drift_energy", advanceSeconds_ - stressSeconds_ - forceSeconds_}};
+      {"kinematics_and_stress", stress},
+      {"internal_and_contact_forces", forces},
+      {"kicks_drift_energy", phases_.seconds(advanceSlot_) - stress - forces}};
   for (const auto& bp : bodies_) {
     const BodyState& b = *bp;
     Real epMax = 0.0, Jmin = std::numeric_limits<Real>::infinity();

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "framework/module.hpp"
+#include "framework/section_timer.hpp"
 #include "physics/mechanics/deformation_gradient.hpp"
 #include "physics/mechanics/energy_accounting.hpp"
 #include "physics/mechanics/internal_force.hpp"
@@ -89,9 +90,12 @@ class MechanicsModule : public Module {
   std::vector<Vec3> toolSumNow_;   // per tool: the same at this step
   long steps_ = 0;
   Real lastDt_ = 0.0;
-  // Wall time of advance() in its two big parts and the rest (kicks, drift, energy), for the
-  // summary's breakdown (s, this process only: not restart state).
-  double stressSeconds_ = 0.0, forceSeconds_ = 0.0, advanceSeconds_ = 0.0;
+  // Wall time of advance() and of its two big parts, for the summary's breakdown (this
+  // process only: not restart state). Slots registered here, at construction.
+  SectionTimer phases_;
+  const int advanceSlot_ = phases_.section("advance");
+  const int stressSlot_ = phases_.section("kinematics_and_stress");
+  const int forceSlot_ = phases_.section("internal_and_contact_forces");
   bool initialized_ = false;
 };
 
