@@ -12,6 +12,12 @@
 #include "framework/simd.hpp"
 
 #if TLSPH_SIMD
+// glibc's vector math library (libmvec, which the libm linker script pulls in as needed):
+// 4-lane log and exp, within 4 ulp of the correctly rounded result. Measured on this machine
+// (one core, throughput per element): log 1.7 ns against 5.3 ns for std::log.
+extern "C" __m256d _ZGVdN4v_log(__m256d);
+extern "C" __m256d _ZGVdN4v_exp(__m256d);
+
 namespace tlsph {
 
 struct Lanes4 {
@@ -30,6 +36,25 @@ inline Lanes4 operator*(Lanes4 a, Lanes4 b) { return Lanes4(_mm256_mul_pd(a.v, b
 inline Lanes4 operator/(Lanes4 a, Lanes4 b) { return Lanes4(_mm256_div_pd(a.v, b.v)); }
 inline Lanes4 operator-(Lanes4 a) { return Lanes4(_mm256_xor_pd(a.v, _mm256_set1_pd(-0.0))); }
 inline Lanes4 sqrt(Lanes4 a) { return Lanes4(_mm256_sqrt_pd(a.v)); }
+inline Lanes4 log(Lanes4 a) { return Lanes4(_ZGVdN4v_log(a.v)); }
+inline Lanes4 exp(Lanes4 a) { return Lanes4(_ZGVdN4v_exp(a.v)); }
+inline Lanes4 min(Lanes4 a, Lanes4 b) { return Lanes4(_mm256_min_pd(a.v, b.v)); }
+inline Lanes4 max(Lanes4 a, Lanes4 b) { return Lanes4(_mm256_max_pd(a.v, b.v)); }
+// Lane masks (all bits set where true) and the lane-wise choice between two values.
+inline Lanes4 operator<(Lanes4 a, Lanes4 b) { return Lanes4(_mm256_cmp_pd(a.v, b.v, _CMP_LT_OQ)); }
+inline Lanes4 operator>(Lanes4 a, Lanes4 b) { return Lanes4(_mm256_cmp_pd(a.v, b.v, _CMP_GT_OQ)); }
+inline Lanes4 operator<=(Lanes4 a, Lanes4 b) { return Lanes4(_mm256_cmp_pd(a.v, b.v, _CMP_LE_OQ)); }
+inline Lanes4 operator&(Lanes4 a, Lanes4 b) { return Lanes4(_mm256_and_pd(a.v, b.v)); }
+inline Lanes4 operator|(Lanes4 a, Lanes4 b) { return Lanes4(_mm256_or_pd(a.v, b.v)); }
+inline Lanes4 andNot(Lanes4 mask, Lanes4 a) { return Lanes4(_mm256_andnot_pd(mask.v, a.v)); }
+inline Lanes4 select(Lanes4 mask, Lanes4 ifTrue, Lanes4 ifFalse) {
+  return Lanes4(_mm256_blendv_pd(ifFalse.v, ifTrue.v, mask.v));
+}
+inline bool any(Lanes4 mask) { return _mm256_movemask_pd(mask.v) != 0; }
+inline int bits(Lanes4 mask) { return _mm256_movemask_pd(mask.v); }
+inline Lanes4 abs(Lanes4 a) { return Lanes4(_mm256_andnot_pd(_mm256_set1_pd(-0.0), a.v)); }
+inline Lanes4 load4(const double* p) { return Lanes4(_mm256_loadu_pd(p)); }
+inline void store4(double* p, Lanes4 a) { _mm256_storeu_pd(p, a.v); }
 
 }  // namespace tlsph
 

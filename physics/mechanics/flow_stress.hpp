@@ -4,6 +4,7 @@
 //   TLSPH_REGISTER(FlowStressRegistry, JohnsonCookFlowStress, "johnson-cook")
 #include <limits>
 
+#include "framework/lanes.hpp"
 #include "framework/registry.hpp"
 
 namespace tlsph {
@@ -22,6 +23,25 @@ class FlowStress {
   };
   // ep: equivalent plastic strain (1); epdot: equivalent plastic strain rate (1/s); T (K).
   virtual Value evaluate(Real ep, Real epdot, Real T) const = 0;
+#if TLSPH_SIMD
+  // Four evaluations, lane k at (ep[k], epdot[k], T[k]), for the stress update's four-particle
+  // return mapping; only the lanes whose bit is set in `lanes` are used (the others may hold
+  // anything). The default calls evaluate for those lanes; a law whose cost matters overrides
+  // it with vector arithmetic (Johnson-Cook: one 4-lane log/exp for the four pow and log).
+  struct Value4 {
+    Lanes4 stress, dStrain, dRate;
+  };
+  virtual Value4 evaluate4(Lanes4 ep, Lanes4 epdot, Lanes4 T, int lanes) const {
+    alignas(32) double e[4], r[4], t[4], s[4] = {}, ds[4] = {}, dr[4] = {};
+    store4(e, ep), store4(r, epdot), store4(t, T);
+    for (int k = 0; k < 4; ++k) {
+      if (!(lanes >> k & 1)) continue;
+      const Value v = evaluate(e[k], r[k], t[k]);
+      s[k] = v.stress, ds[k] = v.dStrain, dr[k] = v.dRate;
+    }
+    return Value4{load4(s), load4(ds), load4(dr)};
+  }
+#endif
   Real stress(Real ep, Real epdot, Real T) const { return evaluate(ep, epdot, T).stress; }
   // True for the linear elastic "model" (no yield): the stress update skips the return.
   virtual bool elastic() const { return false; }

@@ -48,7 +48,7 @@ class JohnsonCookFlowStress : public FlowStress {
     const Real e = std::max(ep, 0.0);
     const Real epn = e > 0.0 ? std::pow(e, n_) : 0.0;
     const Real strain = A_ + B_ * epn;
-    const Real dStrain = B_ * n_ * (e > 1e-12 ? epn / e : std::pow(1e-12, n_ - 1.0));
+    const Real dStrain = B_ * n_ * (e > 1e-12 ? epn / e : tinyStrainPower_);
     // Rate term.
     Real rate = 1.0, dRate = 0.0;
     if (C_ > 0.0 && epdot > rate0_) {
@@ -75,12 +75,42 @@ class JohnsonCookFlowStress : public FlowStress {
     return Value{strain * rate * thermal, dStrain * rate * thermal, strain * dRate * thermal};
   }
 
+#if TLSPH_SIMD
+  // evaluate, lane by lane, with the powers as exp(n log x) of glibc's vector log and exp: one
+  // 4-lane call costs about what one scalar pow does. Relative difference from evaluate: a few
+  // 1e-16 (the log's rounding times the exponent). Where a branch of evaluate is not taken its
+  // lanes are computed on a harmless stand-in (log 1) and discarded by select.
+  Value4 evaluate4(Lanes4 ep, Lanes4 epdot, Lanes4 T, int /*lanes*/) const override {
+    const Lanes4 zero(0.0), one(1.0);
+    const Lanes4 e = max(ep, zero);
+    const Lanes4 positive = e > zero;
+    const Lanes4 epn = positive & exp(Lanes4(n_) * log(select(positive, e, one)));
+    const Lanes4 strain = Lanes4(A_) + Lanes4(B_) * epn;
+    const Lanes4 tiny = Lanes4(1e-12);
+    const Lanes4 dStrain =
+        Lanes4(B_ * n_) * select(e > tiny, epn / select(e > tiny, e, one),
+                                 Lanes4(tinyStrainPower_));
+    Lanes4 rate = one, dRate = zero;
+    if (C_ > 0.0) {
+      const Lanes4 flowing = epdot > Lanes4(rate0_);
+      rate = one + (flowing & (Lanes4(C_) * log(select(flowing, epdot / Lanes4(rate0_), one))));
+      dRate = flowing & (Lanes4(C_) / select(flowing, epdot, one));
+    }
+    const Lanes4 hot = T > Lanes4(Tref_);
+    const Lanes4 Tstar = min(one, (T - Lanes4(Tref_)) / Lanes4(Tmelt_ - Tref_));
+    const Lanes4 thermal =
+        select(hot, one - exp(Lanes4(m_) * log(select(hot, Tstar, one))), one);
+    return Value4{strain * rate * thermal, dStrain * rate * thermal, strain * dRate * thermal};
+  }
+#endif
+
  private:
   static std::uint64_t nextId() {
     static std::atomic<std::uint64_t> counter{0};
     return ++counter;  // ids start at 1; 0 marks an empty memo
   }
   Real A_, B_, n_, C_, rate0_, m_, Tref_, Tmelt_;
+  Real tinyStrainPower_ = std::pow(1e-12, n_ - 1.0);  // the capped ep^(n-1) of dStrain
   std::uint64_t id_ = nextId();
 };
 

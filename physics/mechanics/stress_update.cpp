@@ -177,6 +177,115 @@ Real StressUpdate::returnMapping(Real qTrial, Real ep, Real dt, Real T, Real& fl
   return dep;
 }
 
+#if TLSPH_SIMD
+// returnMapping, step for step, on four lanes. Each branch of the scalar iteration becomes a
+// mask: the lanes it applies to take its result through select(), the others keep theirs. A lane
+// leaves `active` where the scalar iteration returns, with the same result. Why: in a Taylor run
+// the plastic returns were 13 % of the samples, most of it the flow stress's pow, log and exp
+// and the iteration's divisions, one particle at a time (bench/README.md).
+void StressUpdate::returnMapping4(const Real qTrial[4], const Real ep[4], Real dt,
+                                  const Real T[4], const Real guess[4],
+                                  YieldCache* const cache[4], Real depOut[4],
+                                  Real flowStressOut[4], Real hardeningOut[4]) const {
+  const FlowStress& flow = *m_.flowStress;
+  const Lanes4 zero(0.0), one(1.0), half(0.5), all = zero <= zero;
+  const Lanes4 threeG(3.0 * m_.elastic.shearModulus), step(dt);
+  const Lanes4 q = load4(qTrial), e0 = load4(ep), temp = load4(T), first = load4(guess);
+  Lanes4 lo = zero, hi = q / threeG, dep = zero;
+  FlowStress::Value4 y{zero, zero, zero};
+  auto inBracket = [&](Lanes4 d) { return (d > lo) & (d < hi); };
+  // The first guess decides first (see returnMapping).
+  Lanes4 atDep = zero;
+  if (flow.neverSoftens()) {
+    atDep = inBracket(first);
+    if (any(atDep)) {
+      dep = atDep & first;
+      y = flow.evaluate4(e0 + dep, dep / step, temp, bits(atDep));
+    }
+  }
+  const Lanes4 notAtDep = andNot(atDep, all);
+  const Lanes4 test = notAtDep | (atDep & (q - threeG * dep - y.stress < zero));
+  Lanes4 done = zero, rDep = zero, rSy = zero, rH = zero;
+  if (any(test)) {
+    // The yield test's static flow stress: from the lane's cache where it holds this state,
+    // else evaluated (all four at once) and cached.
+    alignas(32) double s0[4] = {0, 0, 0, 0}, d0[4] = {0, 0, 0, 0};
+    int missing = 0;
+    for (int k = 0; k < 4; ++k) {
+      if (!(bits(test) >> k & 1)) continue;
+      if (cache[k] && cache[k]->ep == ep[k] && cache[k]->T == T[k])
+        s0[k] = cache[k]->value.stress, d0[k] = cache[k]->value.dStrain;
+      else
+        missing |= 1 << k;
+    }
+    if (missing) {
+      const FlowStress::Value4 v = flow.evaluate4(e0, zero, temp, missing);
+      alignas(32) double s[4], ds[4], dr[4];
+      store4(s, v.stress), store4(ds, v.dStrain), store4(dr, v.dRate);
+      for (int k = 0; k < 4; ++k) {
+        if (!(missing >> k & 1)) continue;
+        s0[k] = s[k], d0[k] = ds[k];
+        if (cache[k]) *cache[k] = YieldCache{ep[k], T[k], FlowStress::Value{s[k], ds[k], dr[k]}};
+      }
+    }
+    const Lanes4 y0 = load4(s0), h0 = load4(d0);
+    const Lanes4 elastic = test & (q <= y0);
+    rSy = elastic & y0, rH = elastic & h0, done = elastic;
+    // Plastic lanes without a first point: the linear-hardening guess, or the given one, or
+    // the bracket's middle.
+    Lanes4 d = (q - y0) / (threeG + h0);
+    d = select(inBracket(first), first, d);
+    d = select(inBracket(d), d, half * (lo + hi));
+    dep = select(andNot(elastic, test) & notAtDep, d, dep);
+  }
+  Lanes4 active = andNot(done, all);
+  const Lanes4 tolerance(kReturnTolerance), modelTolerance(1e-6);
+  for (int it = 0; it < 50 && any(active); ++it) {
+    const Lanes4 fresh = andNot(atDep, active);
+    if (any(fresh)) {
+      const FlowStress::Value4 v = flow.evaluate4(e0 + dep, dep / step, temp, bits(fresh));
+      y = FlowStress::Value4{select(fresh, v.stress, y.stress),
+                             select(fresh, v.dStrain, y.dStrain), select(fresh, v.dRate, y.dRate)};
+    }
+    atDep = zero;
+    const Lanes4 g = q - threeG * dep - y.stress;
+    const Lanes4 below = g > zero;
+    lo = select(active & below, dep, lo);
+    hi = select(andNot(below, active), dep, hi);
+    Lanes4 next = dep - g / (-threeG - y.dStrain - y.dRate / step);  // Newton
+    const Lanes4 model = active & (g < zero) & (y.dRate > zero);
+    if (any(model)) {  // the local logarithmic model of returnMapping, solved in u = ln(d / dep)
+      const Lanes4 S = y.dRate * dep / step, K = threeG + y.dStrain;
+      Lanes4 u = zero, open = model;
+      for (int k = 0; k < 30 && any(open); ++k) {
+        const Lanes4 e = exp(u);
+        const Lanes4 du = (g - K * dep * (e - one) - S * u) / (K * dep * e + S);
+        u = select(open, u + du, u);
+        open = andNot(abs(du) < modelTolerance, open);
+      }
+      next = select(model, dep * exp(u), next);
+    }
+    const Lanes4 inside = inBracket(next);
+    next = select(inside, next, half * (lo + hi));
+    const Lanes4 converged = active & inside & (abs(next - dep) <= tolerance * dep);
+    rDep = select(converged, next, rDep);
+    rSy = select(converged, q - threeG * next, rSy);
+    rH = select(converged, y.dStrain, rH);
+    active = andNot(converged, active);
+    const Lanes4 collapsed = active & (hi - lo <= Lanes4(1e-14) * hi);
+    rDep = select(collapsed, dep, rDep);
+    rSy = select(collapsed, y.stress, rSy);
+    rH = select(collapsed, y.dStrain, rH);
+    active = andNot(collapsed, active);
+    dep = select(active, next, dep);
+  }
+  // Lanes still active used every iteration: the last point, as returnMapping returns it.
+  store4(depOut, select(active, dep, rDep));
+  store4(flowStressOut, select(active, y.stress, rSy));
+  store4(hardeningOut, select(active, y.dStrain, rH));
+}
+#endif
+
 StressUpdateResult StressUpdate::evaluate(const MaterialPoint& state, const Mat3& F,
                                           Real T) const {
   StressUpdateResult r;
@@ -191,34 +300,32 @@ StressUpdateResult StressUpdate::evaluate(const MaterialPoint& state, const Mat3
   return r;
 }
 
-// The per-particle part after the trial state: the return mapping, the thermal volume
-// ratio, the EOS. Gives the factor that scales the trial deviator onto the yield surface (1 if
-// elastic) and the pressure; shared by advance and advance4.
-void StressUpdate::finish(MaterialPoint& s, Real q, Real J, Real dt, Real T, Real thermalRate,
-                          StressUpdateResult& r, Real& scale, Real& p) const {
+// The per-particle parts around the return mapping, shared by advance and advance4. Before it:
+// the thermal volume ratio over the step and the elastic defaults of the result.
+void StressUpdate::start(MaterialPoint& s, Real J, Real dt, Real thermalRate,
+                         StressUpdateResult& r) const {
   if (thermalRate != 0.0) s.thermalJacobian *= std::exp(3.0 * thermalRate * dt);
   r.J = J;
   r.plasticIncrement = 0.0;
   r.plasticWork = 0.0;
   r.tangentModulus = m_.elastic.youngsModulus;
+}
+
+// After it, from its increment dep, flow stress sy and hardening H: the plastic state, the
+// factor that scales the trial deviator onto the yield surface (1 if elastic) and the pressure.
+void StressUpdate::conclude(MaterialPoint& s, Real q, Real J, Real dep, Real sy, Real H,
+                            StressUpdateResult& r, Real& scale, Real& p) const {
   scale = 1.0;
-  if (m_.flowStress->elastic()) {
-    r.flowStress = std::numeric_limits<Real>::infinity();
-  } else {
-    Real sy, H;
-    const Real dep =
-        returnMapping(q, s.plasticStrain, dt, T, sy, &H, s.yieldCache, s.lastPlasticRate * dt);
-    if (dep > 0.0) {
-      const Real E = m_.elastic.youngsModulus;
-      H = std::max(H, 0.0);
-      r.tangentModulus = std::max(E * H / (E + H), sy);
-      scale = sy / q;  // radial return onto the yield surface
-      s.plasticStrain += dep;
-      r.plasticIncrement = dep;
-      r.plasticWork = sy * dep * J;
-    }
-    r.flowStress = sy;
+  if (dep > 0.0) {
+    const Real E = m_.elastic.youngsModulus;
+    H = std::max(H, 0.0);
+    r.tangentModulus = std::max(E * H / (E + H), sy);
+    scale = sy / q;  // radial return onto the yield surface
+    s.plasticStrain += dep;
+    r.plasticIncrement = dep;
+    r.plasticWork = sy * dep * J;
   }
+  r.flowStress = sy;
   // Pressure from the EOS of the mechanical volume ratio; the energy term uses the energy at
   // the start of the step (explicit in e, as explicit codes do).
   const Real Jm = J / s.thermalJacobian;
@@ -232,8 +339,13 @@ StressUpdateResult StressUpdate::advance(MaterialPoint& s, const Mat3& F0, const
                                          Real thermalRate) const {
   const Trial<Real> t = elasticTrial<Real>(s.sigma, F0, F1, Fdot, dt, m_.elastic.shearModulus);
   StressUpdateResult r;
+  start(s, t.J, dt, thermalRate, r);
+  Real dep = 0.0, sy = std::numeric_limits<Real>::infinity(), H = 0.0;
+  if (!m_.flowStress->elastic())
+    dep = returnMapping(t.q, s.plasticStrain, dt, T, sy, &H, s.yieldCache,
+                        s.lastPlasticRate * dt);
   Real scale, p;
-  finish(s, t.q, t.J, dt, T, thermalRate, r, scale, p);
+  conclude(s, t.q, t.J, dep, sy, H, r, scale, p);
   s.sigma = t.dev * scale - p * Mat3::Identity();
   r.P = s.sigma * t.cof;
   return r;
@@ -252,8 +364,19 @@ void StressUpdate::advance4(MaterialPoint* const s[4], const Mat3* const F0[4],
   alignas(32) double q[4], J[4], scale[4], p[4];
   _mm256_store_pd(q, t.q.v);
   _mm256_store_pd(J, t.J.v);
+  for (int k = 0; k < 4; ++k) start(*s[k], J[k], dt, thermalRate[k], r[k]);
+  alignas(32) double dep[4] = {0.0, 0.0, 0.0, 0.0}, sy[4], H[4] = {0.0, 0.0, 0.0, 0.0};
+  std::fill(sy, sy + 4, std::numeric_limits<Real>::infinity());
+  if (!m_.flowStress->elastic()) {
+    alignas(32) double ep[4], guess[4];
+    YieldCache* caches[4];
+    for (int k = 0; k < 4; ++k)
+      ep[k] = s[k]->plasticStrain, guess[k] = s[k]->lastPlasticRate * dt,
+      caches[k] = s[k]->yieldCache;
+    returnMapping4(q, ep, dt, T, guess, caches, dep, sy, H);
+  }
   for (int k = 0; k < 4; ++k)
-    finish(*s[k], q[k], J[k], dt, T[k], thermalRate[k], r[k], scale[k], p[k]);
+    conclude(*s[k], q[k], J[k], dep[k], sy[k], H[k], r[k], scale[k], p[k]);
   const Mat3x4 sig = t.dev * Lanes4(_mm256_load_pd(scale)) -
                      Lanes4(_mm256_load_pd(p)) * Mat3x4::Identity();
   Mat3* outSigma[4];

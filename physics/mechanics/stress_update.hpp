@@ -87,10 +87,22 @@ class StressUpdate {
   Real returnMapping(Real qTrial, Real ep, Real dt, Real T, Real& flowStress,
                      Real* hardening = nullptr, YieldCache* cache = nullptr,
                      Real guess = 0.0) const;
+#if TLSPH_SIMD
+  // returnMapping of four particles in lockstep (particle k's arguments and results at index k;
+  // cache[k] may be null): the same iteration lane by lane, with the flow stress of the four
+  // evaluated at once (FlowStress::evaluate4). A lane that has converged waits for the others.
+  // Agrees with returnMapping within the return's tolerance (5e-7 of dep): the vector law
+  // differs from the scalar one in the last bits, which can move a lane's last step.
+  void returnMapping4(const Real qTrial[4], const Real ep[4], Real dt, const Real T[4],
+                      const Real guess[4], YieldCache* const cache[4], Real dep[4],
+                      Real flowStress[4], Real hardening[4]) const;
+#endif
 
  private:
-  void finish(MaterialPoint& state, Real q, Real J, Real dt, Real T, Real thermalRate,
-              StressUpdateResult& r, Real& scale, Real& p) const;
+  void start(MaterialPoint& state, Real J, Real dt, Real thermalRate,
+             StressUpdateResult& r) const;
+  void conclude(MaterialPoint& state, Real q, Real J, Real dep, Real flowStress, Real hardening,
+                StressUpdateResult& r, Real& scale, Real& p) const;
   const MechanicalMaterial& m_;
 };
 
