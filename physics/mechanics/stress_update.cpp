@@ -187,6 +187,20 @@ void StressUpdate::returnMapping4(const Real qTrial[4], const Real ep[4], Real d
                                   const Real T[4], const Real guess[4],
                                   YieldCache* const cache[4], Real depOut[4],
                                   Real flowStressOut[4], Real hardeningOut[4]) const {
+  // Four lanes whose cached static flow stress is at or above the trial are elastic, whatever
+  // their guesses (returnMapping ends in its yield test then: the law at a guess is no lower
+  // for a never-softening law, and a softening one tests first). Most blocks of a run are
+  // such: without this exit the vector set-up made the elastic update 10-20 % slower.
+  bool allElastic = true;
+  for (int k = 0; k < 4 && allElastic; ++k)
+    allElastic = cache[k] && cache[k]->ep == ep[k] && cache[k]->T == T[k] &&
+                 qTrial[k] <= cache[k]->value.stress;
+  if (allElastic) {
+    for (int k = 0; k < 4; ++k)
+      depOut[k] = 0.0, flowStressOut[k] = cache[k]->value.stress,
+      hardeningOut[k] = cache[k]->value.dStrain;
+    return;
+  }
   const FlowStress& flow = *m_.flowStress;
   const Lanes4 zero(0.0), one(1.0), half(0.5), all = zero <= zero;
   const Lanes4 threeG(3.0 * m_.elastic.shearModulus), step(dt);
@@ -232,11 +246,14 @@ void StressUpdate::returnMapping4(const Real qTrial[4], const Real ep[4], Real d
     const Lanes4 elastic = test & (q <= y0);
     rSy = elastic & y0, rH = elastic & h0, done = elastic;
     // Plastic lanes without a first point: the linear-hardening guess, or the given one, or
-    // the bracket's middle.
-    Lanes4 d = (q - y0) / (threeG + h0);
-    d = select(inBracket(first), first, d);
-    d = select(inBracket(d), d, half * (lo + hi));
-    dep = select(andNot(elastic, test) & notAtDep, d, dep);
+    // the bracket's middle. (Skipped when none: most blocks of a run are elastic.)
+    const Lanes4 unplaced = andNot(elastic, test) & notAtDep;
+    if (any(unplaced)) {
+      Lanes4 d = (q - y0) / (threeG + h0);
+      d = select(inBracket(first), first, d);
+      d = select(inBracket(d), d, half * (lo + hi));
+      dep = select(unplaced, d, dep);
+    }
   }
   Lanes4 active = andNot(done, all);
   const Lanes4 tolerance(kReturnTolerance), modelTolerance(1e-6);

@@ -314,6 +314,26 @@ TEST(MechanicsStressUpdate, FourLaneReturnIsTheScalarReturn) {
   }
   EXPECT_GT(plastic, 20);  // both kinds in many lane positions
   EXPECT_GT(elastic, 8);
+  // Four elastic lanes with warm caches (the early exit), one with a guess inside the bracket:
+  // each returns 0 with its static flow stress, as the scalar return does.
+  {
+    alignas(32) double q[4] = {100e6, 150e6, 250e6, 170e6}, ep[4] = {0.0, 0.1, 0.05, 0.0},
+                       T[4] = {293.0, 450.0, 293.0, 293.0}, guess[4] = {0.0, 1e-6, 0.0, 0.0};
+    alignas(32) double dep[4], sy[4], H[4];
+    YieldCache caches[4];
+    YieldCache* cachePtr[4] = {&caches[0], &caches[1], &caches[2], &caches[3]};
+    for (int pass = 0; pass < 2; ++pass) {  // the first fills the caches, the second hits them
+      su.returnMapping4(q, ep, dt, T, guess, cachePtr, dep, sy, H);
+      for (int k = 0; k < 4; ++k) {
+        Real s, h;
+        ASSERT_EQ(su.returnMapping(q[k], ep[k], dt, T[k], s, &h, nullptr, guess[k]), 0.0);
+        EXPECT_EQ(dep[k], 0.0) << "pass " << pass << " lane " << k;
+        EXPECT_NEAR(sy[k], s, 1e-14 * s) << "pass " << pass << " lane " << k;
+        EXPECT_NEAR(H[k], h, 1e-14 * h) << "pass " << pass << " lane " << k;
+        EXPECT_EQ(caches[k].ep, ep[k]);
+      }
+    }
+  }
 #else
   GTEST_SKIP() << "built without AVX2: returnMapping4 does not exist";
 #endif
