@@ -69,7 +69,7 @@ class StressUpdate {
 #if TLSPH_SIMD
   // advance for four particles at once (the arguments of particle k at index k): the trial
   // state and the Piola transform in 4-lane vectors (framework/lanes.hpp), the return mapping
-  // and the EOS per particle.
+  // of the four in lockstep (returnMapping4), the EOS per particle.
   void advance4(MaterialPoint* const state[4], const Mat3* const F0[4], const Mat3* const F1[4],
                 const Mat3* const Fdot[4], Real dt, const Real T[4], const Real thermalRate[4],
                 StressUpdateResult result[4]) const;
