@@ -7,16 +7,26 @@
 // rotation, a cofactor, a Piola transform) is a long dependent chain of scalar operations on
 // one particle; written once as a template, it runs four particles per instruction, and the
 // double instantiation stays the reference the 4-lane one is tested against. The arithmetic
-// is lane-wise IEEE, so a lane computes what the double instantiation computes up to the
-// compiler's choice of FMA contraction.
+// operators and sqrt are lane-wise IEEE, so a lane computes what the double instantiation
+// computes up to the compiler's choice of FMA contraction; log, exp and expm1 are glibc's
+// vector functions, within 4 ulp of the correctly rounded result, not std::log/exp's bits.
 #include "framework/simd.hpp"
+
+#include <cmath>  // also defines __GLIBC__ on glibc systems
 
 #if TLSPH_SIMD
 // glibc's vector math library (libmvec, which the libm linker script pulls in as needed):
-// 4-lane log and exp, within 4 ulp of the correctly rounded result. Measured on this machine
-// (one core, throughput per element): log 1.7 ns against 5.3 ns for std::log.
+// 4-lane log, exp and expm1, within 4 ulp of the correctly rounded result. Measured on this
+// machine (one core, throughput per element): log 1.7 ns against 5.3 ns for std::log. Other C
+// libraries have no libmvec: there the same functions go lane by lane through std::.
+#if defined(__GLIBC__)
+#define TLSPH_LIBMVEC 1
 extern "C" __m256d _ZGVdN4v_log(__m256d);
 extern "C" __m256d _ZGVdN4v_exp(__m256d);
+extern "C" __m256d _ZGVdN4v_expm1(__m256d);
+#else
+#define TLSPH_LIBMVEC 0
+#endif
 
 namespace tlsph {
 
@@ -36,8 +46,22 @@ inline Lanes4 operator*(Lanes4 a, Lanes4 b) { return Lanes4(_mm256_mul_pd(a.v, b
 inline Lanes4 operator/(Lanes4 a, Lanes4 b) { return Lanes4(_mm256_div_pd(a.v, b.v)); }
 inline Lanes4 operator-(Lanes4 a) { return Lanes4(_mm256_xor_pd(a.v, _mm256_set1_pd(-0.0))); }
 inline Lanes4 sqrt(Lanes4 a) { return Lanes4(_mm256_sqrt_pd(a.v)); }
+#if TLSPH_LIBMVEC
 inline Lanes4 log(Lanes4 a) { return Lanes4(_ZGVdN4v_log(a.v)); }
 inline Lanes4 exp(Lanes4 a) { return Lanes4(_ZGVdN4v_exp(a.v)); }
+inline Lanes4 expm1(Lanes4 a) { return Lanes4(_ZGVdN4v_expm1(a.v)); }
+#else
+template <class F>
+inline Lanes4 laneByLane(Lanes4 a, F f) {
+  alignas(32) double l[4];
+  _mm256_store_pd(l, a.v);
+  for (double& x : l) x = f(x);
+  return Lanes4(_mm256_load_pd(l));
+}
+inline Lanes4 log(Lanes4 a) { return laneByLane(a, [](double x) { return std::log(x); }); }
+inline Lanes4 exp(Lanes4 a) { return laneByLane(a, [](double x) { return std::exp(x); }); }
+inline Lanes4 expm1(Lanes4 a) { return laneByLane(a, [](double x) { return std::expm1(x); }); }
+#endif
 inline Lanes4 min(Lanes4 a, Lanes4 b) { return Lanes4(_mm256_min_pd(a.v, b.v)); }
 inline Lanes4 max(Lanes4 a, Lanes4 b) { return Lanes4(_mm256_max_pd(a.v, b.v)); }
 // Lane masks (all bits set where true) and the lane-wise choice between two values.

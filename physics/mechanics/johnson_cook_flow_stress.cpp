@@ -77,9 +77,12 @@ class JohnsonCookFlowStress : public FlowStress {
 
 #if TLSPH_SIMD
   // evaluate, lane by lane, with the powers as exp(n log x) of glibc's vector log and exp: one
-  // 4-lane call costs about what one scalar pow does. Relative difference from evaluate: a few
-  // 1e-16 (the log's rounding times the exponent). Where a branch of evaluate is not taken its
-  // lanes are computed on a harmless stand-in (log 1) and discarded by select.
+  // 4-lane call costs about what one scalar pow does. The strain and rate factors differ from
+  // evaluate's by a few ulp (the log's rounding times the exponent). The thermal factor
+  // 1 - T*^m is -expm1(m log T*), accurate near melting, where evaluate's 1 - pow cancels:
+  // there the two differ by about 1e-16 / (1 - T*^m) relative, evaluate's rounding. Where a
+  // branch of evaluate is not taken its lanes are computed on a harmless stand-in (log 1) and
+  // discarded by select.
   Value4 evaluate4(Lanes4 ep, Lanes4 epdot, Lanes4 T, int /*lanes*/) const override {
     const Lanes4 zero(0.0), one(1.0);
     const Lanes4 e = max(ep, zero);
@@ -99,7 +102,7 @@ class JohnsonCookFlowStress : public FlowStress {
     const Lanes4 hot = T > Lanes4(Tref_);
     const Lanes4 Tstar = min(one, (T - Lanes4(Tref_)) / Lanes4(Tmelt_ - Tref_));
     const Lanes4 thermal =
-        select(hot, one - exp(Lanes4(m_) * log(select(hot, Tstar, one))), one);
+        select(hot, -expm1(Lanes4(m_) * log(select(hot, Tstar, one))), one);
     return Value4{strain * rate * thermal, dStrain * rate * thermal, strain * dRate * thermal};
   }
 #endif

@@ -457,7 +457,8 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
     };
 #if TLSPH_SIMD
     // Four particles per update (StressUpdate::advance4); a last partial block one by one.
-    // The two forms agree to the last bits, which may differ by FMA contraction.
+    // The two forms agree up to FMA contraction in the trial state and the vector flow-stress
+    // law's last bits in the return (within the return's tolerance: stress_update.hpp).
     const Index blocks = (n + 3) / 4;
 #pragma omp parallel for schedule(static) reduction(+ : internal, plastic)
     for (Index blk = 0; blk < blocks; ++blk) {

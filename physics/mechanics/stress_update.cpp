@@ -180,21 +180,24 @@ Real StressUpdate::returnMapping(Real qTrial, Real ep, Real dt, Real T, Real& fl
 #if TLSPH_SIMD
 // returnMapping, step for step, on four lanes. Each branch of the scalar iteration becomes a
 // mask: the lanes it applies to take its result through select(), the others keep theirs. A lane
-// leaves `active` where the scalar iteration returns, with the same result. Why: in a Taylor run
+// leaves `active` where the scalar iteration returns, with the same result up to the vector
+// law's last bits. Why: in a Taylor run
 // the plastic returns were 13 % of the samples, most of it the flow stress's pow, log and exp
 // and the iteration's divisions, one particle at a time (bench/README.md).
 void StressUpdate::returnMapping4(const Real qTrial[4], const Real ep[4], Real dt,
                                   const Real T[4], const Real guess[4],
                                   YieldCache* const cache[4], Real depOut[4],
                                   Real flowStressOut[4], Real hardeningOut[4]) const {
-  // Four lanes whose cached static flow stress is at or above the trial are elastic, whatever
-  // their guesses (returnMapping ends in its yield test then: the law at a guess is no lower
-  // for a never-softening law, and a softening one tests first). Most blocks of a run are
-  // such: without this exit the vector set-up made the elastic update 10-20 % slower.
+  // Four lanes whose cached static flow stress is above the trial are elastic, whatever their
+  // guesses (returnMapping ends in its yield test then: the law at a guess is no lower for a
+  // never-softening law, and a softening one tests first). Strictly above: at equality a
+  // guess below half an ulp of q / 3G leaves g = 0 at the guess, the scalar skips the test and
+  // bisects, and only the general path below follows it. Most blocks of a run are elastic:
+  // without this exit the vector set-up made the elastic update 10-20 % slower.
   bool allElastic = true;
   for (int k = 0; k < 4 && allElastic; ++k)
     allElastic = cache[k] && cache[k]->ep == ep[k] && cache[k]->T == T[k] &&
-                 qTrial[k] <= cache[k]->value.stress;
+                 qTrial[k] < cache[k]->value.stress;
   if (allElastic) {
     for (int k = 0; k < 4; ++k)
       depOut[k] = 0.0, flowStressOut[k] = cache[k]->value.stress,

@@ -12,8 +12,9 @@ namespace tlsph {
 // The static flow stress sigma_y(ep, 0, T) of a particle's last yield test and the (ep, T) it
 // was evaluated at. A particle that stays elastic at a constant temperature repeats the same
 // test every step; the flow-stress laws' pow calls were a tenth of a Taylor run. It memoises a
-// pure function of (ep, T), so it never needs saving or invalidating, and a hit returns
-// exactly what a fresh evaluation would.
+// pure function of (ep, T), so it never needs saving or invalidating, and a hit returns what
+// a fresh evaluation would (exactly, by the evaluator that filled it: returnMapping fills it
+// from evaluate, returnMapping4 from evaluate4, a few ulp apart).
 struct YieldCache {
   Real ep = -1.0, T = -1.0;  // the key; -1 matches no state
   FlowStress::Value value;
@@ -91,8 +92,10 @@ class StressUpdate {
   // returnMapping of four particles in lockstep (particle k's arguments and results at index k;
   // cache[k] may be null): the same iteration lane by lane, with the flow stress of the four
   // evaluated at once (FlowStress::evaluate4). A lane that has converged waits for the others.
-  // Agrees with returnMapping within the return's tolerance (5e-7 of dep): the vector law
-  // differs from the scalar one in the last bits, which can move a lane's last step.
+  // Agrees with returnMapping within the return's tolerance: each stops within about 5e-7 dep
+  // of the root, so the two within about 1e-6 dep (the vector law differs from the scalar
+  // one in the last bits, which can move a lane's last step); the hardening is the slope at
+  // the last iterate before the returned point, so it can differ by one step's change.
   void returnMapping4(const Real qTrial[4], const Real ep[4], Real dt, const Real T[4],
                       const Real guess[4], YieldCache* const cache[4], Real dep[4],
                       Real flowStress[4], Real hardening[4]) const;

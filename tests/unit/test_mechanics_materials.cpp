@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "physics/mechanics/stress_update.hpp"
 #include "unit/test_mechanics_fixtures.hpp"
@@ -41,48 +43,58 @@ TEST(MechanicsFlowStress, JohnsonCookMatchesTheFormula) {
   EXPECT_NEAR(jc->stress(0.1, 1.0, 1811.0), 0.0, 1e-6);
 }
 
-// Requirement: the tabulated law interpolates bilinearly and holds its end values. Reference:
-// hand-computed interpolation of a 2 x 2 table; tolerance: round-off.
 // Requirement: the 4-lane Johnson-Cook (FlowStress::evaluate4, what the 4-lane return mapping
 // calls) gives each lane what evaluate gives it. Reference: evaluate, checked against the
 // formula above. States through every branch: ep zero, below the 1e-12 cap of the slope, and
-// large; rates below and above the reference; temperatures below the reference, between, and
-// above melting. Tolerance 1e-14 relative (exp(n log x) against pow: the log's rounding times
-// the exponent, a few ulp).
+// large; rates below and above the reference; temperatures below the reference, between, just
+// below melting and above it; and a law without rate term (C = 0). Tolerance: 1e-14 relative
+// (exp(n log x) against pow: the log's rounding times the exponent, a few ulp), plus 4e-16 /
+// (1 - T*^m) for the thermal factor, which evaluate computes as 1 - pow and so rounds by up to
+// an ulp of 1 (2.2e-16) where it cancels near melting.
 TEST(MechanicsFlowStress, JohnsonCookFourLanesMatchEvaluate) {
 #if TLSPH_SIMD
-  auto jc = flow("{type: johnson-cook, A: 175.0e6, B: 380.0e6, n: 0.32, C: 0.06, "
-                 "reference_strain_rate: 1.0, m: 0.55, reference_temperature: 293.0, "
-                 "melt_temperature: 1811.0}");
+  const std::string law = "{type: johnson-cook, A: 175.0e6, B: 380.0e6, n: 0.32, C: %C, "
+                          "reference_strain_rate: 1.0, m: 0.55, reference_temperature: 293.0, "
+                          "melt_temperature: 1811.0}";
   const Real eps[] = {0.0, 1e-13, 1e-6, 0.3, 2.5};
   const Real rates[] = {0.0, 0.5, 1.0, 1e4, 1e7};
-  const Real temps[] = {250.0, 293.0, 600.0, 1811.0, 2000.0};
+  const Real temps[] = {250.0, 293.0, 600.0, 1800.0, 1811.0, 2000.0};
   int checked = 0;
-  for (int a = 0; a < 5; ++a)
-    for (int b = 0; b < 5; ++b) {
-      alignas(32) double e[4], r[4], t[4];
-      for (int k = 0; k < 4; ++k)  // four different states per call
-        e[k] = eps[(a + k) % 5], r[k] = rates[(b + 2 * k) % 5], t[k] = temps[(a + b + k) % 5];
-      const FlowStress::Value4 v = jc->evaluate4(load4(e), load4(r), load4(t), 0xF);
-      alignas(32) double s[4], ds[4], dr[4];
-      store4(s, v.stress), store4(ds, v.dStrain), store4(dr, v.dRate);
-      for (int k = 0; k < 4; ++k) {
-        const FlowStress::Value x = jc->evaluate(e[k], r[k], t[k]);
-        auto close = [](Real got, Real want) {
-          return std::abs(got - want) <= 1e-14 * std::abs(want);
-        };
-        EXPECT_PRED2(close, s[k], x.stress) << e[k] << " " << r[k] << " " << t[k];
-        EXPECT_PRED2(close, ds[k], x.dStrain) << e[k] << " " << r[k] << " " << t[k];
-        EXPECT_PRED2(close, dr[k], x.dRate) << e[k] << " " << r[k] << " " << t[k];
-        ++checked;
+  for (const char* C : {"0.06", "0.0"}) {
+    std::string text = law;
+    text.replace(text.find("%C"), 2, C);
+    auto jc = flow(text);
+    for (int a = 0; a < 5; ++a)
+      for (int b = 0; b < 6; ++b) {
+        alignas(32) double e[4], r[4], t[4];
+        for (int k = 0; k < 4; ++k)  // four different states per call
+          e[k] = eps[(a + k) % 5], r[k] = rates[(b + 2 * k) % 5], t[k] = temps[(b + k) % 6];
+        const FlowStress::Value4 v = jc->evaluate4(load4(e), load4(r), load4(t), 0xF);
+        alignas(32) double s[4], ds[4], dr[4];
+        store4(s, v.stress), store4(ds, v.dStrain), store4(dr, v.dRate);
+        for (int k = 0; k < 4; ++k) {
+          const FlowStress::Value x = jc->evaluate(e[k], r[k], t[k]);
+          const Real Ts = (t[k] - 293.0) / (1811.0 - 293.0);
+          const Real thermal = Ts <= 0.0 ? 1.0 : Ts >= 1.0 ? 0.0 : 1.0 - std::pow(Ts, 0.55);
+          const Real tol = 1e-14 + (thermal > 0.0 ? 4e-16 / thermal : 0.0);
+          auto close = [tol](Real got, Real want) {
+            return std::abs(got - want) <= tol * std::abs(want);
+          };
+          EXPECT_PRED2(close, s[k], x.stress) << C << " " << e[k] << " " << r[k] << " " << t[k];
+          EXPECT_PRED2(close, ds[k], x.dStrain) << C << " " << e[k] << " " << r[k] << " " << t[k];
+          EXPECT_PRED2(close, dr[k], x.dRate) << C << " " << e[k] << " " << r[k] << " " << t[k];
+          ++checked;
+        }
       }
-    }
-  EXPECT_EQ(checked, 100);
+  }
+  EXPECT_EQ(checked, 240);
 #else
   GTEST_SKIP() << "built without AVX2: evaluate4 does not exist";
 #endif
 }
 
+// Requirement: the tabulated law interpolates bilinearly and holds its end values. Reference:
+// hand-computed interpolation of a 2 x 2 table; tolerance: round-off.
 TEST(MechanicsFlowStress, TabulatedIsBilinearAndClamped) {
   auto t = flow("{type: tabulated, plastic_strain: [0.0, 1.0], temperature: [300.0, 500.0], "
                 "stress: [100.0e6, 50.0e6, 300.0e6, 150.0e6]}");
@@ -244,79 +256,106 @@ TEST(MechanicsStressUpdate, YieldCacheChangesNothing) {
 
 // Requirement: the 4-lane return mapping (StressUpdate::returnMapping4, the lockstep form that
 // advance4 runs) lands each lane on the yield surface and gives it the scalar return's root.
-// References: the consistency condition q - 3 G dep = sigma_y(ep + dep, dep / dt, T) (to 1e-9
-// q as RadialReturnIsConsistent, or the stopping rule's bound where that is larger), and
-// returnMapping per lane (increment to 1e-7 dep and flow stress to 1e-11 q, the bounds of
-// FirstGuessDoesNotChangeTheRoot: both stop within about 5e-7 dep of the root, and the vector
-// law differs from the scalar one in the last bits). Elastic lanes return exactly 0 with the
-// static flow stress (to the vector law's 1e-14). Lanes mix every path: elastic with and
-// without a guess, plastic without a guess (yield test, linear guess), with a guess left and
-// right of the root, outside the bracket, at a high rate (the logarithmic model step) and hot.
-// The caches: a lane's cache holds its state after the call where the yield test ran, and the
-// returns with caches meet the same bounds.
+// References:
+//  - the consistency condition q - 3 G dep = sigma_y(ep + dep, dep / dt, T), to 1e-9 q as in
+//    RadialReturnIsConsistent, or the stopping rule's bound where that is larger;
+//  - returnMapping per lane with the same guess, within bounds derived from the stopping rule
+//    (each return ends within about 5e-7 dep of the root: the increments within 1.5e-6 dep, the
+//    flow stresses q - 3 G dep within 3 G times that; the hardening is the law's slope at the
+//    iterate before the returned point, and (1 - n) times a pre-final step of at most 0.1 dep
+//    relative to ep + dep bounds its change);
+//  - elastic lanes: exactly 0, with the static flow stress to the vector law's 1e-14.
+// Lanes mix every path: elastic with and without a guess, plastic without a guess (yield test,
+// linear guess), with a guess left and right of the root, outside the bracket, at a high rate
+// (the logarithmic model step) and hot. Each case sits in each lane position, without caches
+// and with them; with caches the block runs twice (cold, then warm: the general path's cache
+// hits), and a lane's cache is written exactly where the scalar return writes its own. Two laws:
+// Johnson-Cook (never softens: guess first; its vector evaluate4) and a tabulated one (the
+// yield test first; the default evaluate4). Not reached by these states: the collapsed bracket
+// and the 50-iteration exhaustion.
 TEST(MechanicsStressUpdate, FourLaneReturnIsTheScalarReturn) {
 #if TLSPH_SIMD
-  const MechanicalMaterial m = armcoIronLinearEos();
-  StressUpdate su(m);
-  const Real G = m.elastic.shearModulus, dt = 2.5e-8;
   struct Lane { Real q, ep, T, guessFactor; };  // guess = factor x the scalar root (or q / 3G)
-  const Lane cases[] = {
+  auto check = [](const MechanicalMaterial& m, const std::vector<Lane>& cases, Real n,
+                  int& plastic, int& elastic) {
+    StressUpdate su(m);
+    const Real G = m.elastic.shearModulus, dt = 2.5e-8;
+    const int count = static_cast<int>(cases.size());
+    for (int start = 0; start < 2 * count; ++start) {
+      const bool cached = start >= count;
+      alignas(32) double q[4], ep[4], T[4], guess[4];
+      YieldCache caches[4], scalarCaches[4];
+      YieldCache* cachePtr[4];
+      for (int k = 0; k < 4; ++k) {
+        const Lane& c = cases[(start + 5 * k) % count];
+        q[k] = c.q, ep[k] = c.ep, T[k] = c.T;
+        Real s0;
+        const Real root = su.returnMapping(c.q, c.ep, dt, c.T, s0);
+        const Real scale = root > 0.0 ? root : c.q / (3 * G);
+        guess[k] = c.guessFactor < 0.0 ? 2.0 * c.q / (3 * G) : c.guessFactor * scale;
+        cachePtr[k] = cached ? &caches[k] : nullptr;
+      }
+      for (int pass = 0; pass < (cached ? 2 : 1); ++pass) {
+        alignas(32) double dep[4], sy[4], H[4];
+        su.returnMapping4(q, ep, dt, T, guess, cachePtr, dep, sy, H);
+        for (int k = 0; k < 4; ++k) {
+          SCOPED_TRACE("q " + std::to_string(q[k]) + " ep " + std::to_string(ep[k]) + " T " +
+                       std::to_string(T[k]) + " guess " + std::to_string(guess[k]) +
+                       " lane " + std::to_string(k) + " pass " + std::to_string(pass));
+          Real sg, hg;
+          const Real depGuess =
+              su.returnMapping(q[k], ep[k], dt, T[k], sg, &hg, &scalarCaches[k], guess[k]);
+          if (cached) {  // written where the scalar writes, with the same key
+            EXPECT_EQ(caches[k].ep, scalarCaches[k].ep);
+            EXPECT_EQ(caches[k].T, scalarCaches[k].T);
+          }
+          if (depGuess == 0.0) {
+            ++elastic;
+            EXPECT_EQ(dep[k], 0.0);
+            EXPECT_NEAR(sy[k], sg, 1e-14 * sg);  // the static flow stress, by the vector law
+            continue;
+          }
+          ++plastic;
+          const FlowStress::Value at = m.flowStress->evaluate(ep[k] + dep[k], dep[k] / dt, T[k]);
+          const Real slope = 3 * G + at.dStrain + at.dRate / dt;
+          EXPECT_NEAR(q[k] - 3 * G * dep[k], at.stress,
+                      std::max(1e-9 * q[k], 1e-6 * slope * dep[k]));
+          EXPECT_NEAR(sy[k], q[k] - 3 * G * dep[k], 1e-9 * q[k]);
+          EXPECT_NEAR(dep[k], depGuess, 1.5e-6 * depGuess);
+          EXPECT_NEAR(sy[k], sg, 3 * G * 1.5e-6 * depGuess + 1e-12 * q[k]);
+          EXPECT_NEAR(H[k], hg,
+                      (1.0 - n) * 0.1 * depGuess / (ep[k] + depGuess) * std::abs(hg) +
+                          1e-12 * std::abs(hg));
+        }
+      }
+    }
+  };
+  int plastic = 0, elastic = 0;
+  const std::vector<Lane> jcCases = {
       {100e6, 0.0, 293.0, 0.0},  {300e6, 0.1, 400.0, 0.0},  {1e9, 0.1, 400.0, 0.5},
       {2e9, 0.3, 600.0, 2.0},    {150e6, 0.1, 450.0, 1e-3}, {5e9, 0.0, 293.0, 1.01},
       {400e6, 1.2, 900.0, 0.99}, {250e6, 0.05, 293.0, -1.0}, {3e8, 0.02, 1500.0, 10.0},
       {1e9, 0.0, 293.0, 0.0},    {180e6, 0.0, 293.0, 0.0},  {2.5e9, 0.5, 350.0, 1.0}};
-  const int n = sizeof(cases) / sizeof(cases[0]);
-  int plastic = 0, elastic = 0;
-  for (int start = 0; start < n; ++start) {  // every case in every lane, beside different ones
-    alignas(32) double q[4], ep[4], T[4], guess[4], dep[4], sy[4], H[4];
-    Real rootDep[4], rootSy[4], rootH[4];
-    YieldCache caches[4];
-    YieldCache* cachePtr[4];
-    for (int k = 0; k < 4; ++k) {
-      const Lane& c = cases[(start + 3 * k) % n];
-      q[k] = c.q, ep[k] = c.ep, T[k] = c.T;
-      rootDep[k] = su.returnMapping(c.q, c.ep, dt, c.T, rootSy[k], &rootH[k]);
-      const Real scale = rootDep[k] > 0.0 ? rootDep[k] : c.q / (3 * G);
-      guess[k] = c.guessFactor < 0.0 ? 2.0 * c.q / (3 * G) : c.guessFactor * scale;
-      cachePtr[k] = start % 2 ? &caches[k] : nullptr;  // with and without caches
-    }
-    su.returnMapping4(q, ep, dt, T, guess, cachePtr, dep, sy, H);
-    for (int k = 0; k < 4; ++k) {
-      SCOPED_TRACE("q " + std::to_string(q[k]) + " ep " + std::to_string(ep[k]) + " T " +
-                   std::to_string(T[k]) + " guess " + std::to_string(guess[k]));
-      // The scalar return given the same guess, as advance gives it.
-      Real sg, hg;
-      const Real depGuess = su.returnMapping(q[k], ep[k], dt, T[k], sg, &hg, nullptr, guess[k]);
-      if (rootDep[k] == 0.0) {
-        ++elastic;
-        EXPECT_EQ(dep[k], 0.0);
-        EXPECT_EQ(depGuess, 0.0);
-        const Real static0 = m.flowStress->stress(ep[k], 0.0, T[k]);
-        EXPECT_NEAR(sy[k], static0, 1e-14 * static0);  // the vector law: a few ulp
-        continue;
-      }
-      ++plastic;
-      // The residual's bound: the slope of q - 3 G d - sigma_y at the root times 1e-6 dep (twice
-      // the 5e-7 dep of the return's stopping rule). At first yield (ep = 0, slope ep^(n-1)
-      // large) that is above 1e-9 q.
-      const FlowStress::Value at = m.flowStress->evaluate(ep[k] + dep[k], dep[k] / dt, T[k]);
-      const Real slope = 3 * G + at.dStrain + at.dRate / dt;
-      EXPECT_NEAR(q[k] - 3 * G * dep[k], at.stress, std::max(1e-9 * q[k], 1e-6 * slope * dep[k]));
-      EXPECT_NEAR(sy[k], q[k] - 3 * G * dep[k], 1e-9 * q[k]);
-      EXPECT_NEAR(dep[k], depGuess, 1e-7 * rootDep[k]);
-      EXPECT_NEAR(sy[k], sg, 1e-11 * q[k]);
-      EXPECT_NEAR(H[k], hg, 1e-6 * std::abs(hg));
-      if (cachePtr[k] && cachePtr[k]->ep >= 0.0) {  // the yield test ran: it holds this state
-        EXPECT_EQ(cachePtr[k]->ep, ep[k]);
-        EXPECT_EQ(cachePtr[k]->T, T[k]);
-      }
-    }
-  }
-  EXPECT_GT(plastic, 20);  // both kinds in many lane positions
-  EXPECT_GT(elastic, 8);
+  check(armcoIronLinearEos(), jcCases, 0.32, plastic, elastic);
+  EXPECT_GT(plastic, 100);  // both kinds in every lane position, cold and warm
+  EXPECT_GT(elastic, 30);
+  // The tabulated law: linear hardening between its rows (n = 1 in the bound: no ep^n slope).
+  MechanicalMaterial tab = armcoIronLinearEos();
+  tab.flowStress = flow("{type: tabulated, plastic_strain: [0.0, 1.0], temperature: [300.0, "
+                        "500.0], stress: [200.0e6, 100.0e6, 500.0e6, 300.0e6]}");
+  const std::vector<Lane> tabCases = {
+      {150e6, 0.1, 350.0, 0.0}, {400e6, 0.1, 350.0, 0.0}, {1e9, 0.2, 450.0, 0.5},
+      {3e9, 0.5, 300.0, 2.0},   {120e6, 0.3, 500.0, 1e-3}, {700e6, 0.0, 400.0, 1.01}};
+  plastic = elastic = 0;
+  check(tab, tabCases, 1.0, plastic, elastic);
+  EXPECT_GT(plastic, 40);
+  EXPECT_GT(elastic, 20);
   // Four elastic lanes with warm caches (the early exit), one with a guess inside the bracket:
   // each returns 0 with its static flow stress, as the scalar return does.
   {
+    const MechanicalMaterial m = armcoIronLinearEos();
+    StressUpdate su(m);
+    const Real dt = 2.5e-8;
     alignas(32) double q[4] = {100e6, 150e6, 250e6, 170e6}, ep[4] = {0.0, 0.1, 0.05, 0.0},
                        T[4] = {293.0, 450.0, 293.0, 293.0}, guess[4] = {0.0, 1e-6, 0.0, 0.0};
     alignas(32) double dep[4], sy[4], H[4];
@@ -345,10 +384,11 @@ TEST(MechanicsStressUpdate, FourLaneReturnIsTheScalarReturn) {
 // test_mechanics_kinematics. Four different particles in one call (every input differs by
 // lane): elastic, plastic at a high rate with a first guess, plastic while heating (thermal
 // strain rate) and spinning, and elastic under a prescribed pre-stress (pressure offset);
-// tolerance 1e-12 relative (the trial state and the Piola transform are the same IEEE
-// operations up to the compiler's FMA contraction; the return mapping evaluates the vector
-// flow-stress law, a few ulp off the scalar one, to which a converged return is insensitive at
-// this tolerance: FourLaneReturnIsTheScalarReturn bounds the difference in general).
+// tolerance 1e-12 relative. The trial state and the Piola transform are the same IEEE
+// operations up to the compiler's FMA contraction. The return mapping evaluates the vector
+// flow-stress law, a few ulp off the scalar one: for these four states the two returns take
+// the same path (measured), which this tolerance relies on. In general they agree only within
+// the return's tolerance, the bounds of FourLaneReturnIsTheScalarReturn.
 TEST(MechanicsStressUpdate, FourLaneUpdateIsTheScalarUpdate) {
 #if TLSPH_SIMD
   const MechanicalMaterial m = armcoIronLinearEos();
