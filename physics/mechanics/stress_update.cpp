@@ -181,9 +181,9 @@ Real StressUpdate::returnMapping(Real qTrial, Real ep, Real dt, Real T, Real& fl
 // returnMapping, step for step, on four lanes. Each branch of the scalar iteration becomes a
 // mask: the lanes it applies to take its result through select(), the others keep theirs. A lane
 // leaves `active` where the scalar iteration returns, with the same result up to the vector
-// law's last bits. Why: in a Taylor run
-// the plastic returns were 13 % of the samples, most of it the flow stress's pow, log and exp
-// and the iteration's divisions, one particle at a time (bench/README.md).
+// law's last bits. Why: in a Taylor run the plastic returns were 13 % of the samples, most of
+// it the flow stress's pow, log and exp and the iteration's divisions, one particle at a time
+// (bench/README.md, eleventh pass).
 void StressUpdate::returnMapping4(const Real qTrial[4], const Real ep[4], Real dt,
                                   const Real T[4], const Real guess[4],
                                   YieldCache* const cache[4], Real depOut[4],
