@@ -74,8 +74,8 @@ inline Lanes4 andNot(Lanes4 mask, Lanes4 a) { return Lanes4(_mm256_andnot_pd(mas
 inline Lanes4 select(Lanes4 mask, Lanes4 ifTrue, Lanes4 ifFalse) {
   return Lanes4(_mm256_blendv_pd(ifFalse.v, ifTrue.v, mask.v));
 }
-inline bool any(Lanes4 mask) { return _mm256_movemask_pd(mask.v) != 0; }
-inline int bits(Lanes4 mask) { return _mm256_movemask_pd(mask.v); }
+inline int bits(Lanes4 mask) { return _mm256_movemask_pd(mask.v); }  // lane k in bit k
+inline bool any(Lanes4 mask) { return bits(mask) != 0; }
 inline Lanes4 abs(Lanes4 a) { return Lanes4(_mm256_andnot_pd(_mm256_set1_pd(-0.0), a.v)); }
 inline Lanes4 load4(const double* p) { return Lanes4(_mm256_loadu_pd(p)); }
 inline void store4(double* p, Lanes4 a) { _mm256_storeu_pd(p, a.v); }

@@ -108,7 +108,7 @@ Real StressUpdate::returnMapping(Real qTrial, Real ep, Real dt, Real T, Real& fl
   if (!atDep || qTrial - 3.0 * G * dep - y.stress < 0.0) {
     // The yield test, with the static flow stress: the rate term of Johnson-Cook is >= 1.
     FlowStress::Value y0;
-    if (cache && cache->ep == ep && cache->T == T) {
+    if (cache && cache->holds(ep, T)) {
       y0 = cache->value;
     } else {
       y0 = flow.evaluate(ep, 0.0, T);
@@ -193,12 +193,15 @@ void StressUpdate::returnMapping4(const Real qTrial[4], const Real ep[4], Real d
   // never-softening law, and a softening one tests first). Strictly above: at equality a
   // guess below half an ulp of q / 3G leaves g = 0 at the guess, the scalar skips the test and
   // bisects, and only the general path below follows it. Most blocks of a run are elastic:
-  // without this exit the vector set-up made the elastic update 10-20 % slower.
-  bool allElastic = true;
-  for (int k = 0; k < 4 && allElastic; ++k)
-    allElastic = cache[k] && cache[k]->ep == ep[k] && cache[k]->T == T[k] &&
-                 qTrial[k] < cache[k]->value.stress;
-  if (allElastic) {
+  // without this exit the vector set-up made the elastic update 10-20 % slower. The lanes
+  // whose cache holds their state are looked up once: the yield test below reuses them.
+  int hits = 0, elasticHits = 0;
+  for (int k = 0; k < 4; ++k)
+    if (cache[k] && cache[k]->holds(ep[k], T[k])) {
+      hits |= 1 << k;
+      if (qTrial[k] < cache[k]->value.stress) elasticHits |= 1 << k;
+    }
+  if (elasticHits == 0xF) {
     for (int k = 0; k < 4; ++k)
       depOut[k] = 0.0, flowStressOut[k] = cache[k]->value.stress,
       hardeningOut[k] = cache[k]->value.dStrain;
@@ -227,14 +230,9 @@ void StressUpdate::returnMapping4(const Real qTrial[4], const Real ep[4], Real d
     // The yield test's static flow stress: from the lane's cache where it holds this state,
     // else evaluated (all four at once) and cached.
     alignas(32) double s0[4] = {0, 0, 0, 0}, d0[4] = {0, 0, 0, 0};
-    int missing = 0;
-    for (int k = 0; k < 4; ++k) {
-      if (!(bits(test) >> k & 1)) continue;
-      if (cache[k] && cache[k]->ep == ep[k] && cache[k]->T == T[k])
-        s0[k] = cache[k]->value.stress, d0[k] = cache[k]->value.dStrain;
-      else
-        missing |= 1 << k;
-    }
+    const int tested = bits(test), cached = tested & hits, missing = tested & ~hits;
+    for (int k = 0; k < 4; ++k)
+      if (cached >> k & 1) s0[k] = cache[k]->value.stress, d0[k] = cache[k]->value.dStrain;
     if (missing) {
       const FlowStress::Value4 v = flow.evaluate4(e0, zero, temp, missing);
       alignas(32) double s[4], ds[4], dr[4];

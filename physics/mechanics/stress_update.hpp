@@ -18,6 +18,7 @@ namespace tlsph {
 struct YieldCache {
   Real ep = -1.0, T = -1.0;  // the key; -1 matches no state
   FlowStress::Value value;
+  bool holds(Real atEp, Real atT) const { return ep == atEp && T == atT; }
 };
 
 // The state a particle carries from step to step.
