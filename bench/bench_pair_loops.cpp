@@ -130,7 +130,7 @@ void BM_ForceLoop(benchmark::State& state) {
 }
 BENCHMARK(BM_ForceLoop)
     ->Args({510, 0, 1})->Args({510, 1, 1})->Args({510, 2, 1})->Args({510, 3, 1})->Args({240, 2, 1})
-    ->Args({110, 2, 1})->Args({510, 2, 0})->Args({110, 2, 0})
+    ->Args({110, 2, 1})->Args({240, 3, 1})->Args({110, 3, 1})->Args({510, 2, 0})->Args({110, 2, 0})
     ->Unit(benchmark::kMillisecond);
 
 // The stress update of every particle of the rod, one by one (StressUpdate::advance, argument

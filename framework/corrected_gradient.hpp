@@ -3,6 +3,7 @@
 // §1): L_i = sum_j V_j g_ij (X_j - X_i)^T and gt_ij = L_i^{-1} g_ij, so that
 // sum_j V_j (X_j - X_i) gt_ij^T = I and any linear field is differentiated exactly, at free
 // surfaces too.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -11,18 +12,47 @@
 
 namespace tlsph {
 
-// The raw gradients are stored in single precision: they are the largest per-pair array (one
-// per directed pair), and halving it is most of what keeps a body at about 2 KB per particle.
-// L_i is summed from the rounded gradients, so the correction stays exact (the patch test holds
-// to round-off in double precision): every consumer reads the same rounded g_ij.
+// The raw gradients are stored in single precision: they are the largest per-pair data (one
+// per directed pair). L_i is summed from the rounded gradients, so the correction stays exact
+// (the patch test holds to round-off in double precision): every consumer reads the same
+// rounded g_ij.
 using GradientVector = Eigen::Vector3f;
 
-struct CorrectedGradient {
-  std::vector<GradientVector> grad;  // raw g_ij = grad_{X_i} W(|X_i - X_j|), per directed pair
-  std::vector<Mat3> Linv;            // L_i^{-1}, one per particle
+// The raw gradients of a body in one of two forms, read the same way (grad[k] is g_ij of
+// directed pair k):
+//  - compact: at most 256 distinct values (a lattice-filled body has one per lattice offset
+//    within the support, 56 at h = 1.2 dr), a one-byte index per pair into a table of them;
+//  - plain: one value per pair (a body read from an irregular particle file).
+// The compact form holds the same values bit for bit (a run gives the same answer to the last
+// digit) in 1 byte per pair instead of 12: at 10^6 particles 1.33 KB per particle instead of
+// 1.93, and the pair loops, which slow down once the body outgrows the last-level cache,
+// stream less (bench/README.md, twelfth pass).
+struct CompactGradients {
+  const std::uint8_t* id;
+  const GradientVector* table;
+  const GradientVector& operator[](Offset k) const { return table[id[k]]; }
+};
+struct PlainGradients {
+  const GradientVector* grad;
+  const GradientVector& operator[](Offset k) const { return grad[k]; }
+};
 
-  // g_ij of directed pair k, in double precision.
-  Vec3 g(Offset k) const { return grad[k].cast<Real>(); }
+struct CorrectedGradient {
+  static constexpr std::size_t kMaxTable = 256;  // distinct values of the compact form
+  std::vector<std::uint8_t> id;       // compact form: per directed pair, into table
+  std::vector<GradientVector> table;  // compact form: the distinct raw gradients
+  std::vector<GradientVector> grad;   // plain form: raw g_ij = grad_{X_i} W(|X_i - X_j|)
+  std::vector<Mat3> Linv;             // L_i^{-1}, one per particle
+
+  bool compact() const { return !table.empty(); }
+  // f(grads) with the form this body has: the pair loops are written once, for either.
+  template <class F>
+  decltype(auto) withGradients(F&& f) const {
+    if (compact()) return f(CompactGradients{id.data(), table.data()});
+    return f(PlainGradients{grad.data()});
+  }
+  // g_ij of directed pair k, in double precision (outside the hot loops: one test per call).
+  Vec3 g(Offset k) const { return (compact() ? table[id[k]] : grad[k]).cast<Real>(); }
 
   // Throws SetupError naming the particle, its position and its neighbour count when L_i is
   // singular (fewer neighbours than a 3D gradient needs, or all in one plane).

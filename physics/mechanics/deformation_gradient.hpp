@@ -31,23 +31,26 @@ class DeformationGradient {
     // Column c of A is sum_j (x_j - x_i) V_j g_ij[c]: three FMAs of 3-vectors per pair, where
     // Eigen's scalar code takes nine. Alternate pairs go to two sets of accumulators, so that
     // six FMA chains are in flight instead of three (an FMA's latency is four cycles).
-    const __m256d xi = simd::load3(x[i].data());
-    __m256d a0 = _mm256_setzero_pd(), a1 = a0, a2 = a0, b0 = a0, b1 = a0, b2 = a0;
-    auto add = [&](Offset k, __m256d& c0, __m256d& c1, __m256d& c2) {
-      const Index j = graph.neighbours[k];
-      const GradientVector& g = cg.grad[k];
-      const __m256d dx = _mm256_sub_pd(simd::load3(x[j].data()), xi);
-      c0 = simd::fma(dx, _mm256_set1_pd(V[j] * g[0]), c0);
-      c1 = simd::fma(dx, _mm256_set1_pd(V[j] * g[1]), c1);
-      c2 = simd::fma(dx, _mm256_set1_pd(V[j] * g[2]), c2);
-    };
-    const Offset end = graph.end(i);
-    Offset k = graph.begin(i);
-    for (; k + 2 <= end; k += 2) add(k, a0, a1, a2), add(k + 1, b0, b1, b2);
-    if (k < end) add(k, a0, a1, a2);
-    simd::store3(A.col(0).data(), _mm256_add_pd(a0, b0));
-    simd::store3(A.col(1).data(), _mm256_add_pd(a1, b1));
-    simd::store3(A.col(2).data(), _mm256_add_pd(a2, b2));
+    // The gradients' form (corrected_gradient.hpp) is chosen once per particle, not per pair.
+    cg.withGradients([&](const auto& grad) {
+      const __m256d xi = simd::load3(x[i].data());
+      __m256d a0 = _mm256_setzero_pd(), a1 = a0, a2 = a0, b0 = a0, b1 = a0, b2 = a0;
+      auto add = [&](Offset k, __m256d& c0, __m256d& c1, __m256d& c2) {
+        const Index j = graph.neighbours[k];
+        const GradientVector& g = grad[k];
+        const __m256d dx = _mm256_sub_pd(simd::load3(x[j].data()), xi);
+        c0 = simd::fma(dx, _mm256_set1_pd(V[j] * g[0]), c0);
+        c1 = simd::fma(dx, _mm256_set1_pd(V[j] * g[1]), c1);
+        c2 = simd::fma(dx, _mm256_set1_pd(V[j] * g[2]), c2);
+      };
+      const Offset end = graph.end(i);
+      Offset k = graph.begin(i);
+      for (; k + 2 <= end; k += 2) add(k, a0, a1, a2), add(k + 1, b0, b1, b2);
+      if (k < end) add(k, a0, a1, a2);
+      simd::store3(A.col(0).data(), _mm256_add_pd(a0, b0));
+      simd::store3(A.col(1).data(), _mm256_add_pd(a1, b1));
+      simd::store3(A.col(2).data(), _mm256_add_pd(a2, b2));
+    });
     F.noalias() = A * cg.Linv[i].transpose();
 #else
     F = cg_->vectorGradient(i, x, *V_, graph);  // the framework's scalar form of the same sum

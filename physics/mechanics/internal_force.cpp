@@ -71,7 +71,6 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
     // after every store to the accumulators.
     const Vec3* __restrict x = s.x.data();
     const Mat3* __restrict B = s.B.data();
-    const GradientVector* __restrict grad = cg.grad.data();
     const Index* __restrict nb = graph.neighbours.data();
     const Real* __restrict Vp = V.data();
     const Vec3* __restrict v = s.v.data();
@@ -83,80 +82,83 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
     auto add = [](Vec4Slot& slot, __m256d a) {
       _mm256_store_pd(slot.v, _mm256_add_pd(_mm256_load_pd(slot.v), a));
     };
-    for (Index i = r0; i < r1; ++i) {
-      const Offset k0 = pairs_.first[i], k1 = graph.end(i), p0 = pairs_.index[i];
-      const __m256d xi = simd::load3(s.x[i].data()), vi = simd::load3(s.v[i].data());
-      // Phase 1: four pairs at a time, then the rest of the row one by one.
-      Offset k = k0;
-      {
-        const __m256d mi = _mm256_set1_pd(s.mass[i]), ci = _mm256_set1_pd(s.c[i]),
-                      rhoi = _mm256_set1_pd(s.rho[i]), half = _mm256_set1_pd(0.5);
-        for (; k + 4 <= k1; k += 4) {
-          const Index* J = nb + k;
-          __m256d d[3], w[3];
-          simd::transpose3(_mm256_sub_pd(xi, simd::load3(x[J[0]].data())),
-                           _mm256_sub_pd(xi, simd::load3(x[J[1]].data())),
-                           _mm256_sub_pd(xi, simd::load3(x[J[2]].data())),
-                           _mm256_sub_pd(xi, simd::load3(x[J[3]].data())), d);
-          simd::transpose3(_mm256_sub_pd(vi, simd::load3(v[J[0]].data())),
-                           _mm256_sub_pd(vi, simd::load3(v[J[1]].data())),
-                           _mm256_sub_pd(vi, simd::load3(v[J[2]].data())),
-                           _mm256_sub_pd(vi, simd::load3(v[J[3]].data())), w);
-          const __m256d r2 =
-              simd::fma(d[2], d[2], simd::fma(d[1], d[1], _mm256_mul_pd(d[0], d[0])));
-          const __m256d dot =
-              simd::fma(d[2], w[2], simd::fma(d[1], w[1], _mm256_mul_pd(d[0], w[0])));
-          auto gather = [J](const Real* __restrict a) {
-            return _mm256_set_pd(a[J[3]], a[J[2]], a[J[1]], a[J[0]]);
-          };
-          const __m256d rho = _mm256_mul_pd(half, _mm256_add_pd(rhoi, gather(rhoP)));
-          const __m256d c = _mm256_mul_pd(half, _mm256_add_pd(ci, gather(cP)));
-          const __m256d mimj = _mm256_mul_pd(mi, gather(mP));
-          _mm256_storeu_pd(coef + (k - k0),
-                           viscosity_.pairCoefficients(p0 + (k - k0), mimj, dot, r2, c, rho));
+    // The rows, for the form of the gradients the body has (corrected_gradient.hpp).
+    cg.withGradients([&](const auto& grad) {
+      for (Index i = r0; i < r1; ++i) {
+        const Offset k0 = pairs_.first[i], k1 = graph.end(i), p0 = pairs_.index[i];
+        const __m256d xi = simd::load3(s.x[i].data()), vi = simd::load3(s.v[i].data());
+        // Phase 1: four pairs at a time, then the rest of the row one by one.
+        Offset k = k0;
+        {
+          const __m256d mi = _mm256_set1_pd(s.mass[i]), ci = _mm256_set1_pd(s.c[i]),
+                        rhoi = _mm256_set1_pd(s.rho[i]), half = _mm256_set1_pd(0.5);
+          for (; k + 4 <= k1; k += 4) {
+            const Index* J = nb + k;
+            __m256d d[3], w[3];
+            simd::transpose3(_mm256_sub_pd(xi, simd::load3(x[J[0]].data())),
+                             _mm256_sub_pd(xi, simd::load3(x[J[1]].data())),
+                             _mm256_sub_pd(xi, simd::load3(x[J[2]].data())),
+                             _mm256_sub_pd(xi, simd::load3(x[J[3]].data())), d);
+            simd::transpose3(_mm256_sub_pd(vi, simd::load3(v[J[0]].data())),
+                             _mm256_sub_pd(vi, simd::load3(v[J[1]].data())),
+                             _mm256_sub_pd(vi, simd::load3(v[J[2]].data())),
+                             _mm256_sub_pd(vi, simd::load3(v[J[3]].data())), w);
+            const __m256d r2 =
+                simd::fma(d[2], d[2], simd::fma(d[1], d[1], _mm256_mul_pd(d[0], d[0])));
+            const __m256d dot =
+                simd::fma(d[2], w[2], simd::fma(d[1], w[1], _mm256_mul_pd(d[0], w[0])));
+            auto gather = [J](const Real* __restrict a) {
+              return _mm256_set_pd(a[J[3]], a[J[2]], a[J[1]], a[J[0]]);
+            };
+            const __m256d rho = _mm256_mul_pd(half, _mm256_add_pd(rhoi, gather(rhoP)));
+            const __m256d c = _mm256_mul_pd(half, _mm256_add_pd(ci, gather(cP)));
+            const __m256d mimj = _mm256_mul_pd(mi, gather(mP));
+            _mm256_storeu_pd(coef + (k - k0),
+                             viscosity_.pairCoefficients(p0 + (k - k0), mimj, dot, r2, c, rho));
+          }
         }
+        for (; k < k1; ++k) {
+          const Index j = graph.neighbours[k];
+          const Vec3 xij = s.x[i] - s.x[j];
+          const Real r2 = xij.squaredNorm(), r = std::sqrt(r2);
+          const Real rho = 0.5 * (s.rho[i] + s.rho[j]);
+          const Real den = viscosity_.denominator(r2, r, rho);
+          coef[k - k0] = r2 > 0.0 ? viscosity_.pairCoefficient(p0 + (k - k0), s.mass[i], s.mass[j],
+                                                               xij, s.v[i] - s.v[j],
+                                                               0.5 * (s.c[i] + s.c[j]), rho, r,
+                                                               1.0 / den)
+                                  : 0.0;
+        }
+        // Phase 2: the columns of V_j B_i + V_i B_j, then their product with g_ij.
+        const Real* Bi = B[i].data();
+        const __m256d bi0 = simd::load3(Bi), bi1 = simd::load3(Bi + 3), bi2 = simd::load3(Bi + 6);
+        const __m256d Vi = _mm256_set1_pd(Vp[i]);
+        __m256d si = _mm256_setzero_pd(), ai = si;
+        for (k = k0; k < k1; ++k) {
+          const Index j = nb[k];
+          const float* g = grad[k].data();
+          const Real* Bj = B[j].data();
+          const __m256d Vj = _mm256_set1_pd(Vp[j]);
+          // Columns 0 and 1 of B_j by plain loads, whose lane 3 is the next column's first entry
+          // (inside the matrix; it only reaches the accumulators' padding lane), instead of
+          // masked loads: force pass 1.33 -> 1.09 ms (bench_pair_loops, best of 12), same bits.
+          const __m256d m0 = simd::fma(Vi, _mm256_loadu_pd(Bj), _mm256_mul_pd(Vj, bi0));
+          const __m256d m1 = simd::fma(Vi, _mm256_loadu_pd(Bj + 3), _mm256_mul_pd(Vj, bi1));
+          const __m256d m2 = simd::fma(Vi, simd::load3(Bj + 6), _mm256_mul_pd(Vj, bi2));
+          const __m256d f = simd::fma(m2, _mm256_set1_pd(g[2]),
+                                      simd::fma(m1, _mm256_set1_pd(g[1]),
+                                                _mm256_mul_pd(m0, _mm256_set1_pd(g[0]))));
+          si = _mm256_add_pd(si, f);
+          subtract(fs[j], f);
+          const __m256d a = _mm256_mul_pd(_mm256_set1_pd(coef[k - k0]),
+                                          _mm256_sub_pd(xi, simd::load3(x[j].data())));
+          ai = _mm256_add_pd(ai, a);
+          subtract(fv[j], a);
+        }
+        add(fs[i], si);
+        add(fv[i], ai);
       }
-      for (; k < k1; ++k) {
-        const Index j = graph.neighbours[k];
-        const Vec3 xij = s.x[i] - s.x[j];
-        const Real r2 = xij.squaredNorm(), r = std::sqrt(r2);
-        const Real rho = 0.5 * (s.rho[i] + s.rho[j]);
-        const Real den = viscosity_.denominator(r2, r, rho);
-        coef[k - k0] = r2 > 0.0 ? viscosity_.pairCoefficient(p0 + (k - k0), s.mass[i], s.mass[j],
-                                                             xij, s.v[i] - s.v[j],
-                                                             0.5 * (s.c[i] + s.c[j]), rho, r,
-                                                             1.0 / den)
-                                : 0.0;
-      }
-      // Phase 2: the columns of V_j B_i + V_i B_j, then their product with g_ij.
-      const Real* Bi = B[i].data();
-      const __m256d bi0 = simd::load3(Bi), bi1 = simd::load3(Bi + 3), bi2 = simd::load3(Bi + 6);
-      const __m256d Vi = _mm256_set1_pd(Vp[i]);
-      __m256d si = _mm256_setzero_pd(), ai = si;
-      for (k = k0; k < k1; ++k) {
-        const Index j = nb[k];
-        const float* g = grad[k].data();
-        const Real* Bj = B[j].data();
-        const __m256d Vj = _mm256_set1_pd(Vp[j]);
-        // Columns 0 and 1 of B_j by plain loads, whose lane 3 is the next column's first entry
-        // (inside the matrix; it only reaches the accumulators' padding lane), instead of
-        // masked loads: force pass 1.33 -> 1.09 ms (bench_pair_loops, best of 12), same bits.
-        const __m256d m0 = simd::fma(Vi, _mm256_loadu_pd(Bj), _mm256_mul_pd(Vj, bi0));
-        const __m256d m1 = simd::fma(Vi, _mm256_loadu_pd(Bj + 3), _mm256_mul_pd(Vj, bi1));
-        const __m256d m2 = simd::fma(Vi, simd::load3(Bj + 6), _mm256_mul_pd(Vj, bi2));
-        const __m256d f = simd::fma(m2, _mm256_set1_pd(g[2]),
-                                    simd::fma(m1, _mm256_set1_pd(g[1]),
-                                              _mm256_mul_pd(m0, _mm256_set1_pd(g[0]))));
-        si = _mm256_add_pd(si, f);
-        subtract(fs[j], f);
-        const __m256d a = _mm256_mul_pd(_mm256_set1_pd(coef[k - k0]),
-                                        _mm256_sub_pd(xi, simd::load3(x[j].data())));
-        ai = _mm256_add_pd(ai, a);
-        subtract(fv[j], a);
-      }
-      add(fs[i], si);
-      add(fv[i], ai);
-    }
+    });
 #pragma omp barrier  // every accumulator is complete
 
 #pragma omp for schedule(static)

@@ -71,11 +71,15 @@ Forces reference(const Body& body, const ForceState& s, Real alphaHg, Real alpha
   return f;
 }
 
-class InternalForcePairs : public ::testing::Test {
+// Parameter: an irregular cloud (true), whose gradients the body stores one per pair, or the
+// lattice (false), whose gradients it stores as one-byte indices into a table
+// (corrected_gradient.hpp): the pair loops are run on both forms.
+class InternalForcePairs : public ::testing::TestWithParam<bool> {
  protected:
   void SetUp() override {
     body = makeBody("b", "{type: cylinder, radius: 1.5e-3, length: 3e-3}", 0.4e-3,
-                    elasticSteel());
+                    elasticSteel(), 1.2, 293.0, GetParam() ? 0.1 : 0.0);
+    ASSERT_EQ(body->gradient().compact(), !GetParam());
     const std::size_t n = body->size();
     std::mt19937 gen(7);
     std::uniform_real_distribution<Real> u(-1.0, 1.0);
@@ -119,7 +123,7 @@ Real worst(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
 
 // Both row loops of InternalForce::compute: the general one (hourglass on) and the two-phase
 // one for viscosity without hourglass control (the shipped Taylor case).
-TEST_F(InternalForcePairs, MatchesTheDirectedPairFormulas) {
+TEST_P(InternalForcePairs, MatchesTheDirectedPairFormulas) {
   for (const Real alphaHg : {10.0, 0.0}) {
     const Real alphaAv = 0.7, betaAv = 2.0;
     const InternalForce force(*body, HourglassControl(*body, alphaHg),
@@ -148,7 +152,7 @@ TEST_F(InternalForcePairs, MatchesTheDirectedPairFormulas) {
   }
 }
 
-TEST_F(InternalForcePairs, TwoThreadsGiveTheSameForces) {
+TEST_P(InternalForcePairs, TwoThreadsGiveTheSameForces) {
   for (const Real alphaHg : {10.0, 0.0}) {
     const InternalForce force(*body, HourglassControl(*body, alphaHg),
                               ArtificialViscosity(*body, 0.7, 2.0));
@@ -165,6 +169,11 @@ TEST_F(InternalForcePairs, TwoThreadsGiveTheSameForces) {
     EXPECT_LT(worst(two.viscous, one.viscous), 1e-13) << alphaHg;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(GradientForms, InternalForcePairs, ::testing::Values(false, true),
+                         [](const ::testing::TestParamInfo<bool>& p) {
+                           return p.param ? "IrregularPlainGradients" : "LatticeCompactGradients";
+                         });
 
 }  // namespace
 }  // namespace tlsph

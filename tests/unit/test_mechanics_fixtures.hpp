@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <memory>
+#include <random>
 #include <string>
 
 #include "framework/body.hpp"
@@ -34,11 +35,20 @@ inline std::string armcoIron() {
          "  melt_temperature: 1811.0}\n";
 }
 
+// jitter > 0 moves every lattice point by up to jitter x spacing in each direction (seeded): an
+// irregular cloud, as read from a particle file, whose kernel gradients are all distinct (the
+// plain form of CorrectedGradient, where a lattice gets the compact one).
 inline std::unique_ptr<Body> makeBody(const std::string& name, const std::string& geometry,
                                       Real spacing, const std::string& material,
-                                      Real smoothingRatio = 1.2, Real T0 = 293.0) {
+                                      Real smoothingRatio = 1.2, Real T0 = 293.0,
+                                      Real jitter = 0.0) {
   auto shape = GeometryRegistry::instance().create(yaml(geometry, name + ".geometry"));
   ParticleCloud cloud = shape->fill(spacing);
+  if (jitter > 0.0) {
+    std::mt19937 gen(11);
+    std::uniform_real_distribution<Real> u(-jitter * spacing, jitter * spacing);
+    for (Vec3& X : cloud.X) X += Vec3(u(gen), u(gen), u(gen));
+  }
   Input mat = yaml(material, name + ".material").validated(Body::materialSchema());
   auto body = std::make_unique<Body>(name, std::move(cloud), spacing, smoothingRatio,
                                      KernelType::WendlandC2, mat, T0);

@@ -24,28 +24,34 @@ Mat3 rotationZ(Real a) {
 // Requirement: F_i reproduces any affine deformation exactly, at the free surface too (the
 // patch test of method.md §1). Reference: the imposed affine map; tolerance 1e-12 (round-off of
 // sums of ~60 terms of order 1).
+// On the lattice (gradients stored compact) and on an irregular cloud (plain): the step's pair
+// loop reads either form (corrected_gradient.hpp).
 TEST(MechanicsKinematics, AffineDeformationIsExactEverywhere) {
-  auto body = makeBody("b", "{type: cylinder, radius: 0.002, length: 0.005}", 0.0005,
-                       testing::elasticSteel());
-  DeformationGradient dg(*body);
-  Mat3 A;
-  A << 1.1, 0.2, -0.1, 0.05, 0.9, 0.3, -0.2, 0.1, 1.3;
-  const Vec3 c(0.01, -0.02, 0.03);
-  std::vector<Vec3> x(body->size()), v(body->size());
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    x[i] = A * body->X()[i] + c;
-    v[i] = (A - Mat3::Identity()) * body->X()[i];
+  for (const Real jitter : {0.0, 0.1}) {
+    SCOPED_TRACE(jitter > 0.0 ? "irregular cloud" : "lattice");
+    auto body = makeBody("b", "{type: cylinder, radius: 0.002, length: 0.005}", 0.0005,
+                         testing::elasticSteel(), 1.2, 293.0, jitter);
+    ASSERT_EQ(body->gradient().compact(), jitter == 0.0);
+    DeformationGradient dg(*body);
+    Mat3 A;
+    A << 1.1, 0.2, -0.1, 0.05, 0.9, 0.3, -0.2, 0.1, 1.3;
+    const Vec3 c(0.01, -0.02, 0.03);
+    std::vector<Vec3> x(body->size()), v(body->size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      x[i] = A * body->X()[i] + c;
+      v[i] = (A - Mat3::Identity()) * body->X()[i];
+    }
+    Real err = 0, errRate = 0;
+    for (Index i = 0; i < static_cast<Index>(x.size()); ++i) {
+      Mat3 F, Fdot;
+      dg.deformation(body->graph(), i, x, F);
+      dg.deformation(body->graph(), i, v, Fdot);
+      err = std::max(err, (F - A).cwiseAbs().maxCoeff());
+      errRate = std::max(errRate, (Fdot - (A - Mat3::Identity())).cwiseAbs().maxCoeff());
+    }
+    EXPECT_LT(err, 1e-12);
+    EXPECT_LT(errRate, 1e-12);
   }
-  Real err = 0, errRate = 0;
-  for (Index i = 0; i < static_cast<Index>(x.size()); ++i) {
-    Mat3 F, Fdot;
-    dg.deformation(body->graph(), i, x, F);
-    dg.deformation(body->graph(), i, v, Fdot);
-    err = std::max(err, (F - A).cwiseAbs().maxCoeff());
-    errRate = std::max(errRate, (Fdot - (A - Mat3::Identity())).cwiseAbs().maxCoeff());
-  }
-  EXPECT_LT(err, 1e-12);
-  EXPECT_LT(errRate, 1e-12);
 }
 
 // Requirement: the mechanics step's rate of deformation, the chord (F(x^{n+1}) - F(x^n)) / dt

@@ -4,6 +4,7 @@
 // relies on; the reference is the exact gradient of the affine map.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <random>
 
 #include "framework/body.hpp"
@@ -12,10 +13,18 @@
 using namespace tlsph;
 
 namespace {
-Body makeBody(const std::string& geometryYaml, double spacing, double ratio, KernelType kernel) {
+// jitter > 0: every lattice point moved by up to jitter x spacing per direction (an irregular
+// cloud, as from a particle file).
+Body makeBody(const std::string& geometryYaml, double spacing, double ratio, KernelType kernel,
+              double jitter = 0.0) {
   auto geo = GeometryRegistry::instance().create(Input::loadString(geometryYaml));
   Input mat = Input::loadString("name: m\ndensity: 1000\n").validated(Body::materialSchema());
-  Body b("b", geo->fill(spacing), spacing, ratio, kernel, mat, 293.15);
+  ParticleCloud cloud = geo->fill(spacing);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-jitter * spacing, jitter * spacing);
+  if (jitter > 0.0)
+    for (Vec3& X : cloud.X) X += Vec3(u(rng), u(rng), u(rng));
+  Body b("b", std::move(cloud), spacing, ratio, kernel, mat, 293.15);
   b.buildReference();
   return b;
 }
@@ -48,6 +57,56 @@ TEST(PatchTest, AffineMapGivesExactGradientInCylinderWithCubicSpline) {
   Body b = makeBody("type: cylinder\nradius: 2e-3\nlength: 5e-3\naxis: [1, 1, 0]\n", 0.4e-3, 1.3,
                     KernelType::CubicSpline);
   checkAffine(b, 3);
+}
+
+// The correction holds on an irregular cloud too, whose gradients are stored one per pair.
+TEST(PatchTest, AffineMapGivesExactGradientOnAnIrregularCloud) {
+  Body b = makeBody("type: box\nmin: [0, 0, 0]\nmax: [4e-3, 3e-3, 2e-3]\n", 0.5e-3, 1.5,
+                    KernelType::WendlandC2, 0.15);
+  ASSERT_FALSE(b.gradient().compact());
+  checkAffine(b, 4);
+}
+
+// The two storage forms of the raw gradients (corrected_gradient.hpp): a lattice gets the
+// compact one (a table of at most 256 distinct values and a byte per pair), an irregular cloud
+// the plain one. Either way every pair reads exactly the kernel's gradient at X_i - X_j rounded
+// to single precision, recomputed here from the kernel, through g(k) and through the pair
+// loops' withGradients view alike.
+TEST(CorrectedGradientForms, EveryPairReadsTheKernelGradientInEitherForm) {
+  for (const double jitter : {0.0, 0.15}) {
+    SCOPED_TRACE(jitter > 0.0 ? "irregular cloud" : "lattice");
+    Body b = makeBody("type: cylinder\nradius: 2e-3\nlength: 5e-3\naxis: [1, 1, 0]\n", 0.4e-3,
+                      1.3, KernelType::CubicSpline, jitter);
+    const CorrectedGradient& cg = b.gradient();
+    const NeighbourGraph& graph = b.graph();
+    const auto pairs = static_cast<std::size_t>(graph.numPairs());
+    if (jitter == 0.0) {
+      ASSERT_TRUE(cg.compact());
+      EXPECT_LE(cg.table.size(), CorrectedGradient::kMaxTable);
+      EXPECT_EQ(cg.id.size(), pairs);
+      EXPECT_TRUE(cg.grad.empty());
+      for (std::size_t a = 0; a < cg.table.size(); ++a)
+        for (std::size_t c = a + 1; c < cg.table.size(); ++c)
+          EXPECT_NE(std::memcmp(cg.table[a].data(), cg.table[c].data(), sizeof(GradientVector)),
+                    0) << "table entries " << a << " and " << c << " are equal";
+    } else {
+      ASSERT_FALSE(cg.compact());
+      EXPECT_EQ(cg.grad.size(), pairs);
+      EXPECT_TRUE(cg.table.empty());
+    }
+    std::size_t wrong = 0;
+    cg.withGradients([&](const auto& grad) {
+      for (Index i = 0; i < static_cast<Index>(b.size()); ++i)
+        for (Offset k = graph.begin(i); k < graph.end(i); ++k) {
+          const GradientVector expect =
+              b.kernel().gradient(b.X()[i] - b.X()[graph.neighbours[k]]).cast<float>();
+          const bool same = std::memcmp(grad[k].data(), expect.data(), sizeof expect) == 0 &&
+                            cg.g(k) == expect.cast<Real>();
+          if (!same) ++wrong;
+        }
+    });
+    EXPECT_EQ(wrong, 0u) << "of " << pairs << " directed pairs";
+  }
 }
 
 // The correction matrix of a corner particle is far from the identity (half its neighbourhood
