@@ -127,7 +127,7 @@ CorrectedGradient CorrectedGradient::build(const std::vector<Vec3>& X, const std
         cg.id[k] = static_cast<std::uint8_t>(t);
       }
     if (missing) {
-      cg.id = {};
+      std::vector<std::uint8_t>().swap(cg.id);
       cg.table.clear();
       fits = false;
     }

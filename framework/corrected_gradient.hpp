@@ -18,15 +18,15 @@ namespace tlsph {
 // rounded g_ij.
 using GradientVector = Eigen::Vector3f;
 
-// The raw gradients of a body in one of two forms, read the same way (grad[k] is g_ij of
-// directed pair k):
+// The raw gradients of a body in one of two forms, read the same way through a view (view[k]
+// is g_ij of directed pair k):
 //  - compact: at most 256 distinct values (a lattice-filled body has one per lattice offset
 //    within the support, 56 at h = 1.2 dr), a one-byte index per pair into a table of them;
 //  - plain: one value per pair (a body read from an irregular particle file).
 // The compact form holds the same values bit for bit (a run gives the same answer to the last
 // digit) in 1 byte per pair instead of 12: at 10^6 particles 1.33 KB per particle instead of
-// 1.93, and the pair loops, which slow down once the body outgrows the last-level cache,
-// stream less (bench/README.md, twelfth pass).
+// 1.93, and the two mechanics pair loops read 11 bytes per pair less (whole Taylor runs about
+// 3 % faster; bench/README.md, twelfth pass).
 struct CompactGradients {
   const std::uint8_t* id;
   const GradientVector* table;
@@ -51,8 +51,13 @@ struct CorrectedGradient {
     if (compact()) return f(CompactGradients{id.data(), table.data()});
     return f(PlainGradients{grad.data()});
   }
-  // g_ij of directed pair k, in double precision (outside the hot loops: one test per call).
-  Vec3 g(Offset k) const { return (compact() ? table[id[k]] : grad[k]).cast<Real>(); }
+  // g_ij of directed pair k, in double precision, with one (predictable) test of the form per
+  // call: for set-up code and the loops not written against withGradients (the hourglass form
+  // of the force pass, the conduction operator, whose third pass compiled against the view
+  // rounded differently in the last digit).
+  Vec3 g(Offset k) const {
+    return withGradients([k](const auto& view) { return Vec3(view[k].template cast<Real>()); });
+  }
 
   // Throws SetupError naming the particle, its position and its neighbour count when L_i is
   // singular (fewer neighbours than a 3D gradient needs, or all in one plane).

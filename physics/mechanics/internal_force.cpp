@@ -68,7 +68,8 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
     std::fill(fv + r0, fv + reach_[t] + 1, Vec4Slot{});
     Real* __restrict coef = rowCoefficients_[t].data();
     // Raw pointers: through the vectors' references the compiler reloads their data pointers
-    // after every store to the accumulators.
+    // after every store to the accumulators. (The gradients come through withGradients' view
+    // below, whose pointers are locals of the loop.)
     const Vec3* __restrict x = s.x.data();
     const Mat3* __restrict B = s.B.data();
     const Index* __restrict nb = graph.neighbours.data();

@@ -5,7 +5,6 @@
 
 #include <functional>
 #include <memory>
-#include <random>
 #include <string>
 
 #include "framework/body.hpp"
@@ -13,6 +12,7 @@
 #include "framework/scene.hpp"
 #include "framework/tool.hpp"
 #include "physics/mechanics/mechanics_module.hpp"
+#include "unit/test_jitter.hpp"
 
 namespace tlsph::testing {
 
@@ -35,20 +35,15 @@ inline std::string armcoIron() {
          "  melt_temperature: 1811.0}\n";
 }
 
-// jitter > 0 moves every lattice point by up to jitter x spacing in each direction (seeded): an
-// irregular cloud, as read from a particle file, whose kernel gradients are all distinct (the
-// plain form of CorrectedGradient, where a lattice gets the compact one).
+// jitter > 0 moves every lattice point by up to jitter x spacing in each direction
+// (test_jitter.hpp): an irregular cloud, with the plain form of the stored gradients.
 inline std::unique_ptr<Body> makeBody(const std::string& name, const std::string& geometry,
                                       Real spacing, const std::string& material,
                                       Real smoothingRatio = 1.2, Real T0 = 293.0,
                                       Real jitter = 0.0) {
   auto shape = GeometryRegistry::instance().create(yaml(geometry, name + ".geometry"));
   ParticleCloud cloud = shape->fill(spacing);
-  if (jitter > 0.0) {
-    std::mt19937 gen(11);
-    std::uniform_real_distribution<Real> u(-jitter * spacing, jitter * spacing);
-    for (Vec3& X : cloud.X) X += Vec3(u(gen), u(gen), u(gen));
-  }
+  if (jitter > 0.0) testing::jitter(cloud, jitter * spacing, 11);
   Input mat = yaml(material, name + ".material").validated(Body::materialSchema());
   auto body = std::make_unique<Body>(name, std::move(cloud), spacing, smoothingRatio,
                                      KernelType::WendlandC2, mat, T0);

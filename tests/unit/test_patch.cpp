@@ -4,26 +4,26 @@
 // relies on; the reference is the exact gradient of the affine map.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstring>
 #include <random>
+#include <set>
 
 #include "framework/body.hpp"
 #include "framework/geometry.hpp"
+#include "unit/test_jitter.hpp"
 
 using namespace tlsph;
 
 namespace {
 // jitter > 0: every lattice point moved by up to jitter x spacing per direction (an irregular
-// cloud, as from a particle file).
+// cloud, as from a particle file: test_jitter.hpp).
 Body makeBody(const std::string& geometryYaml, double spacing, double ratio, KernelType kernel,
               double jitter = 0.0) {
   auto geo = GeometryRegistry::instance().create(Input::loadString(geometryYaml));
   Input mat = Input::loadString("name: m\ndensity: 1000\n").validated(Body::materialSchema());
   ParticleCloud cloud = geo->fill(spacing);
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> u(-jitter * spacing, jitter * spacing);
-  if (jitter > 0.0)
-    for (Vec3& X : cloud.X) X += Vec3(u(rng), u(rng), u(rng));
+  if (jitter > 0.0) tlsph::testing::jitter(cloud, jitter * spacing, 5);
   Body b("b", std::move(cloud), spacing, ratio, kernel, mat, 293.15);
   b.buildReference();
   return b;
@@ -69,9 +69,10 @@ TEST(PatchTest, AffineMapGivesExactGradientOnAnIrregularCloud) {
 
 // The two storage forms of the raw gradients (corrected_gradient.hpp): a lattice gets the
 // compact one (a table of at most 256 distinct values and a byte per pair), an irregular cloud
-// the plain one. Either way every pair reads exactly the kernel's gradient at X_i - X_j rounded
-// to single precision, recomputed here from the kernel, through g(k) and through the pair
-// loops' withGradients view alike.
+// the plain one. Either way every pair reads the kernel's gradient at X_i - X_j rounded to
+// single precision, recomputed here from the kernel (to one float ulp: this inlined copy may
+// contract differently from the build's), and g(k) and the pair loops' withGradients view read
+// the same bits. The table holds exactly the distinct values the pairs read.
 TEST(CorrectedGradientForms, EveryPairReadsTheKernelGradientInEitherForm) {
   for (const double jitter : {0.0, 0.15}) {
     SCOPED_TRACE(jitter > 0.0 ? "irregular cloud" : "lattice");
@@ -82,30 +83,32 @@ TEST(CorrectedGradientForms, EveryPairReadsTheKernelGradientInEitherForm) {
     const auto pairs = static_cast<std::size_t>(graph.numPairs());
     if (jitter == 0.0) {
       ASSERT_TRUE(cg.compact());
-      EXPECT_LE(cg.table.size(), CorrectedGradient::kMaxTable);
       EXPECT_EQ(cg.id.size(), pairs);
       EXPECT_TRUE(cg.grad.empty());
-      for (std::size_t a = 0; a < cg.table.size(); ++a)
-        for (std::size_t c = a + 1; c < cg.table.size(); ++c)
-          EXPECT_NE(std::memcmp(cg.table[a].data(), cg.table[c].data(), sizeof(GradientVector)),
-                    0) << "table entries " << a << " and " << c << " are equal";
     } else {
       ASSERT_FALSE(cg.compact());
       EXPECT_EQ(cg.grad.size(), pairs);
       EXPECT_TRUE(cg.table.empty());
     }
-    std::size_t wrong = 0;
-    cg.withGradients([&](const auto& grad) {
+    std::size_t wrong = 0, unlike = 0;
+    std::set<std::array<std::uint32_t, 3>> distinct;
+    cg.withGradients([&](const auto& view) {
       for (Index i = 0; i < static_cast<Index>(b.size()); ++i)
         for (Offset k = graph.begin(i); k < graph.end(i); ++k) {
-          const GradientVector expect =
-              b.kernel().gradient(b.X()[i] - b.X()[graph.neighbours[k]]).cast<float>();
-          const bool same = std::memcmp(grad[k].data(), expect.data(), sizeof expect) == 0 &&
-                            cg.g(k) == expect.cast<Real>();
-          if (!same) ++wrong;
+          const Vec3 expect =
+              b.kernel().gradient(b.X()[i] - b.X()[graph.neighbours[k]]).cast<float>().cast<Real>();
+          const Vec3 stored = view[k].template cast<Real>();
+          if ((stored - expect).cwiseAbs().maxCoeff() > 0x1p-23 * expect.cwiseAbs().maxCoeff())
+            ++wrong;
+          if (!(cg.g(k) == stored)) ++unlike;
+          std::array<std::uint32_t, 3> bits;
+          std::memcpy(bits.data(), view[k].data(), sizeof bits);
+          distinct.insert(bits);
         }
     });
     EXPECT_EQ(wrong, 0u) << "of " << pairs << " directed pairs";
+    EXPECT_EQ(unlike, 0u);
+    if (cg.compact()) EXPECT_EQ(distinct.size(), cg.table.size());
   }
 }
 
