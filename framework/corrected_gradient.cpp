@@ -44,11 +44,8 @@ class GradientDictionary {
     used_[s] = 1, keys_[s] = key, values_[s] = static_cast<std::uint8_t>(size_++);
     return true;
   }
-  // The rank of key, or -1 if it was never inserted.
-  int find(const GradientKey& key) const {
-    const std::size_t s = slot(key);
-    return used_[s] ? values_[s] : -1;
-  }
+  // The rank of a key that was inserted.
+  std::uint8_t rank(const GradientKey& key) const { return values_[slot(key)]; }
   std::vector<GradientKey> keys() const {
     std::vector<GradientKey> out;
     for (std::size_t s = 0; s < kSlots; ++s)
@@ -106,9 +103,8 @@ CorrectedGradient CorrectedGradient::build(const std::vector<Vec3>& X, const std
   std::sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
   fits = fits && keys.size() <= kMaxTable && graph.numPairs() > 0;
-  // Pass 2: the pairs' indices into the table (compact), or their values (plain). A value
-  // pass 1 did not see (it cannot: the same out-of-line call) would make it fall back to the
-  // plain form rather than store a wrong index.
+  // Pass 2: the pairs' indices into the table (compact), or their values (plain). Every value
+  // is in the table: pass 1 saw each pair's value through the same out-of-line call.
   if (fits) {
     GradientDictionary index;
     for (const GradientKey& key : keys) {
@@ -118,21 +114,11 @@ CorrectedGradient CorrectedGradient::build(const std::vector<Vec3>& X, const std
       cg.table.push_back(g);
     }
     cg.id.resize(graph.numPairs());
-    bool missing = false;
-#pragma omp parallel for schedule(static) reduction(|| : missing)
+#pragma omp parallel for schedule(static)
     for (Index i = 0; i < n; ++i)
-      for (Offset k = graph.begin(i); k < graph.end(i); ++k) {
-        const int t = index.find(keyOf(rawGradient(i, k)));
-        missing = missing || t < 0;
-        cg.id[k] = static_cast<std::uint8_t>(t);
-      }
-    if (missing) {
-      std::vector<std::uint8_t>().swap(cg.id);
-      cg.table.clear();
-      fits = false;
-    }
-  }
-  if (!fits) {
+      for (Offset k = graph.begin(i); k < graph.end(i); ++k)
+        cg.id[k] = index.rank(keyOf(rawGradient(i, k)));
+  } else {
     cg.grad.resize(graph.numPairs());
 #pragma omp parallel for schedule(static)
     for (Index i = 0; i < n; ++i)
