@@ -27,20 +27,27 @@ using GradientVector = Eigen::Vector3f;
 // digit) in 1 byte per pair instead of 12: at 10^6 particles 1.33 KB per particle instead of
 // 1.93, and the two mechanics pair loops read 11 bytes per pair less (whole Taylor runs about
 // 3 % faster; bench/README.md, twelfth pass).
+// component(k, c) is g_ij[c] in double precision. The compact form reads it from a double
+// copy of its table, so that the AVX2 pair loops broadcast it straight from memory (a load
+// only) instead of converting a float first (two more instructions per component and pair).
 struct CompactGradients {
   const std::uint8_t* id;
   const GradientVector* table;
+  const Real* wide;  // table in double precision, 4 per entry (x, y, z, 0)
   const GradientVector& operator[](Offset k) const { return table[id[k]]; }
+  Real component(Offset k, int c) const { return wide[4 * std::size_t{id[k]} + c]; }
 };
 struct PlainGradients {
   const GradientVector* grad;
   const GradientVector& operator[](Offset k) const { return grad[k]; }
+  Real component(Offset k, int c) const { return grad[k][c]; }
 };
 
 struct CorrectedGradient {
   static constexpr std::size_t kMaxTable = 256;  // distinct values of the compact form
   std::vector<std::uint8_t> id;       // compact form: per directed pair, into table
   std::vector<GradientVector> table;  // compact form: the distinct raw gradients
+  std::vector<Real> wide;             // compact form: table in double precision (see above)
   std::vector<GradientVector> grad;   // plain form: raw g_ij = grad_{X_i} W(|X_i - X_j|)
   std::vector<Mat3> Linv;             // L_i^{-1}, one per particle
 
@@ -48,7 +55,7 @@ struct CorrectedGradient {
   // f(grads) with the form this body has: the pair loops are written once, for either.
   template <class F>
   decltype(auto) withGradients(F&& f) const {
-    if (compact()) return f(CompactGradients{id.data(), table.data()});
+    if (compact()) return f(CompactGradients{id.data(), table.data(), wide.data()});
     return f(PlainGradients{grad.data()});
   }
   // g_ij of directed pair k, in double precision, with one (predictable) test of the form per

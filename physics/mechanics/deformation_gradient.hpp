@@ -28,8 +28,9 @@ class DeformationGradient {
     Mat3 A;
     const CorrectedGradient& cg = *cg_;
     const Real* V = V_->data();
-    // Column c of A is sum_j (x_j - x_i) V_j g_ij[c]: three FMAs of 3-vectors per pair, where
-    // Eigen's scalar code takes nine. Alternate pairs go to two sets of accumulators, so that
+    // Column c of A is sum_j [(x_j - x_i) V_j] g_ij[c]: the bracket once per pair, then three
+    // FMAs of 3-vectors with g_ij[c] broadcast from memory (CompactGradients::component),
+    // where Eigen's scalar code takes nine. Alternate pairs go to two sets of accumulators, so that
     // six FMA chains are in flight instead of three (an FMA's latency is four cycles).
     // The gradients' form (corrected_gradient.hpp) is chosen once per particle, not per pair.
     cg.withGradients([&](const auto& grad) {
@@ -37,11 +38,11 @@ class DeformationGradient {
       __m256d a0 = _mm256_setzero_pd(), a1 = a0, a2 = a0, b0 = a0, b1 = a0, b2 = a0;
       auto add = [&](Offset k, __m256d& c0, __m256d& c1, __m256d& c2) {
         const Index j = graph.neighbours[k];
-        const GradientVector& g = grad[k];
-        const __m256d dx = _mm256_sub_pd(simd::load3(x[j].data()), xi);
-        c0 = simd::fma(dx, _mm256_set1_pd(V[j] * g[0]), c0);
-        c1 = simd::fma(dx, _mm256_set1_pd(V[j] * g[1]), c1);
-        c2 = simd::fma(dx, _mm256_set1_pd(V[j] * g[2]), c2);
+        const __m256d dx = _mm256_mul_pd(_mm256_sub_pd(simd::load3(x[j].data()), xi),
+                                         _mm256_set1_pd(V[j]));
+        c0 = simd::fma(dx, _mm256_set1_pd(grad.component(k, 0)), c0);
+        c1 = simd::fma(dx, _mm256_set1_pd(grad.component(k, 1)), c1);
+        c2 = simd::fma(dx, _mm256_set1_pd(grad.component(k, 2)), c2);
       };
       const Offset end = graph.end(i);
       Offset k = graph.begin(i);

@@ -137,7 +137,6 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
         __m256d si = _mm256_setzero_pd(), ai = si;
         for (k = k0; k < k1; ++k) {
           const Index j = nb[k];
-          const float* g = grad[k].data();
           const Real* Bj = B[j].data();
           const __m256d Vj = _mm256_set1_pd(Vp[j]);
           // Columns 0 and 1 of B_j by plain loads, whose lane 3 is the next column's first entry
@@ -146,9 +145,10 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
           const __m256d m0 = simd::fma(Vi, _mm256_loadu_pd(Bj), _mm256_mul_pd(Vj, bi0));
           const __m256d m1 = simd::fma(Vi, _mm256_loadu_pd(Bj + 3), _mm256_mul_pd(Vj, bi1));
           const __m256d m2 = simd::fma(Vi, simd::load3(Bj + 6), _mm256_mul_pd(Vj, bi2));
-          const __m256d f = simd::fma(m2, _mm256_set1_pd(g[2]),
-                                      simd::fma(m1, _mm256_set1_pd(g[1]),
-                                                _mm256_mul_pd(m0, _mm256_set1_pd(g[0]))));
+          const __m256d f =
+              simd::fma(m2, _mm256_set1_pd(grad.component(k, 2)),
+                        simd::fma(m1, _mm256_set1_pd(grad.component(k, 1)),
+                                  _mm256_mul_pd(m0, _mm256_set1_pd(grad.component(k, 0)))));
           si = _mm256_add_pd(si, f);
           subtract(fs[j], f);
           const __m256d a = _mm256_mul_pd(_mm256_set1_pd(coef[k - k0]),

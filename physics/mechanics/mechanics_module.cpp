@@ -344,11 +344,32 @@ Real MechanicsModule::stableStep(const Scene&) const {
     {
       Real myLowest = std::numeric_limits<Real>::infinity();
       Index myArg = 0;
+      // Four particles per instruction (the bound's square roots and divisions are most of
+      // its cost), a last partial block one by one. F, c and v are finite here: checkState
+      // stops the run at the step that makes any of them otherwise (vector min/max order
+      // NaNs differently from std::min/max).
+      const Index blocks = (n + 3) / 4;
 #pragma omp for schedule(static) nowait
-      for (Index i = 0; i < n; ++i) {
-        const Real lb = bound(i);
-        lbs[i] = lb;
-        if (lb < myLowest) myLowest = lb, myArg = i;
+      for (Index blk = 0; blk < blocks; ++blk) {
+        const Index i0 = 4 * blk, i1 = std::min(i0 + 4, n);
+#if TLSPH_SIMD
+        if (i1 == i0 + 4) {
+          const Mat3* Fp[4] = {&F[i0], &F[i0 + 1], &F[i0 + 2], &F[i0 + 3]};
+          auto lane = [&](int c) {
+            return Lanes4(_mm256_set_pd(v[i0 + 3][c], v[i0 + 2][c], v[i0 + 1][c], v[i0][c]));
+          };
+          const Lanes4 vx = lane(0), vy = lane(1), vz = lane(2);
+          const Lanes4 speed = sqrt(vx * vx + vy * vy + vz * vz);
+          const Lanes4 c = initialized_ ? load4(&b.c[i0]) : Lanes4(c0);
+          store4(lbs + i0, Lanes4(h) / (c + speed) * sqrt(smallestStretchBound(gather(Fp))));
+        } else {
+          for (Index i = i0; i < i1; ++i) lbs[i] = bound(i);
+        }
+#else
+        for (Index i = i0; i < i1; ++i) lbs[i] = bound(i);
+#endif
+        for (Index i = i0; i < i1; ++i)
+          if (lbs[i] < myLowest) myLowest = lbs[i], myArg = i;
       }
 #pragma omp critical
       if (myLowest < lowest || (myLowest == lowest && myArg < arg)) lowest = myLowest, arg = myArg;

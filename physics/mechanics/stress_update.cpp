@@ -74,16 +74,31 @@ Real smallestStretch(const Mat3& F) {
   return std::sqrt(std::max(es.eigenvalues()(0), 0.0));
 }
 
-Real smallestStretchBound(const Mat3& F) {
-  const Mat3 C = F.transpose() * F;
-  const Real tr = C.trace(), J = F.determinant();
-  Real gershgorin = std::numeric_limits<Real>::infinity();
-  for (int r = 0; r < 3; ++r)
-    gershgorin = std::min(gershgorin, C(r, r) - std::abs(C(r, (r + 1) % 3)) -
-                                          std::abs(C(r, (r + 2) % 3)));
-  const Real amgm = tr > 0.0 ? 2.0 * std::abs(J) / tr : 0.0;  // tr C = |F|^2
-  return std::max(amgm, std::sqrt(std::max(gershgorin, 0.0)));
+namespace {
+// smallestStretchBound for one particle (S = Real) or four (S = Lanes4, the stable step's
+// first pass): the same operations in either.
+template <class S>
+S stretchBound(const M3<S>& F) {
+  using std::abs;
+  using std::max;
+  using std::min;
+  using std::sqrt;
+  const M3<S> C = F.transpose() * F;
+  const S tr = C(0, 0) + C(1, 1) + C(2, 2);  // = |F|^2
+  const S J = F.col(0).dot(F.col(1).cross(F.col(2)));
+  S gershgorin = C(0, 0) - abs(C(0, 1)) - abs(C(0, 2));
+  gershgorin = min(gershgorin, C(1, 1) - abs(C(1, 2)) - abs(C(1, 0)));
+  gershgorin = min(gershgorin, C(2, 2) - abs(C(2, 0)) - abs(C(2, 1)));
+  // tr C > 0 unless F = 0, where J = 0 too: the floor only keeps 0 / 0 out.
+  const S amgm = S(2.0) * abs(J) / max(tr, S(std::numeric_limits<Real>::min()));
+  return max(amgm, sqrt(max(gershgorin, S(0.0))));
 }
+}  // namespace
+
+Real smallestStretchBound(const Mat3& F) { return stretchBound<Real>(F); }
+#if TLSPH_SIMD
+Lanes4 smallestStretchBound(const Mat3x4& F) { return stretchBound<Lanes4>(F); }
+#endif
 
 constexpr Real kReturnTolerance = 1e-3;  // the converged Newton step, relative to dep
 

@@ -4,7 +4,7 @@
 // (incrementally objective: a rigid rotation rotates the stress exactly), pressure from the
 // equation of state of the (mechanical) volume ratio, J2 radial return against
 // sigma_y(ep, epdot, T), and the first Piola-Kirchhoff stress P = J sigma F^{-T}.
-#include "framework/simd.hpp"
+#include "framework/lanes.hpp"  // also framework/simd.hpp
 #include "physics/mechanics/mechanical_material.hpp"
 
 namespace tlsph {
@@ -55,6 +55,10 @@ Real smallestStretch(const Mat3& F);
 //    for a C that is diagonal in the reference axes: an undeformed particle, or one stretched
 //    along the axes of the lattice, where the first bound gives only 2/3 of the stretch.
 Real smallestStretchBound(const Mat3& F);
+#if TLSPH_SIMD
+// The same for four particles per instruction (lane k from F's lane k).
+Lanes4 smallestStretchBound(const Mat3x4& F);
+#endif
 
 class StressUpdate {
  public:

@@ -232,5 +232,32 @@ TEST(MechanicsKinematics, StretchBoundIsALowerBoundExactOnAxes) {
   }
 }
 
+#if TLSPH_SIMD
+// Requirement: the four-lane bound the stable step's first pass uses is the scalar bound of
+// each lane (so the properties above hold for it), up to FMA contraction. Reference: the
+// scalar smallestStretchBound of the same matrices, and smallestStretch as above.
+TEST(MechanicsKinematics, FourLaneStretchBoundIsTheScalarBoundOfEachLane) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<Real> u(-1.0, 1.0);
+  for (int k = 0; k < 500; ++k) {
+    Mat3 F[4];
+    const Mat3* Fp[4];
+    for (int l = 0; l < 4; ++l) {
+      Mat3 A;
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) A(r, c) = u(rng);
+      F[l] = Mat3::Identity() + (l % 2 ? 1.5 : 0.3) * A;
+      Fp[l] = &F[l];
+    }
+    alignas(32) double lanes[4];
+    store4(lanes, smallestStretchBound(gather(Fp)));
+    for (int l = 0; l < 4; ++l) {
+      EXPECT_NEAR(lanes[l], smallestStretchBound(F[l]), 1e-14) << F[l];
+      EXPECT_LE(lanes[l], smallestStretch(F[l]) * (1.0 + 1e-8) + 1e-15) << F[l];
+    }
+  }
+}
+#endif
+
 }  // namespace
 }  // namespace tlsph
