@@ -277,29 +277,36 @@ void MechanicsModule::initialize(Scene& scene) {
   energy_.updateMaxInput();
 }
 
-void MechanicsModule::computeForces(BodyState& b, const Scene& scene, Real dt) {
+void MechanicsModule::pairAndContactForces(BodyState& b, const Scene& scene, Real dt) {
   const Body& body = *b.body;
   b.internal.compute(body, ForceState{body.x(), *b.v, *b.F, b.B, b.mass, b.c, b.rho, b.hourglassModulus}, b.forces);
   b.contact.compute(scene.tools, body.x(), *b.v, b.mass, dt, b.contactForce, b.toolSum.data(),
                     *b.frictionPower);
-  const std::size_t n = body.size();
-  Real norm = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : norm)
-  for (std::size_t i = 0; i < n; ++i) {
-    b.total[i] = b.forces.total[i] + b.contactForce[i];
-    const std::uint8_t mask = b.constraints.empty() ? 0 : b.constraints.mask(i);
-    for (int c = 0; c < 3; ++c)
-      if (!(mask & (1u << c))) norm += b.total[i][c] * b.total[i][c] / b.mass[i];
-  }
-  b.forceNorm = norm;
 }
 
-void MechanicsModule::kick(BodyState& b, Real halfDt) {
-  std::vector<Vec3>& v = *b.v;
-  const std::size_t n = v.size();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) v[i] += (halfDt / b.mass[i]) * b.total[i];
-  b.constraints.apply(v);
+namespace {
+// total_i = internal + contact force of particle i, and its term of the force norm
+// sum f^2 / m over the free components (the integration defect's measure).
+Real totalForce(std::vector<Vec3>& total, const ParticleForces& forces,
+                const std::vector<Vec3>& contact, const std::vector<Real>& mass,
+                const VelocityConstraints& constraints, std::size_t i) {
+  const Vec3 f = forces.total[i] + contact[i];
+  total[i] = f;
+  const std::uint8_t mask = constraints.empty() ? 0 : constraints.mask(static_cast<Index>(i));
+  Real norm = 0.0;
+  for (int c = 0; c < 3; ++c)
+    if (!(mask & (1u << c))) norm += f[c] * f[c] / mass[i];
+  return norm;
+}
+}  // namespace
+
+void MechanicsModule::computeForces(BodyState& b, const Scene& scene, Real dt) {
+  pairAndContactForces(b, scene, dt);
+  Real norm = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : norm)
+  for (std::size_t i = 0; i < b.total.size(); ++i)
+    norm += totalForce(b.total, b.forces, b.contactForce, b.mass, b.constraints, i);
+  b.forceNorm = norm;
 }
 
 // The relative slack of the stable step's two-pass minimum (see stableStep).
@@ -389,41 +396,50 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
   if (!initialized_) initialize(scene);
   const SectionTimer::Scope timedAdvance(phases_, advanceSlot_);
   const Real half = 0.5 * dt;
-  // Half of the trapezoidal work of the forces f^n over this step, with v^{n+1/2}.
-  auto powers = [](const BodyState& b, Real& hg, Real& av, Real& con) {
-    const std::vector<Vec3>& v = *b.v;
-    const std::size_t n = v.size();
-    const bool hourglass = b.internal.hourglass().active();  // else its forces are all zero
-    Real a = 0.0, c = 0.0, d = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : a, c, d)
-    for (std::size_t i = 0; i < n; ++i) {
-      if (hourglass) a += v[i].dot(b.forces.hourglass[i]);
-      c += v[i].dot(b.forces.viscous[i]);
-      d += v[i].dot(b.contactForce[i]);
-    }
-    hg = a;
-    av = c;
-    con = d;
+  // The per-particle passes around the stress and force phases run as one loop each (a
+  // libgomp region costs ~3 us here, a pass over the particles' arrays more): kick, the
+  // forces' work, drift before; total force, work, kick and kinetic energy after.
+  // Half of the trapezoidal work of the forces over the step, with v^{n+1/2}: of f^n before
+  // the stress phase, of f^{n+1} after it. Particle i's terms (W).
+  struct Powers {
+    Real hourglass = 0.0, viscous = 0.0, contact = 0.0, reaction = 0.0;
   };
-  auto account = [&](const BodyState& b) {
-    Real hg, av, con;
-    powers(b, hg, av, con);
-    energy_.hourglass -= half * hg;
-    energy_.viscous -= half * av;
-    energy_.contact -= half * con;
-    energy_.bcWork += half * b.constraints.reactionPower(*b.v, b.total);
+  auto addPowers = [](const BodyState& b, std::size_t i, const Vec3& vi, Real& hg, Real& av,
+                      Real& con, Real& rp) {
+    if (b.internal.hourglass().active()) hg += vi.dot(b.forces.hourglass[i]);  // else zero
+    av += vi.dot(b.forces.viscous[i]);
+    con += vi.dot(b.contactForce[i]);
+    if (!b.constraints.empty())
+      rp += b.constraints.reactionPower(static_cast<Index>(i), vi, b.total[i]);
+  };
+  auto account = [&](const Powers& p) {
+    energy_.hourglass -= half * p.hourglass;
+    energy_.viscous -= half * p.viscous;
+    energy_.contact -= half * p.contact;
+    energy_.bcWork += half * p.reaction;
+  };
+  // v_i += dt/2 f_i / m_i, then the prescribed components.
+  auto kicked = [half](const BodyState& b, std::size_t i) {
+    Vec3 vi = (*b.v)[i] + (half / b.mass[i]) * b.total[i];
+    if (!b.constraints.empty()) b.constraints.impose(static_cast<Index>(i), vi);
+    return vi;
   };
 
-  // 1-2. kick, drift.
+  // 1-2. kick, work of f^n, drift.
   for (auto& bp : bodies_) {
     BodyState& b = *bp;
-    kick(b, half);
-    account(b);
     std::vector<Vec3>& x = b.body->x();
-    const std::vector<Vec3>& v = *b.v;
+    std::vector<Vec3>& v = *b.v;
     const std::size_t n = x.size();
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) x[i] += dt * v[i];
+    Real hg = 0.0, av = 0.0, con = 0.0, rp = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : hg, av, con, rp)
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3 vi = kicked(b, i);
+      v[i] = vi;
+      addPowers(b, i, vi, hg, av, con, rp);
+      x[i] += dt * vi;
+    }
+    account(Powers{hg, av, con, rp});
   }
   // The tools are already at t + dt: the coupling manager moves them before the step.
 
@@ -519,18 +535,30 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
   for (auto& tool : scene.tools) tool->force.setZero();
   std::vector<Vec3>& toolNow = toolSumNow_;
   for (auto& s : toolNow) s.setZero();
+  Real ke = 0.0;
   for (auto& bp : bodies_) {
     BodyState& b = *bp;
-    const Real normBefore = b.forceNorm;
     {
       const SectionTimer::Scope timedForces(phases_, forceSlot_);
-      computeForces(b, scene, dt);
+      pairAndContactForces(b, scene, dt);
     }
-    energy_.integrationDefect += dt * dt / 8.0 * (b.forceNorm - normBefore);
-    account(b);
+    std::vector<Vec3>& v = *b.v;
+    const std::size_t n = v.size();
+    Real norm = 0.0, hg = 0.0, av = 0.0, con = 0.0, rp = 0.0, k = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : norm, hg, av, con, rp, k)
+    for (std::size_t i = 0; i < n; ++i) {
+      norm += totalForce(b.total, b.forces, b.contactForce, b.mass, b.constraints, i);
+      addPowers(b, i, v[i], hg, av, con, rp);
+      const Vec3 vi = kicked(b, i);
+      v[i] = vi;
+      k += 0.5 * b.mass[i] * vi.squaredNorm();
+    }
+    energy_.integrationDefect += dt * dt / 8.0 * (norm - b.forceNorm);
+    b.forceNorm = norm;
+    account(Powers{hg, av, con, rp});
     for (std::size_t t = 0; t < scene.tools.size(); ++t)
       toolNow[t] += Vec3(b.toolSum[3 * t], b.toolSum[3 * t + 1], b.toolSum[3 * t + 2]);
-    kick(b, half);
+    ke += k;
   }
   for (std::size_t t = 0; t < scene.tools.size(); ++t) {
     Tool& tool = *scene.tools[t];
@@ -542,16 +570,7 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
     toolSumPrev_[t] = toolNow[t];
   }
 
-  // 6. kinetic energy.
-  Real ke = 0.0;
-  for (auto& bp : bodies_) {
-    const std::vector<Vec3>& v = *bp->v;
-    const std::vector<Real>& m = bp->mass;
-    Real k = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : k)
-    for (std::size_t i = 0; i < v.size(); ++i) k += 0.5 * m[i] * v[i].squaredNorm();
-    ke += k;
-  }
+  // 6. kinetic energy (summed in the kick's loop).
   energy_.kinetic = ke;
   energy_.updateMaxInput();
   lastDt_ = dt;

@@ -76,8 +76,9 @@ class MechanicsModule : public Module {
 
  private:
   struct BodyState;
+  // The internal and contact forces of a body; computeForces adds its total and force norm.
+  void pairAndContactForces(BodyState& b, const Scene& scene, Real dt);
   void computeForces(BodyState& b, const Scene& scene, Real dt);
-  void kick(BodyState& b, Real halfDt);
 
   Real cfl_, hourglassAlpha_;
   bool hourglassTangent_;

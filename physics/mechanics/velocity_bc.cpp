@@ -76,42 +76,8 @@ void VelocityConstraints::add(const Body& body, const Input& e) {
   count_ = constrained_.size();
 }
 
-// Few constrained particles (a die face) run serially without entering a parallel region: an
-// OpenMP region of one thread (an if clause that fails) allocates and frees its team in libgomp
-// on every call, and the time loop allocates nothing (tests/unit/test_time_loop_allocations).
-constexpr std::size_t kParallelConstraints = 4096;
-
 void VelocityConstraints::apply(std::vector<Vec3>& v) const {
-  const std::size_t n = constrained_.size();
-  auto impose = [&](std::size_t a) {
-    const Index i = constrained_[a];
-    for (int c = 0; c < 3; ++c)
-      if (mask_[i] & (1u << c)) v[i][c] = value_[i][c];
-  };
-  if (n <= kParallelConstraints) {
-    for (std::size_t a = 0; a < n; ++a) impose(a);
-    return;
-  }
-#pragma omp parallel for schedule(static)
-  for (std::size_t a = 0; a < n; ++a) impose(a);
-}
-
-Real VelocityConstraints::reactionPower(const std::vector<Vec3>& v,
-                                        const std::vector<Vec3>& force) const {
-  Real p = 0.0;
-  const std::size_t n = constrained_.size();
-  auto power = [&](std::size_t a, Real& sum) {
-    const Index i = constrained_[a];
-    for (int c = 0; c < 3; ++c)
-      if (mask_[i] & (1u << c)) sum -= v[i][c] * force[i][c];
-  };
-  if (n <= kParallelConstraints) {
-    for (std::size_t a = 0; a < n; ++a) power(a, p);
-    return p;
-  }
-#pragma omp parallel for schedule(static) reduction(+ : p)
-  for (std::size_t a = 0; a < n; ++a) power(a, p);
-  return p;
+  for (Index i : constrained_) impose(i, v[i]);
 }
 
 Vec3 VelocityConstraints::reaction(std::size_t e, const std::vector<Vec3>& force) const {

@@ -35,10 +35,22 @@ class VelocityConstraints {
   std::uint8_t mask(Index i) const { return mask_[i]; }
   const Vec3& value(Index i) const { return value_[i]; }
 
-  // Imposes the prescribed components on v.
+  // Imposes the prescribed components on v (once, at set-up: the time loop imposes them per
+  // particle inside its own loops, with impose).
   void apply(std::vector<Vec3>& v) const;
-  // Power of the constraint reaction: sum over constrained components of v_c * (-f_c) (W).
-  Real reactionPower(const std::vector<Vec3>& v, const std::vector<Vec3>& force) const;
+  // The same for particle i alone.
+  void impose(Index i, Vec3& vi) const {
+    for (int c = 0; c < 3; ++c)
+      if (mask_[i] & (1u << c)) vi[c] = value_[i][c];
+  }
+  // Power of the constraint reaction of particle i: the sum over its constrained components of
+  // v_c * (-f_c) (W).
+  Real reactionPower(Index i, const Vec3& vi, const Vec3& fi) const {
+    Real p = 0.0;
+    for (int c = 0; c < 3; ++c)
+      if (mask_[i] & (1u << c)) p -= vi[c] * fi[c];
+    return p;
+  }
 
   // The entries in the order they were added, with their names (the entry's `name`, or
   // <body>_<set>) and reaction forces from the total forces of the step (N; zero on the
