@@ -352,9 +352,10 @@ Real MechanicsModule::stableStep(const Scene&) const {
       Real myLowest = std::numeric_limits<Real>::infinity();
       Index myArg = 0;
       // Four particles per instruction (the bound's square roots and divisions are most of
-      // its cost), a last partial block one by one. F, c and v are finite here: checkState
-      // stops the run at the step that makes any of them otherwise (vector min/max order
-      // NaNs differently from std::min/max).
+      // its cost), a last partial block one by one. The inputs are finite: F follows from the
+      // positions and c from J and the stress, and checkState stops the run at the step that
+      // makes x, v, the stress or J non-finite (or J <= 0). That matters: vector min/max
+      // return their second operand for a NaN, std::min/max their first.
       const Index blocks = (n + 3) / 4;
 #pragma omp for schedule(static) nowait
       for (Index blk = 0; blk < blocks; ++blk) {

@@ -234,8 +234,10 @@ TEST(MechanicsKinematics, StretchBoundIsALowerBoundExactOnAxes) {
 
 #if TLSPH_SIMD
 // Requirement: the four-lane bound the stable step's first pass uses is the scalar bound of
-// each lane (so the properties above hold for it), up to FMA contraction. Reference: the
-// scalar smallestStretchBound of the same matrices, and smallestStretch as above.
+// each lane up to FMA contraction, a lower bound of the smallest stretch, and exact where the
+// scalar one is. References: the scalar smallestStretchBound of the same matrices (the same
+// template: this checks the lanes' gather, operators and order), smallestStretch as above, and
+// the stretches of diagonal matrices.
 TEST(MechanicsKinematics, FourLaneStretchBoundIsTheScalarBoundOfEachLane) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<Real> u(-1.0, 1.0);
@@ -256,6 +258,16 @@ TEST(MechanicsKinematics, FourLaneStretchBoundIsTheScalarBoundOfEachLane) {
       EXPECT_LE(lanes[l], smallestStretch(F[l]) * (1.0 + 1e-8) + 1e-15) << F[l];
     }
   }
+  // Exact on rotated axis-aligned stretches, zero for F = 0 (the floor of tr C) and for a
+  // singular F, in every lane.
+  const Mat3 F[4] = {rotationZ(0.7) * Vec3(1.3, 1.3, 0.2).asDiagonal(),
+                     rotationZ(-0.4) * Vec3(0.5, 2.0, 1.1).asDiagonal(), Mat3::Zero(),
+                     Vec3(1.0, 0.0, 2.0).asDiagonal()};
+  const Real expect[4] = {0.2, 0.5, 0.0, 0.0};
+  const Mat3* Fp[4] = {&F[0], &F[1], &F[2], &F[3]};
+  alignas(32) double lanes[4];
+  store4(lanes, smallestStretchBound(gather(Fp)));
+  for (int l = 0; l < 4; ++l) EXPECT_NEAR(lanes[l], expect[l], 1e-14) << "lane " << l;
 }
 #endif
 

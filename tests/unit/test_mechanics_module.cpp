@@ -192,6 +192,38 @@ TEST(MechanicsModule, StableStepFindsTheMinimumWhenStretchesNearlyCoincide) {
   EXPECT_NEAR(m->stableStep(scene), 0.3 * expect, 1e-14 * expect);
 }
 
+// Requirement: the same exact minimum where the first pass runs four particles per
+// instruction, after initialize() (the sound speeds the module computed): with the minimum in
+// the last, partial block (n % 4 = 2), and in lane 2 of a full block whose particle alone
+// moves fast, so that a bound computed with a neighbour's speed would drop it from the
+// candidates (particle 40, at rest, then has the smallest step). Reference: the exact step of
+// every particle.
+TEST(MechanicsModule, StableStepIsTheExactMinimumInEveryLaneAndThePartialBlock) {
+  Scene scene;
+  scene.bodies.push_back(makeBody(
+      "blk", "{type: box, min: [0, 0, 0], max: [0.0035, 0.003, 0.0025]}", 0.0005, elasticSteel()));
+  Body& b = *scene.bodies[0];
+  const Index n = static_cast<Index>(b.size());
+  ASSERT_EQ(n % 4, 2) << n;
+  auto m = makeMechanics(scene, "{cfl: 0.3}");
+  m->initialize(scene);
+  auto& F = b.fields.require<Mat3>("deformation_gradient", "test");
+  const Real c0 = std::sqrt((200e9 * 0.7 / (1.3 * 0.4)) / 7850.0);  // (lambda + 2 mu) / rho
+  for (const Index target : {n - 1, Index{102}}) {
+    SCOPED_TRACE(target);
+    for (Index i = 0; i < n; ++i) F[i] = Mat3::Identity(), velocity(b, i).setZero();
+    F[40] = Vec3(1.0, 1.0, 0.4).asDiagonal();
+    F[target] = Vec3(1.0, 0.5, 1.0).asDiagonal();
+    velocity(b, target) = Vec3(0.0, 0.0, -3000.0);
+    Real expect = std::numeric_limits<Real>::infinity();
+    for (Index i = 0; i < n; ++i)
+      expect = std::min(expect, b.h() * std::sqrt(smallestStretch(F[i])) /
+                                    (c0 + velocity(b, i).norm()));
+    EXPECT_NEAR(expect, b.h() * std::sqrt(0.5) / (c0 + 3000.0), 1e-9 * expect);
+    EXPECT_NEAR(m->stableStep(scene), 0.3 * expect, 1e-12 * expect);
+  }
+}
+
 // Requirement: a body the module does not act on keeps no mechanics fields.
 TEST(MechanicsModule, BodiesSelection) {
   Scene scene = blockScene();

@@ -71,8 +71,9 @@ TEST(PatchTest, AffineMapGivesExactGradientOnAnIrregularCloud) {
 // compact one (a table of at most 256 distinct values and a byte per pair), an irregular cloud
 // the plain one. Either way every pair reads the kernel's gradient at X_i - X_j rounded to
 // single precision, recomputed here from the kernel (to one float ulp: this inlined copy may
-// contract differently from the build's), and g(k) and the pair loops' withGradients view read
-// the same bits. The table holds exactly the distinct values the pairs read.
+// contract differently from the build's), and g(k), the view and its component() (the compact
+// form's double copy of the table) read the same bits. The table holds exactly the distinct
+// values the pairs read.
 TEST(CorrectedGradientForms, EveryPairReadsTheKernelGradientInEitherForm) {
   for (const double jitter : {0.0, 0.15}) {
     SCOPED_TRACE(jitter > 0.0 ? "irregular cloud" : "lattice");
@@ -101,6 +102,8 @@ TEST(CorrectedGradientForms, EveryPairReadsTheKernelGradientInEitherForm) {
           if ((stored - expect).cwiseAbs().maxCoeff() > 0x1p-23 * expect.cwiseAbs().maxCoeff())
             ++wrong;
           if (!(cg.g(k) == stored)) ++unlike;
+          for (int c = 0; c < 3; ++c)  // what the AVX2 pair loops broadcast
+            if (view.component(k, c) != stored[c]) ++unlike;
           std::array<std::uint32_t, 3> bits;
           std::memcpy(bits.data(), view[k].data(), sizeof bits);
           distinct.insert(bits);
