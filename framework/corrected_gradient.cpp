@@ -111,8 +111,7 @@ CorrectedGradient CorrectedGradient::build(const std::vector<Vec3>& X, const std
       index.insert(key);
       GradientVector g;
       std::memcpy(g.data(), key.data(), sizeof key);
-      cg.table.push_back(g);
-      cg.wide.insert(cg.wide.end(), {g[0], g[1], g[2], 0.0});
+      cg.table.push_back({g[0], g[1], g[2], 0.0});
     }
     cg.id.resize(graph.numPairs());
 #pragma omp parallel for schedule(static)

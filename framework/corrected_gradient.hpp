@@ -3,6 +3,7 @@
 // §1): L_i = sum_j V_j g_ij (X_j - X_i)^T and gt_ij = L_i^{-1} g_ij, so that
 // sum_j V_j (X_j - X_i) gt_ij^T = I and any linear field is differentiated exactly, at free
 // surfaces too.
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -27,15 +28,20 @@ using GradientVector = Eigen::Vector3f;
 // digit) in 1 byte per pair instead of 12: at 10^6 particles 1.33 KB per particle instead of
 // 1.93, and the two mechanics pair loops read 11 bytes per pair less (whole Taylor runs about
 // 3 % faster; bench/README.md, twelfth pass).
-// component(k, c) is g_ij[c] in double precision. The compact form reads it from a double
-// copy of its table, so that the AVX2 pair loops broadcast it straight from memory (a load
-// only) instead of converting a float first (two more instructions per component and pair).
+// component(k, c) is g_ij[c] in double precision. The compact form keeps its table in double
+// precision (the floats, exactly), so that the AVX2 pair loops broadcast a component straight
+// from memory (a load only) instead of converting a float first (two more instructions per
+// component and pair); view[k] gives the float back.
+using GradientEntry = std::array<Real, 4>;  // x, y, z, 0
 struct CompactGradients {
   const std::uint8_t* id;
-  const GradientVector* table;
-  const Real* wide;  // table in double precision, 4 per entry (x, y, z, 0)
-  const GradientVector& operator[](Offset k) const { return table[id[k]]; }
-  Real component(Offset k, int c) const { return wide[4 * std::size_t{id[k]} + c]; }
+  const GradientEntry* table;
+  GradientVector operator[](Offset k) const {
+    const GradientEntry& t = table[id[k]];
+    return GradientVector(static_cast<float>(t[0]), static_cast<float>(t[1]),
+                          static_cast<float>(t[2]));
+  }
+  Real component(Offset k, int c) const { return table[id[k]][c]; }
 };
 struct PlainGradients {
   const GradientVector* grad;
@@ -46,8 +52,7 @@ struct PlainGradients {
 struct CorrectedGradient {
   static constexpr std::size_t kMaxTable = 256;  // distinct values of the compact form
   std::vector<std::uint8_t> id;       // compact form: per directed pair, into table
-  std::vector<GradientVector> table;  // compact form: the distinct raw gradients
-  std::vector<Real> wide;             // compact form: table in double precision (see above)
+  std::vector<GradientEntry> table;   // compact form: the distinct raw gradients (see above)
   std::vector<GradientVector> grad;   // plain form: raw g_ij = grad_{X_i} W(|X_i - X_j|)
   std::vector<Mat3> Linv;             // L_i^{-1}, one per particle
 
@@ -55,7 +60,7 @@ struct CorrectedGradient {
   // f(grads) with the form this body has: the pair loops are written once, for either.
   template <class F>
   decltype(auto) withGradients(F&& f) const {
-    if (compact()) return f(CompactGradients{id.data(), table.data(), wide.data()});
+    if (compact()) return f(CompactGradients{id.data(), table.data()});
     return f(PlainGradients{grad.data()});
   }
   // g_ij of directed pair k, in double precision, with one (predictable) test of the form per
@@ -63,7 +68,9 @@ struct CorrectedGradient {
   // of the force pass, the conduction operator, whose third pass compiled against the view
   // rounded differently in the last digit).
   Vec3 g(Offset k) const {
-    return withGradients([k](const auto& view) { return Vec3(view[k].template cast<Real>()); });
+    return withGradients([k](const auto& view) {
+      return Vec3(view.component(k, 0), view.component(k, 1), view.component(k, 2));
+    });
   }
 
   // Throws SetupError naming the particle, its position and its neighbour count when L_i is

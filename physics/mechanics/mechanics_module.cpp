@@ -402,9 +402,6 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
   // forces' work, drift before; total force, work, kick and kinetic energy after.
   // Half of the trapezoidal work of the forces over the step, with v^{n+1/2}: of f^n before
   // the stress phase, of f^{n+1} after it. Particle i's terms (W).
-  struct Powers {
-    Real hourglass = 0.0, viscous = 0.0, contact = 0.0, reaction = 0.0;
-  };
   auto addPowers = [](const BodyState& b, std::size_t i, const Vec3& vi, Real& hg, Real& av,
                       Real& con, Real& rp) {
     if (b.internal.hourglass().active()) hg += vi.dot(b.forces.hourglass[i]);  // else zero
@@ -413,11 +410,11 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
     if (!b.constraints.empty())
       rp += b.constraints.reactionPower(static_cast<Index>(i), vi, b.total[i]);
   };
-  auto account = [&](const Powers& p) {
-    energy_.hourglass -= half * p.hourglass;
-    energy_.viscous -= half * p.viscous;
-    energy_.contact -= half * p.contact;
-    energy_.bcWork += half * p.reaction;
+  auto account = [&](Real hg, Real av, Real con, Real rp) {
+    energy_.hourglass -= half * hg;
+    energy_.viscous -= half * av;
+    energy_.contact -= half * con;
+    energy_.bcWork += half * rp;
   };
   // v_i += dt/2 f_i / m_i, then the prescribed components.
   auto kicked = [half](const BodyState& b, std::size_t i) {
@@ -440,7 +437,7 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
       addPowers(b, i, vi, hg, av, con, rp);
       x[i] += dt * vi;
     }
-    account(Powers{hg, av, con, rp});
+    account(hg, av, con, rp);
   }
   // The tools are already at t + dt: the coupling manager moves them before the step.
 
@@ -556,7 +553,7 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
     }
     energy_.integrationDefect += dt * dt / 8.0 * (norm - b.forceNorm);
     b.forceNorm = norm;
-    account(Powers{hg, av, con, rp});
+    account(hg, av, con, rp);
     for (std::size_t t = 0; t < scene.tools.size(); ++t)
       toolNow[t] += Vec3(b.toolSum[3 * t], b.toolSum[3 * t + 1], b.toolSum[3 * t + 2]);
     ke += k;

@@ -72,7 +72,7 @@ TEST(PatchTest, AffineMapGivesExactGradientOnAnIrregularCloud) {
 // the plain one. Either way every pair reads the kernel's gradient at X_i - X_j rounded to
 // single precision, recomputed here from the kernel (to one float ulp: this inlined copy may
 // contract differently from the build's), and g(k), the view and its component() (the compact
-// form's double copy of the table) read the same bits. The table holds exactly the distinct
+// form's table in double precision) read the same bits. The table holds exactly the distinct
 // values the pairs read.
 TEST(CorrectedGradientForms, EveryPairReadsTheKernelGradientInEitherForm) {
   for (const double jitter : {0.0, 0.15}) {
@@ -104,8 +104,9 @@ TEST(CorrectedGradientForms, EveryPairReadsTheKernelGradientInEitherForm) {
           if (!(cg.g(k) == stored)) ++unlike;
           for (int c = 0; c < 3; ++c)  // what the AVX2 pair loops broadcast
             if (view.component(k, c) != stored[c]) ++unlike;
+          const GradientVector value = view[k];
           std::array<std::uint32_t, 3> bits;
-          std::memcpy(bits.data(), view[k].data(), sizeof bits);
+          std::memcpy(bits.data(), value.data(), sizeof bits);
           distinct.insert(bits);
         }
     });
