@@ -49,6 +49,21 @@ std::string SectionTimer::table(const nlohmann::json& timing) {
   }
   std::snprintf(line, sizeof line, "  %-30s %10.4f %7.1f %%\n", "time loop", loop, 100.0);
   out += line;
+  // The parallel phases' per-thread busy time (framework/thread_busy.hpp), where a module
+  // reports it and more than one thread ran.
+  if (timing.contains("thread_busy"))
+    for (const auto& [name, b] : timing["thread_busy"].items()) {
+      const auto busy = b.at("busy_s").get<std::vector<double>>();
+      if (busy.size() < 2) continue;
+      std::string seconds;
+      for (double x : busy) {
+        std::snprintf(line, sizeof line, " %.3f", x);
+        seconds += line;
+      }
+      std::snprintf(line, sizeof line, "  %s: threads busy%s s, imbalance %.1f %%\n",
+                    name.c_str(), seconds.c_str(), 100.0 * b.at("imbalance").get<double>());
+      out += line;
+    }
   if (timing.contains("particle_steps_per_s")) {
     std::snprintf(line, sizeof line, "  %.2e particle-steps/s\n",
                   timing["particle_steps_per_s"].get<double>());

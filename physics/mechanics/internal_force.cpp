@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace tlsph {
 
@@ -23,7 +24,7 @@ InternalForce::InternalForce(const Body& body, HourglassControl hourglass,
 //     six FMAs of matrix columns, the viscous force as coefficient times x_ij, both added to
 //     the thread's padded accumulators.
 void InternalForce::computeStressAndViscosity(const Body& body, const ForceState& s,
-                                              ParticleForces& out) const {
+                                              ParticleForces& out, ThreadBusy* busy) const {
   const NeighbourGraph& graph = body.graph();
   const CorrectedGradient& cg = body.gradient();
   const std::vector<Real>& V = body.V();
@@ -61,6 +62,8 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
         reach_[o] = last;
       }
     }  // implicit barrier: the split is complete
+    std::optional<ThreadBusy::Scope> timed;
+    if (busy) timed.emplace(*busy);
     const Index r0 = rowBegin_[t], r1 = rowBegin_[t + 1];
     Vec4Slot* __restrict fs = padded_[t].stress.data();
     Vec4Slot* __restrict fv = padded_[t].viscous.data();
@@ -160,6 +163,7 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
         add(fv[i], ai);
       }
     });
+    timed.reset();
 #pragma omp barrier  // every accumulator is complete
 
 #pragma omp for schedule(static)
@@ -177,7 +181,8 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
 }
 #endif
 
-void InternalForce::compute(const Body& body, const ForceState& s, ParticleForces& out) const {
+void InternalForce::compute(const Body& body, const ForceState& s, ParticleForces& out,
+                            ThreadBusy* busy) const {
   const NeighbourGraph& graph = body.graph();
   const CorrectedGradient& cg = body.gradient();
   const std::vector<Vec3>& X = body.X();
@@ -186,7 +191,7 @@ void InternalForce::compute(const Body& body, const ForceState& s, ParticleForce
   const bool hg = hourglass_.active(), av = viscosity_.active();
   const int threads = omp_get_max_threads();
 #if TLSPH_SIMD
-  if (av && !hg) return computeStressAndViscosity(body, s, out);
+  if (av && !hg) return computeStressAndViscosity(body, s, out, busy);
 #endif
   if (scratch_.size() != static_cast<std::size_t>(threads - 1) ||
       (threads > 1 && scratch_[0].total.size() != static_cast<std::size_t>(n))) {
@@ -198,6 +203,8 @@ void InternalForce::compute(const Body& body, const ForceState& s, ParticleForce
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num(), team = omp_get_num_threads();  // team <= threads
+    std::optional<ThreadBusy::Scope> timed;
+    if (busy) timed.emplace(*busy);
     ParticleForces& acc = t == 0 ? out : scratch_[t - 1];
     std::fill(acc.total.begin(), acc.total.end(), Vec3::Zero());
     std::fill(acc.hourglass.begin(), acc.hourglass.end(), Vec3::Zero());
@@ -205,7 +212,7 @@ void InternalForce::compute(const Body& body, const ForceState& s, ParticleForce
     Vec3* __restrict fs = acc.total.data();  // stress part until the sum below
     Vec3* __restrict fh = acc.hourglass.data();
     Vec3* __restrict fv = acc.viscous.data();
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
     for (Index i = 0; i < n; ++i) {
       Vec3 si = Vec3::Zero(), hi = Vec3::Zero(), vi_ = Vec3::Zero();
       const Vec3 Xi = X[i], xi = s.x[i], vi = s.v[i];
@@ -242,7 +249,9 @@ void InternalForce::compute(const Body& body, const ForceState& s, ParticleForce
       fs[i] += si;
       fh[i] += hi;
       fv[i] += vi_;
-    }  // implicit barrier: every accumulator is complete
+    }
+    timed.reset();
+#pragma omp barrier  // every accumulator is complete
 
 #pragma omp for schedule(static)
     for (Index i = 0; i < n; ++i) {

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "framework/simd.hpp"
+#include "framework/thread_busy.hpp"
 #include "framework/undirected_pairs.hpp"
 #include "physics/mechanics/artificial_viscosity.hpp"
 #include "physics/mechanics/hourglass_control.hpp"
@@ -52,8 +53,10 @@ class InternalForce {
   InternalForce() = default;
   InternalForce(const Body& body, HourglassControl hourglass, ArtificialViscosity viscosity);
 
-  // Not reentrant: uses this object's per-thread scratch arrays.
-  void compute(const Body& body, const ForceState& s, ParticleForces& out) const;
+  // Not reentrant: uses this object's per-thread scratch arrays. With `busy`, each thread's
+  // time in the pair loop (up to the barrier before the sum of the accumulators) is added to it.
+  void compute(const Body& body, const ForceState& s, ParticleForces& out,
+               ThreadBusy* busy = nullptr) const;
 
   const HourglassControl& hourglass() const { return hourglass_; }
   const ArtificialViscosity& viscosity() const { return viscosity_; }
@@ -77,7 +80,8 @@ class InternalForce {
   // [rowBegin_[t], rowBegin_[t + 1]) and writes to particles up to reach_[t]. Recomputed when
   // the team changes (the graph is static).
   mutable std::vector<Index> rowBegin_, reach_;
-  void computeStressAndViscosity(const Body& body, const ForceState& s, ParticleForces& out) const;
+  void computeStressAndViscosity(const Body& body, const ForceState& s, ParticleForces& out,
+                                 ThreadBusy* busy) const;
   HourglassControl hourglass_;
   ArtificialViscosity viscosity_;
 };

@@ -277,9 +277,10 @@ void MechanicsModule::initialize(Scene& scene) {
   energy_.updateMaxInput();
 }
 
-void MechanicsModule::pairAndContactForces(BodyState& b, const Scene& scene, Real dt) {
+void MechanicsModule::pairAndContactForces(BodyState& b, const Scene& scene, Real dt,
+                                           ThreadBusy* busy) {
   const Body& body = *b.body;
-  b.internal.compute(body, ForceState{body.x(), *b.v, *b.F, b.B, b.mass, b.c, b.rho, b.hourglassModulus}, b.forces);
+  b.internal.compute(body, ForceState{body.x(), *b.v, *b.F, b.B, b.mass, b.c, b.rho, b.hourglassModulus}, b.forces, busy);
   b.contact.compute(scene.tools, body.x(), *b.v, b.mass, dt, b.contactForce, b.toolSum.data(),
                     *b.frictionPower);
 }
@@ -301,7 +302,7 @@ Real totalForce(std::vector<Vec3>& total, const ParticleForces& forces,
 }  // namespace
 
 void MechanicsModule::computeForces(BodyState& b, const Scene& scene, Real dt) {
-  pairAndContactForces(b, scene, dt);
+  pairAndContactForces(b, scene, dt, nullptr);
   Real norm = 0.0;
 #pragma omp parallel for schedule(static) reduction(+ : norm)
   for (std::size_t i = 0; i < b.total.size(); ++i)
@@ -495,7 +496,10 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
     // The two forms agree up to FMA contraction in the trial state and the vector flow-stress
     // law's last bits in the return (within the return's tolerance: stress_update.hpp).
     const Index blocks = (n + 3) / 4;
-#pragma omp parallel for schedule(static) reduction(+ : internal, plastic)
+#pragma omp parallel reduction(+ : internal, plastic)
+    {
+      const ThreadBusy::Scope busy(stressBusy_);
+#pragma omp for schedule(static) nowait
     for (Index blk = 0; blk < blocks; ++blk) {
       const Index i0 = 4 * blk;
       if (i0 + 4 > n) {
@@ -521,9 +525,14 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
       update.advance4(mpp, F0p, F1p, Fdotp, dt, T, rate, r);
       for (int k = 0; k < 4; ++k) store(i0 + k, mp[k], r[k], F1[k], Fdot[k], internal, plastic);
     }
+    }  // each thread's busy time ends before the region's closing barrier
 #else
-#pragma omp parallel for schedule(static) reduction(+ : internal, plastic)
-    for (Index i = 0; i < n; ++i) single(i, internal, plastic);
+#pragma omp parallel reduction(+ : internal, plastic)
+    {
+      const ThreadBusy::Scope busy(stressBusy_);
+#pragma omp for schedule(static) nowait
+      for (Index i = 0; i < n; ++i) single(i, internal, plastic);
+    }
 #endif
     energy_.internal += internal;
     energy_.plastic += plastic;
@@ -538,7 +547,7 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
     BodyState& b = *bp;
     {
       const SectionTimer::Scope timedForces(phases_, forceSlot_);
-      pairAndContactForces(b, scene, dt);
+      pairAndContactForces(b, scene, dt, &forceBusy_);
     }
     std::vector<Vec3>& v = *b.v;
     const std::size_t n = v.size();
@@ -733,6 +742,8 @@ void MechanicsModule::writeSummary(nlohmann::json& summary) const {
       {"kinematics_and_stress", stress},
       {"internal_and_contact_forces", forces},
       {"kicks_drift_energy", phases_.seconds(advanceSlot_) - stress - forces}};
+  summary["timing"]["thread_busy"]["kinematics_and_stress"] = stressBusy_.summary();
+  summary["timing"]["thread_busy"]["internal_force_pairs"] = forceBusy_.summary();
   for (const auto& bp : bodies_) {
     const BodyState& b = *bp;
     Real epMax = 0.0, Jmin = std::numeric_limits<Real>::infinity();

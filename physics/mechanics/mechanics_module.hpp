@@ -28,6 +28,7 @@
 
 #include "framework/module.hpp"
 #include "framework/section_timer.hpp"
+#include "framework/thread_busy.hpp"
 #include "physics/mechanics/deformation_gradient.hpp"
 #include "physics/mechanics/energy_accounting.hpp"
 #include "physics/mechanics/internal_force.hpp"
@@ -77,7 +78,8 @@ class MechanicsModule : public Module {
  private:
   struct BodyState;
   // The internal and contact forces of a body; computeForces adds its total and force norm.
-  void pairAndContactForces(BodyState& b, const Scene& scene, Real dt);
+  // `busy` gets the threads' time in the pair loop (the time loop's calls, not set-up's).
+  void pairAndContactForces(BodyState& b, const Scene& scene, Real dt, ThreadBusy* busy);
   void computeForces(BodyState& b, const Scene& scene, Real dt);
 
   Real cfl_, hourglassAlpha_;
@@ -97,6 +99,10 @@ class MechanicsModule : public Module {
   const int advanceSlot_ = phases_.section("advance");
   const int stressSlot_ = phases_.section("kinematics_and_stress");
   const int forceSlot_ = phases_.section("internal_and_contact_forces");
+  // Each thread's share of the two parallel phases (summary.json `timing.thread_busy`): the
+  // stress loop, and the internal force pass's pair loop (its reduction over the threads'
+  // accumulators and the contact forces are not in it).
+  ThreadBusy stressBusy_, forceBusy_;
   bool initialized_ = false;
 };
 

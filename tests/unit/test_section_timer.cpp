@@ -1,6 +1,8 @@
 // The time loop's breakdown (summary.json `timing`): sections that do not overlap and cover
-// only what the scene built, each measured on the steady clock.
+// only what the scene built, each measured on the steady clock; the parallel phases' per-thread
+// busy time.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <chrono>
 #include <set>
@@ -9,6 +11,7 @@
 
 #include "coupling/coupling_manager.hpp"
 #include "framework/section_timer.hpp"
+#include "framework/thread_busy.hpp"
 #include "framework/simulation.hpp"
 #include "run_quietly.hpp"
 
@@ -53,6 +56,46 @@ TEST(SectionTimer, SummarySharesAndTheUncoveredRest) {
   EXPECT_LT(o, r);
   EXPECT_LT(r, l);
   EXPECT_NE(table.find("80.0 %"), std::string::npos) << table;
+}
+
+// Two threads that work 20 and 60 ms before the barrier: each slot gets at least its own
+// sleep (and not the other's), and the imbalance is max / mean - 1 = 60 / 40 - 1 = 0.5 when
+// the sleeps last exactly their request.
+TEST(ThreadBusy, EachThreadGetsItsOwnTimeBeforeTheBarrier) {
+  ThreadBusy busy(2);  // the suite runs with OMP_NUM_THREADS=1; num_threads(2) overrides it
+  const auto before = SectionTimer::Clock::now();
+  int team = 0;
+#pragma omp parallel num_threads(2)
+  {
+    {
+      const ThreadBusy::Scope timed(busy);
+      std::this_thread::sleep_for(std::chrono::milliseconds(omp_get_thread_num() == 0 ? 20 : 60));
+    }
+#pragma omp barrier
+#pragma omp single
+    team = omp_get_num_threads();
+  }
+  const double outer =
+      std::chrono::duration<double>(SectionTimer::Clock::now() - before).count();
+  if (team < 2) GTEST_SKIP() << "the OpenMP thread limit is below two";
+  const std::vector<double> s = busy.seconds();
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_GE(s[0], 0.020);
+  EXPECT_GE(s[1], 0.060);
+  EXPECT_LE(s[0], s[1]);  // thread 0's slot did not get thread 1's wait
+  EXPECT_LE(s[1], outer);
+  const nlohmann::json j = busy.summary();
+  EXPECT_EQ(j["busy_s"].get<std::vector<double>>(), s);
+  EXPECT_DOUBLE_EQ(j["imbalance"].get<double>(), s[1] / (0.5 * (s[0] + s[1])) - 1.0);
+  // A sleep that overran its request by up to 10 ms moves the ratio by at most 0.15.
+  EXPECT_NEAR(j["imbalance"].get<double>(), 0.5, 0.15);
+}
+
+TEST(ThreadBusy, OneThreadHasNoImbalance) {
+  ThreadBusy busy;
+  { const ThreadBusy::Scope timed(busy); }  // outside a parallel region: thread 0
+  EXPECT_LE(busy.seconds().size(), 1u);
+  EXPECT_EQ(busy.summary()["imbalance"].get<double>(), 0.0);
 }
 
 namespace {
@@ -104,6 +147,26 @@ void expectDisjointWithinTheLoop(const nlohmann::json& summary) {
     phases += v.get<double>();
   }
   EXPECT_LE(phases, t["sections"]["mechanics"]["seconds"].get<double>() * (1.0 + 1e-12));
+  // Each thread's busy time lies inside the wall time of the phase it belongs to, and the
+  // threads together inside the team's (thread count x wall).
+  const std::pair<const char*, const char*> busyIn[] = {
+      {"kinematics_and_stress", "kinematics_and_stress"},
+      {"internal_force_pairs", "internal_and_contact_forces"}};
+  for (const auto& [name, phase] : busyIn) {
+    ASSERT_TRUE(t["thread_busy"].contains(name)) << name;
+    const auto busy = t["thread_busy"][name]["busy_s"].get<std::vector<double>>();
+    const double wall = t["mechanics"][phase].get<double>();
+    ASSERT_FALSE(busy.empty()) << name;
+    ASSERT_LE(busy.size(), static_cast<std::size_t>(omp_get_max_threads())) << name;
+    double sum = 0.0;
+    for (double b : busy) {
+      EXPECT_GT(b, 0.0) << name;
+      EXPECT_LE(b, wall) << name;
+      sum += b;
+    }
+    EXPECT_LE(sum, static_cast<double>(busy.size()) * wall) << name;
+    EXPECT_GE(t["thread_busy"][name]["imbalance"].get<double>(), 0.0) << name;
+  }
 }
 
 }  // namespace
