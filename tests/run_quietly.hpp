@@ -5,12 +5,13 @@
 #include <string>
 
 #include "framework/simulation.hpp"
+#include "scratch_path.hpp"
 
 namespace tlsph::testing {
 
 inline nlohmann::json runQuietly(Simulation& sim, const std::string& name) {
   RunOptions o;
-  o.outDir = (std::filesystem::temp_directory_path() / ("tlsph_test_" + name)).string();
+  o.outDir = scratchPath("test_" + name).string();
   o.overwrite = true;
   o.showProgress = false;
   return sim.run(o);

@@ -20,6 +20,7 @@
 
 #include "framework/simulation.hpp"
 #include "run_quietly.hpp"
+#include "scratch_path.hpp"
 
 using namespace tlsph;
 
@@ -67,7 +68,7 @@ std::map<std::string, std::vector<double>> readHistory(const std::string& path) 
 }
 
 std::string historyOf(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("tlsph_test_" + name) / "history.csv")
+  return (tlsph::testing::scratchPath("test_" + name) / "history.csv")
       .string();
 }
 

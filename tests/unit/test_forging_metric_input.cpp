@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#include "scratch_path.hpp"
 
 namespace fs = std::filesystem;
 
@@ -34,7 +35,7 @@ void expectRejected(const std::string& name, const std::string& line, const std:
   const auto at = text.find(line);
   ASSERT_NE(at, std::string::npos) << line;
   text.replace(at, text.find('\n', at) - at, to);
-  const fs::path dir = fs::temp_directory_path() / "tlsph_forging_metric_input";
+  const fs::path dir = tlsph::testing::scratchPath("forging_metric_input");
   fs::create_directories(dir);
   const fs::path file = dir / (name + ".yaml"), out = dir / (name + "_out"),
                  err = dir / (name + ".err");

@@ -14,6 +14,7 @@
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include "framework/geometry.hpp"
+#include "scratch_path.hpp"
 
 using namespace tlsph;
 
@@ -61,7 +62,7 @@ TEST(Geometry, CylinderWithTiltedAxis) {
 }
 
 TEST(Geometry, CsvParticleFileReadsBack) {
-  const auto path = std::filesystem::temp_directory_path() / "tlsph_particles.csv";
+  const auto path = tlsph::testing::scratchPath("particles.csv");
   std::ofstream(path) << "# a comment\nx,y,z,volume\n0,0,0,1e-9\n0.001, 0.002 ,0.003,2e-9\n";
   const auto c = readParticleFile(path.string(), 5e-9);
   ASSERT_EQ(c.X.size(), 2u);
@@ -70,25 +71,25 @@ TEST(Geometry, CsvParticleFileReadsBack) {
 }
 
 TEST(Geometry, CsvWithoutVolumeUsesDefault) {
-  const auto path = std::filesystem::temp_directory_path() / "tlsph_particles_nov.csv";
+  const auto path = tlsph::testing::scratchPath("particles_nov.csv");
   std::ofstream(path) << "x,y,z\n0,0,0\n";
   EXPECT_EQ(readParticleFile(path.string(), 5e-9).V[0], 5e-9);
 }
 
 TEST(Geometry, BadCsvNamesLineAndColumn) {
-  const auto path = std::filesystem::temp_directory_path() / "tlsph_particles_bad.csv";
+  const auto path = tlsph::testing::scratchPath("particles_bad.csv");
   std::ofstream(path) << "x,y,z\n0,0,0\n1,2\n";
   try {
     readParticleFile(path.string(), 1.0);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("tlsph_particles_bad.csv:3: found 2 values, expected 3"),
+    EXPECT_NE(std::string(e.what()).find("particles_bad.csv:3: found 2 values, expected 3"),
               std::string::npos) << e.what();
   }
 }
 
 TEST(Geometry, VtuParticleFileReadsBack) {
-  const auto path = std::filesystem::temp_directory_path() / "tlsph_particles.vtu";
+  const auto path = tlsph::testing::scratchPath("particles.vtu");
   vtkNew<vtkPoints> pts;
   pts->SetDataTypeToDouble();
   pts->InsertNextPoint(0, 0, 0);

@@ -9,12 +9,13 @@
 
 #include "framework/errors.hpp"
 #include "framework/reference_curve.hpp"
+#include "scratch_path.hpp"
 
 namespace tlsph {
 namespace {
 
 std::string writeCsv(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("tlsph_test_" + name + ".csv");
+  const auto path = tlsph::testing::scratchPath("test_" + name + ".csv");
   std::ofstream(path) << text;
   return path.string();
 }

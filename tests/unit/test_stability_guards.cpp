@@ -16,6 +16,7 @@
 #include "framework/errors.hpp"
 #include "physics/thermal/thermal_module.hpp"
 #include "test_mechanics_fixtures.hpp"
+#include "scratch_path.hpp"
 
 namespace tlsph {
 namespace {
@@ -35,7 +36,7 @@ struct CliRun {
   nlohmann::json summary;
 };
 CliRun runCli(const std::string& caseFile, const std::string& name, const std::string& sets) {
-  const fs::path out = fs::temp_directory_path() / ("tlsph_guard_" + name);
+  const fs::path out = tlsph::testing::scratchPath("guard_" + name);
   const std::string cmd = std::string(TLSPH_BINARY) + " run " + TLSPH_SOURCE_DIR +
                           "/cases/stability/" + caseFile + " -o " + out.string() +
                           " --overwrite -q " + sets + " > " + out.string() + ".log 2>&1";
