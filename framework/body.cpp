@@ -1,5 +1,7 @@
 #include "framework/body.hpp"
 
+#include <algorithm>
+
 namespace tlsph {
 
 Schema Body::materialSchema() {
@@ -62,6 +64,10 @@ const std::vector<Index>& Body::set(const std::string& name, const Input& where,
 void Body::buildReference() {
   graph_ = NeighbourGraph::build(X(), kernel_.support());
   gradient_ = CorrectedGradient::build(X(), V(), graph_, kernel_, name_);
+  const std::vector<Real>& V = this->V();
+  const bool uniform =
+      !V.empty() && std::all_of(V.begin(), V.end(), [&](Real v) { return v == V.front(); });
+  uniformVolume_ = uniform ? V.front() : 0.0;
 }
 
 }  // namespace tlsph

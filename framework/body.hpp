@@ -47,6 +47,9 @@ class Body {
   std::vector<Vec3>& x() { return *x_; }
   const std::vector<Vec3>& x() const { return *x_; }
   const std::vector<Real>& V() const { return *V_; }
+  // V_i when every particle has the same reference volume (bit for bit, as a lattice fill
+  // gives), else 0; set by buildReference. The pair loops then take V out of their sums.
+  Real uniformVolume() const { return uniformVolume_; }
   const std::vector<Real>& m() const { return *m_; }
 
   // Named particle sets (boundary conditions, probes). "all" always exists.
@@ -76,6 +79,7 @@ class Body {
   Input material_;
   NeighbourGraph graph_;
   CorrectedGradient gradient_;
+  Real uniformVolume_ = 0.0;
   std::vector<Vec3>* X_;
   std::vector<Vec3>* x_;
   std::vector<Real>* V_;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <type_traits>
 
 namespace tlsph {
 
@@ -41,6 +42,8 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
     rowCoefficients_.assign(threads, std::vector<Real>(static_cast<std::size_t>(longest)));
   }
   if (out.total.size() != static_cast<std::size_t>(n)) out.resize(n);
+  const bool uniform = body.uniformVolume() > 0.0;
+  const __m256d Vu = _mm256_set1_pd(body.uniformVolume());
 
 #pragma omp parallel num_threads(threads)
   {
@@ -86,8 +89,10 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
     auto add = [](Vec4Slot& slot, __m256d a) {
       _mm256_store_pd(slot.v, _mm256_add_pd(_mm256_load_pd(slot.v), a));
     };
-    // The rows, for the form of the gradients the body has (corrected_gradient.hpp).
-    cg.withGradients([&](const auto& grad) {
+    // The rows, for the form of the gradients the body has (corrected_gradient.hpp) and
+    // whether its volumes are one.
+    auto rows = [&](const auto& grad, auto uniformTag) {
+      constexpr bool kUniform = decltype(uniformTag)::value;
       for (Index i = r0; i < r1; ++i) {
         const Offset k0 = pairs_.first[i], k1 = graph.end(i), p0 = pairs_.index[i];
         const __m256d xi = simd::load3(s.x[i].data()), vi = simd::load3(s.v[i].data());
@@ -133,7 +138,9 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
                                                                1.0 / den)
                                   : 0.0;
         }
-        // Phase 2: the columns of V_j B_i + V_i B_j, then their product with g_ij.
+        // Phase 2: the columns of V_j B_i + V_i B_j, then their product with g_ij. A body of
+        // one volume V sums (B_i + B_j) g_ij and the sum below scales it by V: four
+        // instructions per pair less.
         const Real* Bi = B[i].data();
         const __m256d bi0 = simd::load3(Bi), bi1 = simd::load3(Bi + 3), bi2 = simd::load3(Bi + 6);
         const __m256d Vi = _mm256_set1_pd(Vp[i]);
@@ -141,13 +148,20 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
         for (k = k0; k < k1; ++k) {
           const Index j = nb[k];
           const Real* Bj = B[j].data();
-          const __m256d Vj = _mm256_set1_pd(Vp[j]);
           // Columns 0 and 1 of B_j by plain loads, whose lane 3 is the next column's first entry
           // (inside the matrix; it only reaches the accumulators' padding lane), instead of
           // masked loads: force pass 1.33 -> 1.09 ms (bench_pair_loops, best of 12), same bits.
-          const __m256d m0 = simd::fma(Vi, _mm256_loadu_pd(Bj), _mm256_mul_pd(Vj, bi0));
-          const __m256d m1 = simd::fma(Vi, _mm256_loadu_pd(Bj + 3), _mm256_mul_pd(Vj, bi1));
-          const __m256d m2 = simd::fma(Vi, simd::load3(Bj + 6), _mm256_mul_pd(Vj, bi2));
+          __m256d m0, m1, m2;
+          if constexpr (kUniform) {
+            m0 = _mm256_add_pd(bi0, _mm256_loadu_pd(Bj));
+            m1 = _mm256_add_pd(bi1, _mm256_loadu_pd(Bj + 3));
+            m2 = _mm256_add_pd(bi2, simd::load3(Bj + 6));
+          } else {
+            const __m256d Vj = _mm256_set1_pd(Vp[j]);
+            m0 = simd::fma(Vi, _mm256_loadu_pd(Bj), _mm256_mul_pd(Vj, bi0));
+            m1 = simd::fma(Vi, _mm256_loadu_pd(Bj + 3), _mm256_mul_pd(Vj, bi1));
+            m2 = simd::fma(Vi, simd::load3(Bj + 6), _mm256_mul_pd(Vj, bi2));
+          }
           const __m256d f =
               simd::fma(m2, _mm256_set1_pd(grad.component(k, 2)),
                         simd::fma(m1, _mm256_set1_pd(grad.component(k, 1)),
@@ -162,6 +176,12 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
         add(fs[i], si);
         add(fv[i], ai);
       }
+    };
+    cg.withGradients([&](const auto& grad) {
+      if (uniform)
+        rows(grad, std::true_type{});
+      else
+        rows(grad, std::false_type{});
     });
     timed.reset();
 #pragma omp barrier  // every accumulator is complete
@@ -175,7 +195,7 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
         a = _mm256_add_pd(a, _mm256_load_pd(padded_[o].viscous[i].v));
       }
       simd::store3(out.viscous[i].data(), a);
-      simd::store3(out.total[i].data(), _mm256_add_pd(st, a));
+      simd::store3(out.total[i].data(), uniform ? simd::fma(Vu, st, a) : _mm256_add_pd(st, a));
     }  // out.hourglass stays as resize() left it, zero: this loop has no hourglass term
   }
 }

@@ -71,15 +71,17 @@ Forces reference(const Body& body, const ForceState& s, Real alphaHg, Real alpha
   return f;
 }
 
-// Parameter: an irregular cloud (true), whose gradients the body stores one per pair, or the
-// lattice (false), whose gradients it stores as one-byte indices into a table
-// (corrected_gradient.hpp): the pair loops are run on both forms.
+// Parameter: an irregular cloud of unequal volumes (true), whose gradients the body stores one
+// per pair, or the lattice (false), of one volume, whose gradients it stores as one-byte
+// indices into a table (corrected_gradient.hpp): the pair loops are run on both forms, and
+// with V_j inside the sum and taken out of it (Body::uniformVolume).
 class InternalForcePairs : public ::testing::TestWithParam<bool> {
  protected:
   void SetUp() override {
     body = makeBody("b", "{type: cylinder, radius: 1.5e-3, length: 3e-3}", 0.4e-3,
-                    elasticSteel(), 1.2, 293.0, GetParam() ? 0.1 : 0.0);
+                    elasticSteel(), 1.2, 293.0, GetParam() ? 0.1 : 0.0, GetParam() ? 0.3 : 0.0);
     ASSERT_EQ(body->gradient().compact(), !GetParam());
+    ASSERT_EQ(body->uniformVolume() > 0.0, !GetParam());
     const std::size_t n = body->size();
     std::mt19937 gen(7);
     std::uniform_real_distribution<Real> u(-1.0, 1.0);

@@ -9,10 +9,16 @@
 
 namespace tlsph::testing {
 
-inline void jitter(ParticleCloud& cloud, Real amplitude, unsigned seed) {
+// volumeSpread > 0 also scales each volume by a factor in [1 - spread, 1 + spread] (after
+// the positions, so the positions are those of the same seed without it): a cloud of unequal
+// volumes, for which the pair loops keep V_j inside their sums (Body::uniformVolume is 0).
+inline void jitter(ParticleCloud& cloud, Real amplitude, unsigned seed, Real volumeSpread = 0.0) {
   std::mt19937 gen(seed);
   std::uniform_real_distribution<Real> u(-amplitude, amplitude);
   for (Vec3& X : cloud.X) X += Vec3(u(gen), u(gen), u(gen));
+  std::uniform_real_distribution<Real> w(-volumeSpread, volumeSpread);
+  if (volumeSpread > 0.0)
+    for (Real& V : cloud.V) V *= 1.0 + w(gen);
 }
 
 }  // namespace tlsph::testing

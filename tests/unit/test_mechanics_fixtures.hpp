@@ -36,14 +36,15 @@ inline std::string armcoIron() {
 }
 
 // jitter > 0 moves every lattice point by up to jitter x spacing in each direction
-// (test_jitter.hpp): an irregular cloud, with the plain form of the stored gradients.
+// (test_jitter.hpp): an irregular cloud, with the plain form of the stored gradients;
+// volumeSpread > 0 also makes its volumes unequal (by up to that fraction).
 inline std::unique_ptr<Body> makeBody(const std::string& name, const std::string& geometry,
                                       Real spacing, const std::string& material,
                                       Real smoothingRatio = 1.2, Real T0 = 293.0,
-                                      Real jitter = 0.0) {
+                                      Real jitter = 0.0, Real volumeSpread = 0.0) {
   auto shape = GeometryRegistry::instance().create(yaml(geometry, name + ".geometry"));
   ParticleCloud cloud = shape->fill(spacing);
-  if (jitter > 0.0) testing::jitter(cloud, jitter * spacing, 11);
+  if (jitter > 0.0) testing::jitter(cloud, jitter * spacing, 11, volumeSpread);
   Input mat = yaml(material, name + ".material").validated(Body::materialSchema());
   auto body = std::make_unique<Body>(name, std::move(cloud), spacing, smoothingRatio,
                                      KernelType::WendlandC2, mat, T0);

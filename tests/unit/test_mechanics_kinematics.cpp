@@ -24,14 +24,18 @@ Mat3 rotationZ(Real a) {
 // Requirement: F_i reproduces any affine deformation exactly, at the free surface too (the
 // patch test of method.md §1). Reference: the imposed affine map; tolerance 1e-12 (round-off of
 // sums of ~60 terms of order 1).
-// On the lattice (gradients stored compact) and on an irregular cloud (plain): the step's pair
-// loop reads either form (corrected_gradient.hpp).
+// On the lattice (gradients stored compact, one volume: V taken out of the sum) and on
+// irregular clouds (plain) of equal and of unequal volumes: the step's pair loop reads either
+// form (corrected_gradient.hpp) and either volume case (Body::uniformVolume).
 TEST(MechanicsKinematics, AffineDeformationIsExactEverywhere) {
-  for (const Real jitter : {0.0, 0.1}) {
-    SCOPED_TRACE(jitter > 0.0 ? "irregular cloud" : "lattice");
+  for (const auto& [jitter, spread] : {std::pair{0.0, 0.0}, {0.1, 0.0}, {0.1, 0.3}}) {
+    SCOPED_TRACE(jitter > 0.0 ? (spread > 0.0 ? "irregular cloud, unequal volumes"
+                                              : "irregular cloud")
+                              : "lattice");
     auto body = makeBody("b", "{type: cylinder, radius: 0.002, length: 0.005}", 0.0005,
-                         testing::elasticSteel(), 1.2, 293.0, jitter);
+                         testing::elasticSteel(), 1.2, 293.0, jitter, spread);
     ASSERT_EQ(body->gradient().compact(), jitter == 0.0);
+    ASSERT_EQ(body->uniformVolume() > 0.0, spread == 0.0);
     DeformationGradient dg(*body);
     Mat3 A;
     A << 1.1, 0.2, -0.1, 0.05, 0.9, 0.3, -0.2, 0.1, 1.3;
