@@ -121,7 +121,7 @@ void BM_ForceLoop(benchmark::State& state) {
                             ArtificialViscosity(body, terms >= 2 ? 0.1 : 0.0, 0.0));
   ParticleForces out;
   out.resize(body.size());
-  const ForceState fs{s.x, s.v, s.F, s.B, s.mass, s.c, s.rho, s.M};
+  const ForceState fs{s.x, s.v, s.F, s.B, s.mass, s.c, s.rho, s.M, commonValue(s.mass)};
   for (auto _ : state) {
     force.compute(body, fs, out);
     benchmark::DoNotOptimize(out.total.data());

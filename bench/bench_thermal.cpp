@@ -134,7 +134,7 @@ void BM_MechanicsForceLoop(benchmark::State& state) {
     B[i] = 1e3 * Mat3::Random();
   }
   std::vector<Real> mass(body->m()), c(n, 5000.0), rho(n, 7800.0), M(n, 2e11);
-  ForceState s{x, v, F, B, mass, c, rho, M};
+  ForceState s{x, v, F, B, mass, c, rho, M, commonValue(mass)};
   ParticleForces out;
   out.resize(n);
   for (auto _ : state) {

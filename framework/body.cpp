@@ -64,10 +64,13 @@ const std::vector<Index>& Body::set(const std::string& name, const Input& where,
 void Body::buildReference() {
   graph_ = NeighbourGraph::build(X(), kernel_.support());
   gradient_ = CorrectedGradient::build(X(), V(), graph_, kernel_, name_);
-  const std::vector<Real>& V = this->V();
-  const bool uniform =
-      !V.empty() && std::all_of(V.begin(), V.end(), [&](Real v) { return v == V.front(); });
-  uniformVolume_ = uniform ? V.front() : 0.0;
+  uniformVolume_ = commonValue(V());
+}
+
+Real commonValue(const std::vector<Real>& a) {
+  const bool common =
+      !a.empty() && std::all_of(a.begin(), a.end(), [&](Real v) { return v == a.front(); });
+  return common ? a.front() : 0.0;
 }
 
 }  // namespace tlsph

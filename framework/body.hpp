@@ -16,6 +16,10 @@
 
 namespace tlsph {
 
+// The value every entry of `a` has (bit for bit), or 0 when they differ or `a` is empty: a
+// lattice body's volumes and masses, which the pair loops then take out of their sums.
+Real commonValue(const std::vector<Real>& a);
+
 // Names of the fields every body has, declared by the framework.
 namespace field {
 inline constexpr const char* kReferencePosition = "reference_position";  // X (m)

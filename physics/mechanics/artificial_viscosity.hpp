@@ -76,6 +76,24 @@ class ArtificialViscosity {
                                             _mm256_mul_pd(_mm256_set1_pd(alpha_), c));
     return _mm256_mul_pd(_mm256_mul_pd(mimj, slope), _mm256_mul_pd(q, bracket));
   }
+  // Without the quadratic term (beta = 0, the default) the same coefficients from the pair
+  // sums cSum = c_i + c_j and rhoSum = rho_i + rho_j, whose halves cancel in c / rho, and
+  // k = -alpha h m_i m_j (one constant for a body of one mass):
+  //   s = k |dW/dr| min(v_ij . x_ij, 0) cSum / ((|x_ij|^2 + 0.01 h^2) rhoSum |x_ij|),
+  // eight instructions for four pairs fewer than pairCoefficients (and no mass gather).
+  bool linear() const { return beta_ == 0.0; }
+  Real linearFactor() const { return -alpha_ * h_; }  // k / (m_i m_j)
+  __m256d linearPairCoefficients(Offset p, __m256d k, __m256d dot, __m256d r2, __m256d cSum,
+                                 __m256d rhoSum) const {
+    const __m256d zero = _mm256_setzero_pd();
+    const __m256d r = _mm256_sqrt_pd(r2);
+    const __m256d soft = _mm256_add_pd(r2, _mm256_set1_pd(0.01 * h_ * h_));
+    const __m256d den = _mm256_mul_pd(_mm256_mul_pd(soft, rhoSum), r);
+    const __m256d slope = _mm256_cvtps_pd(_mm_loadu_ps(slope_.data() + p));
+    const __m256d num = _mm256_mul_pd(_mm256_mul_pd(k, slope), _mm256_mul_pd(_mm256_min_pd(dot, zero), cSum));
+    // 0 / 0 for coincident particles is masked to 0 by the and.
+    return _mm256_and_pd(_mm256_cmp_pd(r2, zero, _CMP_GT_OQ), _mm256_div_pd(num, den));
+  }
 #endif
 
  private:

@@ -44,6 +44,10 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
   if (out.total.size() != static_cast<std::size_t>(n)) out.resize(n);
   const bool uniform = body.uniformVolume() > 0.0;
   const __m256d Vu = _mm256_set1_pd(body.uniformVolume());
+  // Viscosity without its quadratic term, and of one k = -alpha h m^2 for a body of one mass.
+  const bool linear = viscosity_.linear(), oneMass = s.uniformMass > 0.0;
+  const __m256d kCommon =
+      _mm256_set1_pd(viscosity_.linearFactor() * s.uniformMass * s.uniformMass);
 
 #pragma omp parallel num_threads(threads)
   {
@@ -100,7 +104,8 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
         Offset k = k0;
         {
           const __m256d mi = _mm256_set1_pd(s.mass[i]), ci = _mm256_set1_pd(s.c[i]),
-                        rhoi = _mm256_set1_pd(s.rho[i]), half = _mm256_set1_pd(0.5);
+                        rhoi = _mm256_set1_pd(s.rho[i]), half = _mm256_set1_pd(0.5),
+                        ki = _mm256_mul_pd(_mm256_set1_pd(viscosity_.linearFactor()), mi);
           for (; k + 4 <= k1; k += 4) {
             const Index* J = nb + k;
             __m256d d[3], w[3];
@@ -119,11 +124,18 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
             auto gather = [J](const Real* __restrict a) {
               return _mm256_set_pd(a[J[3]], a[J[2]], a[J[1]], a[J[0]]);
             };
-            const __m256d rho = _mm256_mul_pd(half, _mm256_add_pd(rhoi, gather(rhoP)));
-            const __m256d c = _mm256_mul_pd(half, _mm256_add_pd(ci, gather(cP)));
-            const __m256d mimj = _mm256_mul_pd(mi, gather(mP));
-            _mm256_storeu_pd(coef + (k - k0),
-                             viscosity_.pairCoefficients(p0 + (k - k0), mimj, dot, r2, c, rho));
+            const __m256d rhoSum = _mm256_add_pd(rhoi, gather(rhoP));
+            const __m256d cSum = _mm256_add_pd(ci, gather(cP));
+            __m256d pc;
+            if (linear) {
+              const __m256d kij = oneMass ? kCommon : _mm256_mul_pd(ki, gather(mP));
+              pc = viscosity_.linearPairCoefficients(p0 + (k - k0), kij, dot, r2, cSum, rhoSum);
+            } else {
+              pc = viscosity_.pairCoefficients(p0 + (k - k0), _mm256_mul_pd(mi, gather(mP)), dot,
+                                               r2, _mm256_mul_pd(half, cSum),
+                                               _mm256_mul_pd(half, rhoSum));
+            }
+            _mm256_storeu_pd(coef + (k - k0), pc);
           }
         }
         for (; k < k1; ++k) {

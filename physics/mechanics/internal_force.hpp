@@ -46,6 +46,7 @@ struct ForceState {
   const std::vector<Real>& c;     // sound speeds (m/s)
   const std::vector<Real>& rho;   // current densities (kg/m^3)
   const std::vector<Real>& hourglassModulus;  // M_i of hourglass_control.hpp (Pa)
+  Real uniformMass;  // commonValue(mass): the mass of every particle, or 0 if they differ (kg)
 };
 
 class InternalForce {

@@ -35,6 +35,7 @@ struct MechanicsModule::BodyState {
   // Private per-particle state.
   std::vector<Mat3> P, B;                 // first Piola-Kirchhoff stress, V P L^{-1}
   std::vector<Real> mass;                 // inertial mass (mass scaling applied)
+  Real uniformMass = 0.0;                 // commonValue(mass)
   std::vector<Real> c, rho;               // sound speed, current density
   std::vector<Real> hourglassModulus;     // M_i of hourglass_control.hpp
   std::vector<Real> thermalJ, energyDensity, pressureOffset;
@@ -200,6 +201,7 @@ MechanicsModule::MechanicsModule(const Input& in, Scene& scene)
     b->B.assign(n, Mat3::Zero());
     b->mass.resize(n);
     for (std::size_t i = 0; i < n; ++i) b->mass[i] = massScaling_ * body->m()[i];
+    b->uniformMass = commonValue(b->mass);
     b->c.assign(n, 0.0);
     b->rho.assign(n, body->density() * massScaling_);
     b->hourglassModulus.assign(n, el.youngsModulus);
@@ -280,7 +282,10 @@ void MechanicsModule::initialize(Scene& scene) {
 void MechanicsModule::pairAndContactForces(BodyState& b, const Scene& scene, Real dt,
                                            ThreadBusy* busy) {
   const Body& body = *b.body;
-  b.internal.compute(body, ForceState{body.x(), *b.v, *b.F, b.B, b.mass, b.c, b.rho, b.hourglassModulus}, b.forces, busy);
+  b.internal.compute(body,
+                     ForceState{body.x(), *b.v, *b.F, b.B, b.mass, b.c, b.rho,
+                                b.hourglassModulus, b.uniformMass},
+                     b.forces, busy);
   b.contact.compute(scene.tools, body.x(), *b.v, b.mass, dt, b.contactForce, b.toolSum.data(),
                     *b.frictionPower);
 }

@@ -7,6 +7,8 @@
 #include <omp.h>
 
 #include <random>
+#include <string>
+#include <utility>
 
 #include "framework/undirected_pairs.hpp"
 #include "physics/mechanics/internal_force.hpp"
@@ -106,7 +108,7 @@ class InternalForcePairs : public ::testing::TestWithParam<bool> {
       M[i] = 2e11 * (1.0 + 0.5 * u(gen));
     }
   }
-  ForceState state() const { return ForceState{x, v, F, B, mass, c, rho, M}; }
+  ForceState state() const { return ForceState{x, v, F, B, mass, c, rho, M, commonValue(mass)}; }
 
   std::unique_ptr<Body> body;
   std::vector<Vec3> x, v;
@@ -124,10 +126,12 @@ Real worst(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
 }
 
 // Both row loops of InternalForce::compute: the general one (hourglass on) and the two-phase
-// one for viscosity without hourglass control (the shipped Taylor case).
+// one for viscosity without hourglass control (the shipped Taylor case), whose coefficients
+// take a shorter form without the quadratic term (beta = 0, the default).
 TEST_P(InternalForcePairs, MatchesTheDirectedPairFormulas) {
-  for (const Real alphaHg : {10.0, 0.0}) {
-    const Real alphaAv = 0.7, betaAv = 2.0;
+  for (const auto& [alphaHg, betaAv] : {std::pair{10.0, 2.0}, {0.0, 2.0}, {0.0, 0.0}}) {
+    SCOPED_TRACE("hourglass " + std::to_string(alphaHg) + ", beta " + std::to_string(betaAv));
+    const Real alphaAv = 0.7;
     const InternalForce force(*body, HourglassControl(*body, alphaHg),
                               ArtificialViscosity(*body, alphaAv, betaAv));
     ParticleForces out;
