@@ -7,6 +7,8 @@
 #   bench/ab_task_clock.sh REPS LIBDIR_A LIBDIR_B [END_S] [THREADS]
 #   e.g. bench/ab_task_clock.sh 6 /tmp/lib_base /tmp/lib_new 30e-6 1
 # Outputs are off; the answers are not compared here (see the fifth pass of bench/README.md).
+# A directory that holds its own `tlsph` too runs that one (needed when the library's classes
+# changed layout, which the binary inlines: copy both aside, `cp build/tlsph build/libtlsph.so`).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 tlsph="${TLSPH:-$root/build/tlsph}"
@@ -16,8 +18,10 @@ trap 'rm -rf "$work"' EXIT
 declare -A runs=()
 for ((r = 0; r < reps; ++r)); do
   for lib in "$a" "$b"; do
+    exe="$tlsph"
+    [[ -x "$lib/tlsph" ]] && exe="$lib/tlsph"
     LD_LIBRARY_PATH="$lib" OMP_NUM_THREADS="$threads" perf stat -e task-clock -x, -o "$work/stat" \
-      "$tlsph" run "$root/cases/taylor_impact/taylor_impact.yaml" -o "$work/out" --overwrite \
+      "$exe" run "$root/cases/taylor_impact/taylor_impact.yaml" -o "$work/out" --overwrite \
       --set output.frames=false --set output.history_every_steps=0 \
       --set output.checkpoint=false --set time.end="$end" > "$work/log" 2>&1
     ms=$(grep task-clock "$work/stat" | cut -d, -f1)

@@ -2,10 +2,11 @@
 // How long each thread of a parallel phase worked before it reached the phase's closing
 // barrier: the load balance that LAMMPS reports as min / avg / max per section. A static
 // partition of equal work still waits at the barrier when the cores run at different speeds,
-// as the two vCPUs of a shared VM do (bench/README.md, fourteenth pass: one thread 25 % slower
-// over a whole run, and which one changes from run to run). summary.json gets it as
+// as the two vCPUs of a shared VM do (bench/README.md, fourteenth pass: one thread 15-30 %
+// slower over a whole run, and which one changes from run to run). summary.json gets it as
 // `timing.thread_busy`, one entry per phase: each thread's busy seconds and the imbalance
-// max / mean - 1, the share of the phase the other threads spent waiting.
+// max / mean - 1 (LAMMPS's convention): balanced, the phase would take 1 / (1 + imbalance) of
+// its time.
 //
 // Slots are sized at construction (for omp_get_max_threads() threads unless told) and padded
 // to a cache line each, so the time loop neither allocates nor shares lines between threads.

@@ -80,7 +80,8 @@ class ArtificialViscosity {
   // sums cSum = c_i + c_j and rhoSum = rho_i + rho_j, whose halves cancel in c / rho, and
   // k = -alpha h m_i m_j (one constant for a body of one mass):
   //   s = k |dW/dr| min(v_ij . x_ij, 0) cSum / ((|x_ij|^2 + 0.01 h^2) rhoSum |x_ij|),
-  // eight instructions for four pairs fewer than pairCoefficients (and no mass gather).
+  // five instructions for four pairs fewer than pairCoefficients, and none for the pair means
+  // and m_i m_j at the call site (for a body of one mass, no gather of the masses either).
   bool linear() const { return beta_ == 0.0; }
   Real linearFactor() const { return -alpha_ * h_; }  // k / (m_i m_j)
   __m256d linearPairCoefficients(Offset p, __m256d k, __m256d dot, __m256d r2, __m256d cSum,

@@ -22,8 +22,9 @@ InternalForce::InternalForce(const Body& body, HourglassControl hourglass,
 //     neighbours transposed into x, y, z lanes, so that |x_ij|^2, v_ij . x_ij, the square root
 //     and the division are one instruction for the four;
 //  2. the forces, one pair at a time with 3-vectors in registers: (V_j B_i + V_i B_j) g_ij as
-//     six FMAs of matrix columns, the viscous force as coefficient times x_ij, both added to
-//     the thread's padded accumulators.
+//     six FMAs of matrix columns (for a body of one volume V, (B_i + B_j) g_ij as three
+//     additions, scaled by V in the sum over the threads), the viscous force as coefficient
+//     times x_ij, both added to the thread's padded accumulators.
 void InternalForce::computeStressAndViscosity(const Body& body, const ForceState& s,
                                               ParticleForces& out, ThreadBusy* busy) const {
   const NeighbourGraph& graph = body.graph();

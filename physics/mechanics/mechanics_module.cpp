@@ -505,31 +505,31 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
     {
       const ThreadBusy::Scope busy(stressBusy_);
 #pragma omp for schedule(static) nowait
-    for (Index blk = 0; blk < blocks; ++blk) {
-      const Index i0 = 4 * blk;
-      if (i0 + 4 > n) {
-        for (Index i = i0; i < n; ++i) single(i, internal, plastic);
-        continue;
+      for (Index blk = 0; blk < blocks; ++blk) {
+        const Index i0 = 4 * blk;
+        if (i0 + 4 > n) {
+          for (Index i = i0; i < n; ++i) single(i, internal, plastic);
+          continue;
+        }
+        Mat3 F1[4], Fdot[4];
+        MaterialPoint mp[4] = {point(i0), point(i0 + 1), point(i0 + 2), point(i0 + 3)};
+        MaterialPoint* mpp[4];
+        const Mat3 *F0p[4], *F1p[4], *Fdotp[4];
+        Real T[4], rate[4];
+        for (int k = 0; k < 4; ++k) {
+          b.kinematics.deformation(body.graph(), i0 + k, body.x(), F1[k]);
+          Fdot[k] = (F1[k] - (*b.F)[i0 + k]) / dt;
+          mpp[k] = &mp[k];
+          F0p[k] = &(*b.F)[i0 + k];
+          F1p[k] = &F1[k];
+          Fdotp[k] = &Fdot[k];
+          T[k] = (*b.T)[i0 + k];
+          rate[k] = (*b.thermalRate)[i0 + k];
+        }
+        StressUpdateResult r[4];
+        update.advance4(mpp, F0p, F1p, Fdotp, dt, T, rate, r);
+        for (int k = 0; k < 4; ++k) store(i0 + k, mp[k], r[k], F1[k], Fdot[k], internal, plastic);
       }
-      Mat3 F1[4], Fdot[4];
-      MaterialPoint mp[4] = {point(i0), point(i0 + 1), point(i0 + 2), point(i0 + 3)};
-      MaterialPoint* mpp[4];
-      const Mat3 *F0p[4], *F1p[4], *Fdotp[4];
-      Real T[4], rate[4];
-      for (int k = 0; k < 4; ++k) {
-        b.kinematics.deformation(body.graph(), i0 + k, body.x(), F1[k]);
-        Fdot[k] = (F1[k] - (*b.F)[i0 + k]) / dt;
-        mpp[k] = &mp[k];
-        F0p[k] = &(*b.F)[i0 + k];
-        F1p[k] = &F1[k];
-        Fdotp[k] = &Fdot[k];
-        T[k] = (*b.T)[i0 + k];
-        rate[k] = (*b.thermalRate)[i0 + k];
-      }
-      StressUpdateResult r[4];
-      update.advance4(mpp, F0p, F1p, Fdotp, dt, T, rate, r);
-      for (int k = 0; k < 4; ++k) store(i0 + k, mp[k], r[k], F1[k], Fdot[k], internal, plastic);
-    }
     }  // each thread's busy time ends before the region's closing barrier
 #else
 #pragma omp parallel reduction(+ : internal, plastic)

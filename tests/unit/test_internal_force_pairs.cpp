@@ -84,6 +84,7 @@ class InternalForcePairs : public ::testing::TestWithParam<bool> {
                     elasticSteel(), 1.2, 293.0, GetParam() ? 0.1 : 0.0, GetParam() ? 0.3 : 0.0);
     ASSERT_EQ(body->gradient().compact(), !GetParam());
     ASSERT_EQ(body->uniformVolume() > 0.0, !GetParam());
+    ASSERT_EQ(commonValue(body->m()) > 0.0, !GetParam());  // one mass: the force pass's constant
     const std::size_t n = body->size();
     std::mt19937 gen(7);
     std::uniform_real_distribution<Real> u(-1.0, 1.0);

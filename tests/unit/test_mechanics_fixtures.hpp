@@ -37,7 +37,7 @@ inline std::string armcoIron() {
 
 // jitter > 0 moves every lattice point by up to jitter x spacing in each direction
 // (test_jitter.hpp): an irregular cloud, with the plain form of the stored gradients;
-// volumeSpread > 0 also makes its volumes unequal (by up to that fraction).
+// volumeSpread > 0 (with jitter > 0) also makes its volumes unequal (by up to that fraction).
 inline std::unique_ptr<Body> makeBody(const std::string& name, const std::string& geometry,
                                       Real spacing, const std::string& material,
                                       Real smoothingRatio = 1.2, Real T0 = 293.0,

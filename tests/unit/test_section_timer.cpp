@@ -59,8 +59,8 @@ TEST(SectionTimer, SummarySharesAndTheUncoveredRest) {
 }
 
 // Two threads that work 20 and 60 ms before the barrier: each slot gets at least its own
-// sleep (and not the other's), and the imbalance is max / mean - 1 = 60 / 40 - 1 = 0.5 when
-// the sleeps last exactly their request.
+// sleep and not the wait for the other, and the imbalance is max / mean - 1 = 60 / 40 - 1 =
+// 0.5 when the sleeps last exactly their request (overruns of up to 10 ms each: 0.33-0.56).
 TEST(ThreadBusy, EachThreadGetsItsOwnTimeBeforeTheBarrier) {
   ThreadBusy busy(2);  // the suite runs with OMP_NUM_THREADS=1; num_threads(2) overrides it
   const auto before = SectionTimer::Clock::now();
@@ -82,19 +82,22 @@ TEST(ThreadBusy, EachThreadGetsItsOwnTimeBeforeTheBarrier) {
   ASSERT_EQ(s.size(), 2u);
   EXPECT_GE(s[0], 0.020);
   EXPECT_GE(s[1], 0.060);
-  EXPECT_LE(s[0], s[1]);  // thread 0's slot did not get thread 1's wait
+  EXPECT_LT(s[0], 0.060);  // not thread 0's wait for thread 1 at the barrier
   EXPECT_LE(s[1], outer);
   const nlohmann::json j = busy.summary();
   EXPECT_EQ(j["busy_s"].get<std::vector<double>>(), s);
   EXPECT_DOUBLE_EQ(j["imbalance"].get<double>(), s[1] / (0.5 * (s[0] + s[1])) - 1.0);
-  // A sleep that overran its request by up to 10 ms moves the ratio by at most 0.15.
-  EXPECT_NEAR(j["imbalance"].get<double>(), 0.5, 0.15);
+  EXPECT_GT(j["imbalance"].get<double>(), 0.3);
+  EXPECT_LT(j["imbalance"].get<double>(), 0.6);
 }
 
 TEST(ThreadBusy, OneThreadHasNoImbalance) {
   ThreadBusy busy;
-  { const ThreadBusy::Scope timed(busy); }  // outside a parallel region: thread 0
-  EXPECT_LE(busy.seconds().size(), 1u);
+  {  // outside a parallel region: thread 0
+    const ThreadBusy::Scope timed(busy);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  EXPECT_EQ(busy.seconds().size(), 1u);
   EXPECT_EQ(busy.summary()["imbalance"].get<double>(), 0.0);
 }
 
@@ -147,8 +150,7 @@ void expectDisjointWithinTheLoop(const nlohmann::json& summary) {
     phases += v.get<double>();
   }
   EXPECT_LE(phases, t["sections"]["mechanics"]["seconds"].get<double>() * (1.0 + 1e-12));
-  // Each thread's busy time lies inside the wall time of the phase it belongs to, and the
-  // threads together inside the team's (thread count x wall).
+  // Each thread's busy time lies inside the wall time of the phase it belongs to.
   const std::pair<const char*, const char*> busyIn[] = {
       {"kinematics_and_stress", "kinematics_and_stress"},
       {"internal_force_pairs", "internal_and_contact_forces"}};
@@ -158,30 +160,35 @@ void expectDisjointWithinTheLoop(const nlohmann::json& summary) {
     const double wall = t["mechanics"][phase].get<double>();
     ASSERT_FALSE(busy.empty()) << name;
     ASSERT_LE(busy.size(), static_cast<std::size_t>(omp_get_max_threads())) << name;
-    double sum = 0.0;
     for (double b : busy) {
       EXPECT_GT(b, 0.0) << name;
       EXPECT_LE(b, wall) << name;
-      sum += b;
     }
-    EXPECT_LE(sum, static_cast<double>(busy.size()) * wall) << name;
-    EXPECT_GE(t["thread_busy"][name]["imbalance"].get<double>(), 0.0) << name;
   }
 }
 
 }  // namespace
 
+// Without hourglass control (the vectorised force pass; the coupled run below takes the
+// general one) and on two threads (the suite runs with OMP_NUM_THREADS=1), so that both
+// threads' busy times are reported.
 TEST(SectionTimer, MechanicsOnlyRunTimesOnlyWhatItBuilt) {
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(2);  // before the modules size their per-thread slots
   Simulation sim(Input::loadString(std::string(kBlock) +
-                                       "modules: {mechanics: {}}\n"
+                                       "modules: {mechanics: {hourglass_coefficient: 0}}\n"
                                        "coupling: {exchanges: [{type: plastic-heating}]}\n",
                                    "timing_mechanics.yaml"));
   const nlohmann::json summary = tlsph::testing::runQuietly(sim, "section_timer_mechanics");
+  if (omp_get_thread_limit() >= 2)
+    for (const char* phase : {"kinematics_and_stress", "internal_force_pairs"})
+      EXPECT_EQ(summary["timing"]["thread_busy"][phase]["busy_s"].size(), 2u) << phase;
   const std::set<std::string> expected = {"stable step", "mechanics",
                                           sim.coupling().exchangeNames().at(0), "state checks",
                                           "output"};
   EXPECT_EQ(sectionNames(summary["timing"]), expected);
   expectDisjointWithinTheLoop(summary);
+  omp_set_num_threads(threads);
 }
 
 TEST(SectionTimer, CoupledRunTimesTheThermalModuleAndEachExchange) {
