@@ -107,6 +107,7 @@ void BM_DeformationGradient(benchmark::State& state) {
     benchmark::DoNotOptimize(F.data());
   }
   counters(state, body);
+  state.counters["pf_per_row"] = double(kinematics.prefetchSchedule().particles.size()) / n;
 }
 BENCHMARK(BM_DeformationGradient)->Arg(510)->Arg(240)->Arg(110)->Unit(benchmark::kMillisecond);
 

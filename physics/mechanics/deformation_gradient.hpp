@@ -5,10 +5,12 @@
 // already stores and applies the static correction once per particle, so no per-pair weights
 // are stored (24 bytes per directed pair less). For x = A X the bracket is A L_i^T exactly in
 // exact arithmetic, so F_i = A to round-off (the patch test).
+#include <memory>
 #include <type_traits>
 #include <vector>
 
 #include "framework/body.hpp"
+#include "framework/prefetch_schedule.hpp"
 #include "framework/simd.hpp"
 
 namespace tlsph {
@@ -17,7 +19,13 @@ class DeformationGradient {
  public:
   DeformationGradient() = default;
   explicit DeformationGradient(const Body& body)
-      : cg_(&body.gradient()), V_(&body.V()), uniformVolume_(body.uniformVolume()) {}
+      : cg_(&body.gradient()),
+        V_(&body.V()),
+        uniformVolume_(body.uniformVolume()),
+        prefetch_(std::make_shared<const PrefetchSchedule>(
+            PrefetchSchedule::build(body.graph(), nullptr))) {}
+
+  const PrefetchSchedule& prefetchSchedule() const { return *prefetch_; }
 
   // F_i of one particle from positions x. The same sum over velocities is Fdot_i, and the
   // mechanics step takes Fdot_i = (F_i^{n+1} - F_i^n) / dt instead: F is linear in the positions
@@ -41,6 +49,10 @@ class DeformationGradient {
       auto sum = [&](auto uniformTag) {
         constexpr bool kUniform = decltype(uniformTag)::value;
         const __m256d xi = simd::load3(x[i].data());
+        // The positions the rows `lead` ahead will read and are likely not in the cache.
+        for (Offset q = prefetch_->begin(i); q < prefetch_->end(i); ++q)
+          _mm_prefetch(reinterpret_cast<const char*>(x[prefetch_->particles[q]].data()),
+                       _MM_HINT_T0);
         __m256d a0 = _mm256_setzero_pd(), a1 = a0, a2 = a0, b0 = a0, b1 = a0, b2 = a0;
         auto add = [&](Offset k, __m256d& c0, __m256d& c1, __m256d& c2) {
           const Index j = graph.neighbours[k];
@@ -74,6 +86,8 @@ class DeformationGradient {
   const CorrectedGradient* cg_ = nullptr;  // the body's raw gradients and L^{-1}
   const std::vector<Real>* V_ = nullptr;
   Real uniformVolume_ = 0.0;  // Body::uniformVolume
+  // Shared: the mechanics module copies this object into its body state.
+  std::shared_ptr<const PrefetchSchedule> prefetch_;
 };
 
 }  // namespace tlsph

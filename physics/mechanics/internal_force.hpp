@@ -17,6 +17,7 @@
 // (T + 1) / 2 arrays for T threads instead of T).
 #include <vector>
 
+#include "framework/prefetch_schedule.hpp"
 #include "framework/simd.hpp"
 #include "framework/thread_busy.hpp"
 #include "framework/undirected_pairs.hpp"
@@ -64,6 +65,7 @@ class InternalForce {
 
  private:
   UndirectedPairs pairs_;
+  PrefetchSchedule prefetch_;
   // Accumulators of threads 1.. (thread 0 writes the output). Sized on the first call with a
   // given thread count, so the time loop does not allocate.
   mutable std::vector<ParticleForces> scratch_;

@@ -1,0 +1,45 @@
+#pragma once
+// Which particles' data a pair loop should prefetch, and when: a static schedule built once
+// from the neighbour graph (the graph is static, so is the loop's access sequence).
+//
+// Why. A pair loop over rows i = 0, 1, ... reads the data of every neighbour j of row i
+// (indirect loads, which the hardware prefetchers cannot predict). On a body that fits in the
+// core's cache those loads hit; on a large one (10^5-10^6 particles) a neighbour's data is
+// often gone since the last row that read it (in Morton order the rows that share a neighbour
+// can lie far apart), and the loop waits for memory: bench_pair_loops' per-pair cost was
+// 1.8x higher at 865k particles than at 8.6k. Prefetching every neighbour a fixed distance
+// ahead removes most of that wait but costs one more load and prefetch per pair, which made
+// the cache-resident 8.6k body 8-15 % slower. The schedule prefetches only what is likely to
+// miss: particle j is listed when the loop will read it at row i and no row of the last
+// `window` rows read it; it is listed at row i - lead, so that the loop, at that row, asks for
+// it `lead` rows before it is used. On a body smaller than the window each particle is listed
+// about once (its first use), so the cost is about one prefetch per row.
+//
+// The schedule is a hint only: the results never depend on it.
+#include <vector>
+
+#include "framework/neighbour_graph.hpp"
+
+namespace tlsph {
+
+struct PrefetchSchedule {
+  std::vector<Offset> offsets;   // size rows + 1; row i prefetches particles[offsets[i] .. [i+1])
+  std::vector<Index> particles;  // the particles to prefetch
+
+  bool empty() const { return particles.empty(); }
+  Offset begin(Index i) const { return offsets[i]; }
+  Offset end(Index i) const { return offsets[i + 1]; }
+
+  // The defaults: a window of 4096 rows (about the number of particles whose data of a pair
+  // loop fits in a 1 MB L2 cache, at 200-250 bytes each) and a lead of 4 rows (a row takes
+  // 50-120 ns; a miss to memory about 100-300 ns). Measured in bench/README.md (fifteenth pass).
+  static constexpr Index kDefaultWindow = 4096;
+  static constexpr Index kDefaultLead = 4;
+
+  // The schedule of a loop that, at row i, reads the data of i itself and of the neighbours
+  // neighbours[rowFirst[i] .. end(i)) (rowFirst nullptr: the whole row, graph.begin(i)).
+  static PrefetchSchedule build(const NeighbourGraph& graph, const Offset* rowFirst,
+                                Index window = kDefaultWindow, Index lead = kDefaultLead);
+};
+
+}  // namespace tlsph
