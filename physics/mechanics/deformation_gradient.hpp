@@ -5,7 +5,6 @@
 // already stores and applies the static correction once per particle, so no per-pair weights
 // are stored (24 bytes per directed pair less). For x = A X the bracket is A L_i^T exactly in
 // exact arithmetic, so F_i = A to round-off (the patch test).
-#include <memory>
 #include <type_traits>
 #include <vector>
 
@@ -22,10 +21,9 @@ class DeformationGradient {
       : cg_(&body.gradient()),
         V_(&body.V()),
         uniformVolume_(body.uniformVolume()),
-        prefetch_(std::make_shared<const PrefetchSchedule>(
-            PrefetchSchedule::build(body.graph(), nullptr))) {}
+        prefetch_(PrefetchSchedule::build(body.graph(), nullptr)) {}
 
-  const PrefetchSchedule& prefetchSchedule() const { return *prefetch_; }
+  const PrefetchSchedule& prefetchSchedule() const { return prefetch_; }
 
   // F_i of one particle from positions x. The same sum over velocities is Fdot_i, and the
   // mechanics step takes Fdot_i = (F_i^{n+1} - F_i^n) / dt instead: F is linear in the positions
@@ -50,9 +48,11 @@ class DeformationGradient {
         constexpr bool kUniform = decltype(uniformTag)::value;
         const __m256d xi = simd::load3(x[i].data());
         // The positions the rows `lead` ahead will read and are likely not in the cache.
-        for (Offset q = prefetch_->begin(i); q < prefetch_->end(i); ++q)
-          _mm_prefetch(reinterpret_cast<const char*>(x[prefetch_->particles[q]].data()),
-                       _MM_HINT_T0);
+        for (Offset q = prefetch_.begin(i); q < prefetch_.end(i); ++q) {
+          const Index j = prefetch_.particles[q];
+          prefetchObject(x[j]);
+          if constexpr (!kUniform) prefetchObject(V[j]);
+        }
         __m256d a0 = _mm256_setzero_pd(), a1 = a0, a2 = a0, b0 = a0, b1 = a0, b2 = a0;
         auto add = [&](Offset k, __m256d& c0, __m256d& c1, __m256d& c2) {
           const Index j = graph.neighbours[k];
@@ -86,8 +86,7 @@ class DeformationGradient {
   const CorrectedGradient* cg_ = nullptr;  // the body's raw gradients and L^{-1}
   const std::vector<Real>* V_ = nullptr;
   Real uniformVolume_ = 0.0;  // Body::uniformVolume
-  // Shared: the mechanics module copies this object into its body state.
-  std::shared_ptr<const PrefetchSchedule> prefetch_;
+  PrefetchSchedule prefetch_;  // of the directed rows (framework/prefetch_schedule.hpp)
 };
 
 }  // namespace tlsph

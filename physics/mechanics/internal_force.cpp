@@ -102,13 +102,15 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
       for (Index i = r0; i < r1; ++i) {
         const Offset k0 = pairs_.first[i], k1 = graph.end(i), p0 = pairs_.index[i];
         // What the rows `lead` ahead will read of particles that are likely not in the cache
-        // (framework/prefetch_schedule.hpp): x, v, c, rho, the two cache lines of B and the
-        // thread's two accumulator slots.
+        // (framework/prefetch_schedule.hpp): x, v, c, rho, B (V and m where they differ) and
+        // the thread's two accumulator slots, which the row will write.
         for (Offset q = prefetch_.begin(i); q < prefetch_.end(i); ++q) {
           const Index j = prefetch_.particles[q];
-          auto pf = [](const void* a) { _mm_prefetch(static_cast<const char*>(a), _MM_HINT_T0); };
-          pf(x + j), pf(v + j), pf(cP + j), pf(rhoP + j), pf(B[j].data()), pf(B[j].data() + 8);
-          pf(fs + j), pf(fv + j);
+          prefetchObject(x[j]), prefetchObject(v[j]), prefetchObject(cP[j]);
+          prefetchObject(rhoP[j]), prefetchObject(B[j]);
+          if constexpr (!kUniform) prefetchObject(Vp[j]);
+          if (!oneMass) prefetchObject(mP[j]);
+          prefetchObject(fs[j], true), prefetchObject(fv[j], true);
         }
         const __m256d xi = simd::load3(s.x[i].data()), vi = simd::load3(s.v[i].data());
         // Phase 1: four pairs at a time, then the rest of the row one by one.

@@ -61,11 +61,12 @@ class InternalForce {
                ThreadBusy* busy = nullptr) const;
 
   const HourglassControl& hourglass() const { return hourglass_; }
+  const PrefetchSchedule& prefetchSchedule() const { return prefetch_; }
   const ArtificialViscosity& viscosity() const { return viscosity_; }
 
  private:
   UndirectedPairs pairs_;
-  PrefetchSchedule prefetch_;
+  PrefetchSchedule prefetch_;  // of the undirected rows: built from pairs_, declared after it
   // Accumulators of threads 1.. (thread 0 writes the output). Sized on the first call with a
   // given thread count, so the time loop does not allocate.
   mutable std::vector<ParticleForces> scratch_;

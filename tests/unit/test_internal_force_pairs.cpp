@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "framework/undirected_pairs.hpp"
+#include "physics/mechanics/deformation_gradient.hpp"
 #include "physics/mechanics/internal_force.hpp"
 #include "test_mechanics_fixtures.hpp"
 
@@ -35,6 +36,27 @@ TEST(UndirectedPairs, EveryDirectedPairOnceFromItsSmallerIndex) {
     ++seen;
   });
   EXPECT_EQ(seen, u.numPairs());
+}
+
+// The loops' prefetch schedules follow the rows each loop reads: the force pass its undirected
+// rows, the deformation gradient its whole rows (prefetch_schedule.hpp). A mix-up would only
+// cost time, so it is checked here. The body is a lattice in fill order (x fastest) with
+// layers of 4900 particles, so that the rows one layer apart, which share neighbours, are
+// further apart than the window (4096): on a smaller body both schedules list each particle
+// at its first read and would agree.
+TEST(PrefetchSchedule, EachPairLoopPrefetchesForTheRowsItReads) {
+  auto body = makeBody("b", "{type: box, min: [0, 0, 0], max: [35e-3, 35e-3, 1.5e-3]}", 0.5e-3,
+                       elasticSteel());
+  const NeighbourGraph& g = body->graph();
+  ASSERT_GT(g.numParticles(), static_cast<std::size_t>(PrefetchSchedule::kDefaultWindow));
+  const UndirectedPairs u = UndirectedPairs::build(g);
+  const PrefetchSchedule undirected = PrefetchSchedule::build(g, u.first.data());
+  const PrefetchSchedule directed = PrefetchSchedule::build(g, nullptr);
+  ASSERT_NE(undirected.particles, directed.particles);  // the checks below can tell them apart
+  const InternalForce force(*body, HourglassControl(*body, 0.0),
+                            ArtificialViscosity(*body, 1.0, 0.0));
+  EXPECT_EQ(force.prefetchSchedule().particles, undirected.particles);
+  EXPECT_EQ(DeformationGradient(*body).prefetchSchedule().particles, directed.particles);
 }
 
 struct Forces {

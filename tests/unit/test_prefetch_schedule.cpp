@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <map>
 #include <random>
+#include <set>
+#include <stdexcept>
 
 #include "framework/neighbour_graph.hpp"
 #include "framework/prefetch_schedule.hpp"
@@ -81,6 +84,7 @@ TEST(PrefetchSchedule, ABodyInsideTheWindowListsEachParticleOnceAheadOfItsFirstR
   const Index lead = 3;
   const PrefetchSchedule s = PrefetchSchedule::build(g, nullptr, 1000, lead);
   ASSERT_EQ(s.particles.size(), g.numParticles());
+  EXPECT_EQ(std::set<Index>(s.particles.begin(), s.particles.end()).size(), g.numParticles());
   std::map<Index, Index> firstRead;  // particle -> the first row that reads it
   for (Index i = 0; i < static_cast<Index>(g.numParticles()); ++i) {
     firstRead.emplace(i, i);
@@ -95,4 +99,17 @@ TEST(PrefetchSchedule, WindowZeroListsEveryRead) {
   const NeighbourGraph g = randomCloud(300, 0.2, 5);
   const PrefetchSchedule s = PrefetchSchedule::build(g, nullptr, 0, 0);
   EXPECT_EQ(s.particles.size(), g.numPairs() + g.numParticles());  // each row: i and its row
+}
+
+TEST(PrefetchSchedule, EmptyGraphAndBadArguments) {
+  const PrefetchSchedule s = PrefetchSchedule::build(NeighbourGraph{}, nullptr);
+  EXPECT_EQ(s.offsets.size(), 1u);
+  EXPECT_TRUE(s.empty());
+  const NeighbourGraph g = randomCloud(50, 0.3, 2);
+  EXPECT_THROW(PrefetchSchedule::build(g, nullptr, -1, 4), std::invalid_argument);
+  EXPECT_THROW(PrefetchSchedule::build(g, nullptr, 10, -1), std::invalid_argument);
+  // A window beyond any row count: each particle once, at its first read.
+  EXPECT_EQ(PrefetchSchedule::build(g, nullptr, std::numeric_limits<Index>::max(), 1)
+                .particles.size(),
+            g.numParticles());
 }
