@@ -35,7 +35,10 @@ struct PrefetchSchedule {
   std::vector<Offset> offsets;   // size rows + 1; row i prefetches particles[offsets[i] .. [i+1])
   std::vector<Index> particles;  // the particles to prefetch
 
-  bool empty() const { return particles.empty(); }
+  // The loops walk begin(i) .. end(i) themselves. A helper taking the prefetches as a lambda
+  // (forEachIn(i, f)) was tried: GCC 12 then emitted no prefetch instruction at all in the
+  // deformation-gradient loop (objdump of bench_pair_loops: 0 against 12), and its 865k case
+  // went back to the speed without a schedule (87-118 against 66-75 ms).
   Offset begin(Index i) const { return offsets[i]; }
   Offset end(Index i) const { return offsets[i + 1]; }
 

@@ -104,7 +104,7 @@ TEST(PrefetchSchedule, WindowZeroListsEveryRead) {
 TEST(PrefetchSchedule, EmptyGraphAndBadArguments) {
   const PrefetchSchedule s = PrefetchSchedule::build(NeighbourGraph{}, nullptr);
   EXPECT_EQ(s.offsets.size(), 1u);
-  EXPECT_TRUE(s.empty());
+  EXPECT_TRUE(s.particles.empty());
   const NeighbourGraph g = randomCloud(50, 0.3, 2);
   EXPECT_THROW(PrefetchSchedule::build(g, nullptr, -1, 4), std::invalid_argument);
   EXPECT_THROW(PrefetchSchedule::build(g, nullptr, 10, -1), std::invalid_argument);
