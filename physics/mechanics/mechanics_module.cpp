@@ -41,6 +41,14 @@ struct MechanicsModule::BodyState {
   std::vector<Real> thermalJ, energyDensity, pressureOffset;
   std::vector<YieldCache> yieldCache;     // stress_update.hpp (not state: a memo)
   mutable std::vector<Real> stepBound;    // stableStep's pass 1 for its pass 2 (scratch)
+  // What advance() found on its way through the particles (byproductsFresh_ in the header),
+  // for the stable step and the state check that follow it: sqrt(smallestStretchBound(F^{n+1})) per
+  // particle from the stress phase; pass 1's smallest bound and its particle from the last
+  // kick; the smallest index whose x, v, sigma is not finite or J <= 0 (n if none).
+  std::vector<Real> stretchRoot;
+  Real lowestBound = 0.0;
+  Index lowestAt = 0;
+  Index firstBad = 0;
   ParticleForces forces;                  // f^{n+1} (stress + hourglass + viscosity)
   std::vector<Vec3> contactForce;         // contact part
   std::vector<Vec3> total;                // all forces
@@ -210,6 +218,7 @@ MechanicsModule::MechanicsModule(const Input& in, Scene& scene)
     b->pressureOffset.assign(n, 0.0);
     b->yieldCache.assign(n, YieldCache{});
     b->stepBound.assign(n, 0.0);
+    b->stretchRoot.assign(n, 0.0);
     b->forces.resize(n);
     b->contactForce.assign(n, Vec3::Zero());
     b->total.assign(n, Vec3::Zero());
@@ -259,6 +268,7 @@ void MechanicsModule::initialize(Scene& scene) {
     }
   }
   initialized_ = true;
+  byproductsFresh_ = false;
   const Real dt0 = stableStep(scene);
   energy_ = EnergyAccount{};
   for (auto& bp : bodies_) {
@@ -353,40 +363,46 @@ Real MechanicsModule::stableStep(const Scene&) const {
     Real* lbs = b.stepBound.data();
     Real lowest = std::numeric_limits<Real>::infinity();
     Index arg = 0;
+    if (byproductsFresh_) {  // advance()'s last kick computed the bounds
+      lowest = b.lowestBound;
+      arg = b.lowestAt;
+    } else {
 #pragma omp parallel
-    {
-      Real myLowest = std::numeric_limits<Real>::infinity();
-      Index myArg = 0;
-      // Four particles per instruction (the bound's square roots and divisions are most of
-      // its cost), a last partial block one by one. The inputs are finite: F follows from the
-      // positions and c from J and the stress, and checkState stops the run at the step that
-      // makes x, v, the stress or J non-finite (or J <= 0). That matters: vector min/max
-      // return their second operand for a NaN, std::min/max their first.
-      const Index blocks = (n + 3) / 4;
+      {
+        Real myLowest = std::numeric_limits<Real>::infinity();
+        Index myArg = 0;
+        // Four particles per instruction (the bound's square roots and divisions are most of
+        // its cost), a last partial block one by one. The inputs are finite: F follows from the
+        // positions and c from J and the stress, and checkState stops the run at the step that
+        // makes x, v, the stress or J non-finite (or J <= 0). That matters: vector min/max
+        // return their second operand for a NaN, std::min/max their first.
+        const Index blocks = (n + 3) / 4;
 #pragma omp for schedule(static) nowait
-      for (Index blk = 0; blk < blocks; ++blk) {
-        const Index i0 = 4 * blk, i1 = std::min(i0 + 4, n);
+        for (Index blk = 0; blk < blocks; ++blk) {
+          const Index i0 = 4 * blk, i1 = std::min(i0 + 4, n);
 #if TLSPH_SIMD
-        if (i1 == i0 + 4) {
-          const Mat3* Fp[4] = {&F[i0], &F[i0 + 1], &F[i0 + 2], &F[i0 + 3]};
-          auto lane = [&](int c) {
-            return Lanes4(_mm256_set_pd(v[i0 + 3][c], v[i0 + 2][c], v[i0 + 1][c], v[i0][c]));
-          };
-          const Lanes4 vx = lane(0), vy = lane(1), vz = lane(2);
-          const Lanes4 speed = sqrt(vx * vx + vy * vy + vz * vz);
-          const Lanes4 c = initialized_ ? load4(&b.c[i0]) : Lanes4(c0);
-          store4(lbs + i0, Lanes4(h) / (c + speed) * sqrt(smallestStretchBound(gather(Fp))));
-        } else {
-          for (Index i = i0; i < i1; ++i) lbs[i] = bound(i);
-        }
+          if (i1 == i0 + 4) {
+            const Mat3* Fp[4] = {&F[i0], &F[i0 + 1], &F[i0 + 2], &F[i0 + 3]};
+            auto lane = [&](int c) {
+              return Lanes4(_mm256_set_pd(v[i0 + 3][c], v[i0 + 2][c], v[i0 + 1][c], v[i0][c]));
+            };
+            const Lanes4 vx = lane(0), vy = lane(1), vz = lane(2);
+            const Lanes4 speed = sqrt(vx * vx + vy * vy + vz * vz);
+            const Lanes4 c = initialized_ ? load4(&b.c[i0]) : Lanes4(c0);
+            store4(lbs + i0, Lanes4(h) / (c + speed) * sqrt(smallestStretchBound(gather(Fp))));
+          } else {
+            for (Index i = i0; i < i1; ++i) lbs[i] = bound(i);
+          }
 #else
-        for (Index i = i0; i < i1; ++i) lbs[i] = bound(i);
+          for (Index i = i0; i < i1; ++i) lbs[i] = bound(i);
 #endif
-        for (Index i = i0; i < i1; ++i)
-          if (lbs[i] < myLowest) myLowest = lbs[i], myArg = i;
-      }
+          for (Index i = i0; i < i1; ++i)
+            if (lbs[i] < myLowest) myLowest = lbs[i], myArg = i;
+        }
 #pragma omp critical
-      if (myLowest < lowest || (myLowest == lowest && myArg < arg)) lowest = myLowest, arg = myArg;
+        if (myLowest < lowest || (myLowest == lowest && myArg < arg))
+          lowest = myLowest, arg = myArg;
+      }
     }
     const Real first = exact(arg);
     // Pass 2: every particle whose bound is below it.
@@ -403,6 +419,7 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
   if (!initialized_) initialize(scene);
   const SectionTimer::Scope timedAdvance(phases_, advanceSlot_);
   const Real half = 0.5 * dt;
+  const Real invDt = 1.0 / dt;
   // The per-particle passes around the stress and force phases run as one loop each (a
   // libgomp region costs ~3 us here, a pass over the particles' arrays more): kick, the
   // forces' work, drift before; total force, work, kick and kinetic energy after.
@@ -436,13 +453,16 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
     std::vector<Vec3>& v = *b.v;
     const std::size_t n = x.size();
     Real hg = 0.0, av = 0.0, con = 0.0, rp = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : hg, av, con, rp)
+    Index bad = static_cast<Index>(n);
+#pragma omp parallel for schedule(static) reduction(+ : hg, av, con, rp) reduction(min : bad)
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3 vi = kicked(b, i);
       v[i] = vi;
       addPowers(b, i, vi, hg, av, con, rp);
       x[i] += dt * vi;
+      if (!x[i].allFinite()) bad = std::min(bad, static_cast<Index>(i));
     }
+    b.firstBad = bad;
     account(hg, av, con, rp);
   }
   // The tools are already at t + dt: the coupling manager moves them before the step.
@@ -456,13 +476,16 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
     const StressUpdate update(b.material);
     const std::vector<Real>& V = body.V();
     Real internal = 0.0, plastic = 0.0;
+    Index bad = b.firstBad;
     auto point = [&](Index i) {
       return MaterialPoint{(*b.sigma)[i], (*b.ep)[i], b.thermalJ[i], b.energyDensity[i],
                            b.pressureOffset[i], &b.yieldCache[i], (*b.epRate)[i]};
     };
     // The new state of particle i from its update (r) over the step from F^n to F1.
     auto store = [&](Index i, const MaterialPoint& mp, const StressUpdateResult& r,
-                     const Mat3& F1, const Mat3& Fdot, Real& internalSum, Real& plasticSum) {
+                     const Mat3& F1, const Mat3& Fdot, Real& internalSum, Real& plasticSum,
+                     Index& bad) {
+      if (!(mp.sigma.allFinite() && r.J > 0.0)) bad = std::min(bad, i);
       // Material-side work: (P^n + P^{n+1})/2 : Fdot per reference volume.
       const Real de = 0.5 * dt * (b.P[i] + r.P).cwiseProduct(Fdot).sum();
       b.energyDensity[i] = mp.energyDensity + de;
@@ -473,42 +496,49 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
       (*b.ep)[i] = mp.plasticStrain;
       b.thermalJ[i] = mp.thermalJacobian;
       (*b.dep)[i] = r.plasticIncrement;
-      (*b.epRate)[i] = r.plasticIncrement / dt;
+      (*b.epRate)[i] = r.plasticIncrement * invDt;
       (*b.sigmaY)[i] = r.flowStress;
       (*b.J)[i] = r.J;
       b.P[i] = r.P;
       b.B[i] = V[i] * r.P * body.gradient().Linv[i];
-      b.rho[i] = massScaling_ * body.density() / r.J;
-      b.c[i] = std::sqrt(std::max(r.waveModulus, 0.0) / b.rho[i] * std::max(r.J, 0.0));
       // Non-increasing: the penalty is of total form (delta is measured from the reference), so a
       // modulus that rose again on elastic unloading would release energy it never stored.
       if (hourglassTangent_)
         b.hourglassModulus[i] = std::min(b.hourglassModulus[i], r.tangentModulus);
     };
+    // Density and sound speed from J and the wave modulus (four particles at once below, the
+    // same lane-wise operations).
+    const Real rho0 = massScaling_ * body.density();
+    auto sound = [&](Index i, const StressUpdateResult& r) {
+      b.rho[i] = rho0 / r.J;
+      b.c[i] = std::sqrt(std::max(r.waveModulus, 0.0) / b.rho[i] * std::max(r.J, 0.0));
+    };
     // F^{n+1} from the drifted positions; Fdot with v^{n+1/2} equals the chord
     // (F^{n+1} - F^n) / dt to round-off, since F is linear in x (deformation_gradient.hpp).
-    auto single = [&](Index i, Real& internalSum, Real& plasticSum) {
+    auto single = [&](Index i, Real& internalSum, Real& plasticSum, Index& bad) {
       Mat3 F1;
       b.kinematics.deformation(body.graph(), i, body.x(), F1);
       MaterialPoint mp = point(i);
-      const Mat3 Fdot = (F1 - (*b.F)[i]) / dt;
+      const Mat3 Fdot = (F1 - (*b.F)[i]) * invDt;
       const StressUpdateResult r =
           update.advance(mp, (*b.F)[i], F1, Fdot, dt, (*b.T)[i], (*b.thermalRate)[i]);
-      store(i, mp, r, F1, Fdot, internalSum, plasticSum);
+      store(i, mp, r, F1, Fdot, internalSum, plasticSum, bad);
+      sound(i, r);
+      b.stretchRoot[i] = std::sqrt(smallestStretchBound(F1));
     };
 #if TLSPH_SIMD
     // Four particles per update (StressUpdate::advance4); a last partial block one by one.
     // The two forms agree up to FMA contraction in the trial state and the vector flow-stress
     // law's last bits in the return (within the return's tolerance: stress_update.hpp).
     const Index blocks = (n + 3) / 4;
-#pragma omp parallel reduction(+ : internal, plastic)
+#pragma omp parallel reduction(+ : internal, plastic) reduction(min : bad)
     {
       const ThreadBusy::Scope busy(stressBusy_);
 #pragma omp for schedule(static) nowait
       for (Index blk = 0; blk < blocks; ++blk) {
         const Index i0 = 4 * blk;
         if (i0 + 4 > n) {
-          for (Index i = i0; i < n; ++i) single(i, internal, plastic);
+          for (Index i = i0; i < n; ++i) single(i, internal, plastic, bad);
           continue;
         }
         Mat3 F1[4], Fdot[4];
@@ -518,7 +548,7 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
         Real T[4], rate[4];
         for (int k = 0; k < 4; ++k) {
           b.kinematics.deformation(body.graph(), i0 + k, body.x(), F1[k]);
-          Fdot[k] = (F1[k] - (*b.F)[i0 + k]) / dt;
+          Fdot[k] = (F1[k] - (*b.F)[i0 + k]) * invDt;
           mpp[k] = &mp[k];
           F0p[k] = &(*b.F)[i0 + k];
           F1p[k] = &F1[k];
@@ -528,17 +558,27 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
         }
         StressUpdateResult r[4];
         update.advance4(mpp, F0p, F1p, Fdotp, dt, T, rate, r);
-        for (int k = 0; k < 4; ++k) store(i0 + k, mp[k], r[k], F1[k], Fdot[k], internal, plastic);
+        for (int k = 0; k < 4; ++k)
+          store(i0 + k, mp[k], r[k], F1[k], Fdot[k], internal, plastic, bad);
+        store4(&b.stretchRoot[i0], sqrt(smallestStretchBound(gather(F1p))));
+        // sound(): max(0, x) is std::max(x, 0.0) lane-wise, NaN included (the second operand).
+        const Lanes4 J(_mm256_set_pd(r[3].J, r[2].J, r[1].J, r[0].J));
+        const Lanes4 wave(_mm256_set_pd(r[3].waveModulus, r[2].waveModulus, r[1].waveModulus,
+                                        r[0].waveModulus));
+        const Lanes4 rho = Lanes4(rho0) / J, zero(0.0);
+        store4(&b.rho[i0], rho);
+        store4(&b.c[i0], sqrt(max(zero, wave) / rho * max(zero, J)));
       }
     }  // each thread's busy time ends before the region's closing barrier
 #else
-#pragma omp parallel reduction(+ : internal, plastic)
+#pragma omp parallel reduction(+ : internal, plastic) reduction(min : bad)
     {
       const ThreadBusy::Scope busy(stressBusy_);
 #pragma omp for schedule(static) nowait
-      for (Index i = 0; i < n; ++i) single(i, internal, plastic);
+      for (Index i = 0; i < n; ++i) single(i, internal, plastic, bad);
     }
 #endif
+    b.firstBad = bad;
     energy_.internal += internal;
     energy_.plastic += plastic;
   }
@@ -557,14 +597,35 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
     std::vector<Vec3>& v = *b.v;
     const std::size_t n = v.size();
     Real norm = 0.0, hg = 0.0, av = 0.0, con = 0.0, rp = 0.0, k = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : norm, hg, av, con, rp, k)
-    for (std::size_t i = 0; i < n; ++i) {
-      norm += totalForce(b.total, b.forces, b.contactForce, b.mass, b.constraints, i);
-      addPowers(b, i, v[i], hg, av, con, rp);
-      const Vec3 vi = kicked(b, i);
-      v[i] = vi;
-      k += 0.5 * b.mass[i] * vi.squaredNorm();
+    Index bad = b.firstBad;
+    // With v^{n+1}, the stable step's pass 1 (as in stableStep) and its smallest bound.
+    const Real h = b.body->h();
+    Real* lbs = b.stepBound.data();
+    Real lowest = std::numeric_limits<Real>::infinity();
+    Index lowestAt = 0;
+#pragma omp parallel reduction(+ : norm, hg, av, con, rp, k) reduction(min : bad)
+    {
+      Real myLowest = std::numeric_limits<Real>::infinity();
+      Index myAt = 0;
+#pragma omp for schedule(static) nowait
+      for (std::size_t i = 0; i < n; ++i) {
+        norm += totalForce(b.total, b.forces, b.contactForce, b.mass, b.constraints, i);
+        addPowers(b, i, v[i], hg, av, con, rp);
+        const Vec3 vi = kicked(b, i);
+        v[i] = vi;
+        k += 0.5 * b.mass[i] * vi.squaredNorm();
+        if (!vi.allFinite()) bad = std::min(bad, static_cast<Index>(i));
+        const Real lb = h / (b.c[i] + vi.norm()) * b.stretchRoot[i];
+        lbs[i] = lb;
+        if (lb < myLowest) myLowest = lb, myAt = static_cast<Index>(i);
+      }
+#pragma omp critical
+      if (myLowest < lowest || (myLowest == lowest && myAt < lowestAt))
+        lowest = myLowest, lowestAt = myAt;
     }
+    b.firstBad = bad;
+    b.lowestBound = lowest;
+    b.lowestAt = lowestAt;
     energy_.integrationDefect += dt * dt / 8.0 * (norm - b.forceNorm);
     b.forceNorm = norm;
     account(hg, av, con, rp);
@@ -587,6 +648,7 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
   energy_.updateMaxInput();
   lastDt_ = dt;
   ++steps_;
+  byproductsFresh_ = true;
   (void)t;
 }
 
@@ -603,11 +665,15 @@ void MechanicsModule::checkState(const Scene& scene) const {
     const Body& body = *b.body;
     const Index n = static_cast<Index>(body.size());
     Index bad = n;
+    if (byproductsFresh_) {
+      bad = b.firstBad;  // advance() checked each value where it made it
+    } else {
 #pragma omp parallel for schedule(static) reduction(min : bad)
-    for (Index i = 0; i < n; ++i) {
-      const bool ok = body.x()[i].allFinite() && (*b.v)[i].allFinite() &&
-                      (*b.sigma)[i].allFinite() && (*b.J)[i] > 0.0;
-      if (!ok) bad = std::min(bad, i);
+      for (Index i = 0; i < n; ++i) {
+        const bool ok = body.x()[i].allFinite() && (*b.v)[i].allFinite() &&
+                        (*b.sigma)[i].allFinite() && (*b.J)[i] > 0.0;
+        if (!ok) bad = std::min(bad, i);
+      }
     }
     if (bad == n) continue;
     const Index i = bad;
@@ -732,6 +798,7 @@ void MechanicsModule::restoreState(const ModuleArrays& state) {
   steps_ = r.integer("steps");
   lastDt_ = r.real("last_time_step");
   initialized_ = r.boolean("initialized");
+  byproductsFresh_ = false;  // the restored state has none of advance's byproducts
 }
 
 void MechanicsModule::writeSummary(nlohmann::json& summary) const {

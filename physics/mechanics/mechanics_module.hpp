@@ -104,6 +104,13 @@ class MechanicsModule : public Module {
   // accumulators and the contact forces are not in it).
   ThreadBusy stressBusy_, forceBusy_;
   bool initialized_ = false;
+  // advance() leaves, for each body, the stable step's pass-1 bounds and the
+  // first particle that fails the state check, computed where it makes the values (the
+  // stress phase, the drift and the last kick) instead of in two more passes over the
+  // particles. True from the end of an advance() to the next initialize() or restoreState();
+  // stableStep() and checkState() recompute everything while it is false. Valid because no
+  // other module writes x, v, F, sigma, J or c between advance() and those two calls.
+  bool byproductsFresh_ = false;
 };
 
 }  // namespace tlsph

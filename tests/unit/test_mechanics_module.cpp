@@ -224,6 +224,90 @@ TEST(MechanicsModule, StableStepIsTheExactMinimumInEveryLaneAndThePartialBlock) 
   }
 }
 
+// A block of Armco iron sheared and compressed by its initial velocity (plastic within a few
+// steps, every particle's step different), after `steps` steps at the stable step.
+std::unique_ptr<MechanicsModule> shearedBlock(Scene& scene, int steps) {
+  scene.bodies.push_back(makeBody(
+      "blk", "{type: box, min: [0, 0, 0], max: [0.0035, 0.003, 0.0025]}", 0.0005, armcoIron()));
+  Body& b = *scene.bodies[0];
+  auto m = makeMechanics(scene, "{cfl: 0.3}");
+  for (Index i = 0; i < static_cast<Index>(b.size()); ++i)
+    velocity(b, i) = Vec3(2e5 * b.X()[i].z(), 0.0, -1e5 * b.X()[i].z());
+  for (int s = 0; s < steps; ++s) {
+    const Real dt = m->stableStep(scene);
+    m->advance(scene, scene.time, dt);
+    scene.time += dt;
+    ++scene.step;
+    m->checkState(scene);
+  }
+  return m;
+}
+
+// Requirement: after a step the stable step comes from the bounds advance() computed on its
+// way (mechanics_module.hpp, byproductsFresh_) and equals, bit for bit, the two full passes
+// that a module without them runs: restoreState() drops them. Reference: the full passes,
+// which the three tests above check against the exact step of every particle.
+TEST(MechanicsModule, StableStepAfterAStepEqualsTheFullPasses) {
+  Scene scene;
+  auto m = shearedBlock(scene, 0);
+  for (int s = 0; s < 40; ++s) {
+    const Real dt = m->stableStep(scene);
+    m->advance(scene, scene.time, dt);
+    scene.time += dt;
+    ++scene.step;
+    const Real fromAdvance = m->stableStep(scene);
+    ModuleArrays state;
+    m->saveState(state);
+    m->restoreState(state);
+    ASSERT_EQ(m->stableStep(scene), fromAdvance) << "step " << s;
+  }
+  // The run deformed the block unevenly (else every particle would have one step).
+  const auto& F = scene.bodies[0]->fields.require<Mat3>("deformation_gradient", "test");
+  Real lo = 1.0, hi = 0.0;
+  for (const Mat3& f : F)
+    lo = std::min(lo, smallestStretch(f)), hi = std::max(hi, smallestStretch(f));
+  EXPECT_LT(lo, 0.999 * hi);
+}
+
+// Requirement: after a step the state check reads what advance() found where it made each
+// value (x in the drift, sigma and J in the stress update, v in the last kick) and names the
+// same particle and quantity as the full scan. Reference: the definition (the first particle
+// whose position, velocity or stress is not finite, or whose J <= 0), evaluated here from the
+// fields, and the full scan's message after restoreState().
+TEST(MechanicsModule, StateCheckAfterAStepNamesTheFirstBadParticle) {
+  Scene scene;
+  auto m = shearedBlock(scene, 5);
+  Body& b = *scene.bodies[0];
+  const Index n = static_cast<Index>(b.size());
+  velocity(b, 57) = Vec3(std::nan(""), 0.0, 0.0);
+  m->advance(scene, scene.time, 1e-9);
+  const auto& sigma = b.fields.require<Mat3>("cauchy_stress", "test");
+  const auto& J = b.fields.require<Real>("jacobian", "test");
+  Index first = n;
+  for (Index i = 0; i < n && first == n; ++i)
+    if (!(b.x()[i].allFinite() && velocity(b, i).allFinite() && sigma[i].allFinite() &&
+          J[i] > 0.0))
+      first = i;
+  ASSERT_LT(first, 57) << "the NaN should reach lower-numbered neighbours through F";
+  std::string fromAdvance, fullScan;
+  try {
+    m->checkState(scene);
+  } catch (const InstabilityError& e) {
+    fromAdvance = e.what();
+  }
+  EXPECT_NE(fromAdvance.find("particle " + std::to_string(first) + " "), std::string::npos)
+      << fromAdvance;
+  ModuleArrays state;
+  m->saveState(state);
+  m->restoreState(state);
+  try {
+    m->checkState(scene);
+  } catch (const InstabilityError& e) {
+    fullScan = e.what();
+  }
+  EXPECT_EQ(fromAdvance, fullScan);
+}
+
 // Requirement: a body the module does not act on keeps no mechanics fields.
 TEST(MechanicsModule, BodiesSelection) {
   Scene scene = blockScene();
