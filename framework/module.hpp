@@ -46,6 +46,10 @@ class Module {
   // Advances this module's state from t to t + dt.
   virtual void advance(Scene& scene, Real t, Real dt) = 0;
   // Checks the state after a step; throws InstabilityError naming step, particle and quantity.
+  // stableStep and checkState may use what advance computed on its way (the mechanics module
+  // does): a field a module declares as its own state is written by that module only, unless
+  // its header says otherwise (the mechanics module's material_temperature and
+  // thermal_strain_rate are inputs the coupling layer writes).
   virtual void checkState(const Scene& scene) const {}
   virtual void recordHistory(const Scene& scene, HistoryRow& row) const {}
   virtual void writeSummary(nlohmann::json& summary) const {}

@@ -62,20 +62,21 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
       rowBegin_.resize(team + 1);
       reach_.resize(team);
       // Contiguous blocks of about equal work: a row costs its pairs plus a fixed part
-      // (its own loads, the viscosity block's set-up, its accumulator slots).
-      // Measured on the Taylor impact (2 threads): a fixed part of 4 pairs balances the
-      // threads' busy time (1.73 / 1.73 s; 0: 1.76 / 1.70, rows alone 1.80 / 1.67).
-      constexpr long long perRow = 4;
+      // (its own loads, the viscosity block's set-up, its accumulator slots). Measured on
+      // the Taylor impact (2 threads): a fixed part of 4 pairs balances the threads' busy
+      // time (1.73 / 1.73 s; 0: 1.76 / 1.70; equal row counts: 1.80 / 1.67). A row goes to
+      // the block where most of its work falls.
+      constexpr long long kPerRow = 4;
+      auto work = [&](Index r) { return kPerRow + (graph.end(r) - pairs_.first[r]); };
       long long total = 0;
-      for (Index i = 0; i < n; ++i) total += perRow + (graph.end(i) - pairs_.first[i]);
+      for (Index r = 0; r < n; ++r) total += work(r);
       rowBegin_[0] = 0;
       long long done = 0;
-      Index i = 0;
+      Index row = 0;
       for (int o = 1; o < team; ++o) {
         const long long target = total * o / team;
-        while (i < n && done + perRow + (graph.end(i) - pairs_.first[i]) <= target)
-          done += perRow + (graph.end(i) - pairs_.first[i]), ++i;
-        rowBegin_[o] = i;
+        while (row < n && 2 * done + work(row) <= 2 * target) done += work(row++);
+        rowBegin_[o] = row;
       }
       rowBegin_[team] = n;
       for (int o = 0; o < team; ++o) {

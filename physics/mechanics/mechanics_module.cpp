@@ -40,7 +40,7 @@ struct MechanicsModule::BodyState {
   std::vector<Real> hourglassModulus;     // M_i of hourglass_control.hpp
   std::vector<Real> thermalJ, energyDensity, pressureOffset;
   std::vector<YieldCache> yieldCache;     // stress_update.hpp (not state: a memo)
-  mutable std::vector<Real> stepBound;    // stableStep's pass 1 for its pass 2 (scratch)
+  mutable std::vector<Real> stepBound;    // the stable step's pass-1 bounds, for its pass 2
   // What advance() found on its way through the particles (byproductsFresh_ in the header),
   // for the stable step and the state check that follow it: sqrt(smallestStretchBound(F^{n+1})) per
   // particle from the stress phase; pass 1's smallest bound and its particle from the last
@@ -48,7 +48,7 @@ struct MechanicsModule::BodyState {
   std::vector<Real> stretchRoot;
   Real lowestBound = 0.0;
   Index lowestAt = 0;
-  Index firstBad = 0;
+  Index firstBad = std::numeric_limits<Index>::max();
   ParticleForces forces;                  // f^{n+1} (stress + hourglass + viscosity)
   std::vector<Vec3> contactForce;         // contact part
   std::vector<Vec3> total;                // all forces
@@ -72,6 +72,33 @@ std::vector<std::string> splitNames(const std::string& s) {
   return out;
 }
 
+using std::sqrt;  // soundSpeed's Real form; Lanes4's sqrt is found through its type
+
+// Shared by the scalar and the four-lane forms (S = Real or Lanes4): each lane computes what
+// the scalar does, bit for bit (IEEE division and square root; no operation to contract).
+// max(x, 0) keeping a NaN x as std::max(x, 0.0) does: vector max returns its second operand
+// for a NaN.
+inline Real nonNegative(Real x) { return std::max(x, 0.0); }
+#if TLSPH_SIMD
+inline Lanes4 nonNegative(Lanes4 x) { return max(Lanes4(0.0), x); }
+#endif
+// Sound speed sqrt(M / rho J) of a particle with wave modulus M, density rho and J (m/s):
+// the speed in the reference configuration, which the stable step and viscosity use.
+template <class S>
+S soundSpeed(S waveModulus, S rho, S J) {
+  return sqrt(nonNegative(waveModulus) / rho * nonNegative(J));
+}
+// The stable step's cheap lower bound h sqrt(bound(lambda)) / (c + |v|) (stableStep), from
+// the square root of smallestStretchBound.
+template <class S>
+S stepBoundOf(Real h, S c, S speed, S stretchRoot) {
+  return S(h) / (c + speed) * stretchRoot;
+}
+// Merges a thread's smallest value and its index into the team's (inside a critical
+// section): the smallest, the lower index on a tie, as a serial scan finds it.
+inline void mergeLowest(Real mine, Index myAt, Real& lowest, Index& at) {
+  if (mine < lowest || (mine == lowest && myAt < at)) lowest = mine, at = myAt;
+}
 Schema initialVelocitySchema() {
   Schema s("initial-velocity", "Initial velocity of a particle set of a body.");
   s.string("body", "name of the body");
@@ -264,7 +291,7 @@ void MechanicsModule::initialize(Scene& scene) {
       (*b.J)[i] = r.J;
       (*b.sigmaY)[i] = r.flowStress;
       b.rho[i] = massScaling_ * body.density() / r.J;
-      b.c[i] = std::sqrt(r.waveModulus / b.rho[i] * r.J);
+      b.c[i] = soundSpeed(r.waveModulus, b.rho[i], r.J);
     }
   }
   initialized_ = true;
@@ -356,7 +383,10 @@ Real MechanicsModule::stableStep(const Scene&) const {
     const Real c0 = std::sqrt(b.material.elastic.dilatationalModulus() /
                               (massScaling_ * b.body->density()));
     auto scale = [&](Index i) { return h / ((initialized_ ? b.c[i] : c0) + v[i].norm()); };
-    auto bound = [&](Index i) { return scale(i) * std::sqrt(smallestStretchBound(F[i])); };
+    auto bound = [&](Index i) {
+      return stepBoundOf(h, initialized_ ? b.c[i] : c0, v[i].norm(),
+                         std::sqrt(smallestStretchBound(F[i])));
+    };
     auto exact = [&](Index i) { return scale(i) * std::sqrt(smallestStretch(F[i])); };
     // Pass 1: the particle with the smallest bound; its exact step is the first candidate.
     // The bounds are kept for pass 2 (recomputing them there was half of this function).
@@ -389,7 +419,7 @@ Real MechanicsModule::stableStep(const Scene&) const {
             const Lanes4 vx = lane(0), vy = lane(1), vz = lane(2);
             const Lanes4 speed = sqrt(vx * vx + vy * vy + vz * vz);
             const Lanes4 c = initialized_ ? load4(&b.c[i0]) : Lanes4(c0);
-            store4(lbs + i0, Lanes4(h) / (c + speed) * sqrt(smallestStretchBound(gather(Fp))));
+            store4(lbs + i0, stepBoundOf(h, c, speed, sqrt(smallestStretchBound(gather(Fp)))));
           } else {
             for (Index i = i0; i < i1; ++i) lbs[i] = bound(i);
           }
@@ -400,8 +430,7 @@ Real MechanicsModule::stableStep(const Scene&) const {
             if (lbs[i] < myLowest) myLowest = lbs[i], myArg = i;
         }
 #pragma omp critical
-        if (myLowest < lowest || (myLowest == lowest && myArg < arg))
-          lowest = myLowest, arg = myArg;
+        mergeLowest(myLowest, myArg, lowest, arg);
       }
     }
     const Real first = exact(arg);
@@ -417,12 +446,14 @@ Real MechanicsModule::stableStep(const Scene&) const {
 
 void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
   if (!initialized_) initialize(scene);
+  byproductsFresh_ = false;  // until this step has made them all (an exception may stop it)
   const SectionTimer::Scope timedAdvance(phases_, advanceSlot_);
   const Real half = 0.5 * dt;
   const Real invDt = 1.0 / dt;
   // The per-particle passes around the stress and force phases run as one loop each (a
   // libgomp region costs ~3 us here, a pass over the particles' arrays more): kick, the
-  // forces' work, drift before; total force, work, kick and kinetic energy after.
+  // forces' work, drift and the position check before; total force, work, kick, kinetic
+  // energy, the velocity check and the stable step's bounds after (byproductsFresh_).
   // Half of the trapezoidal work of the forces over the step, with v^{n+1/2}: of f^n before
   // the stress phase, of f^{n+1} after it. Particle i's terms (W).
   auto addPowers = [](const BodyState& b, std::size_t i, const Vec3& vi, Real& hg, Real& av,
@@ -506,12 +537,11 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
       if (hourglassTangent_)
         b.hourglassModulus[i] = std::min(b.hourglassModulus[i], r.tangentModulus);
     };
-    // Density and sound speed from J and the wave modulus (four particles at once below, the
-    // same lane-wise operations).
+    // Density and sound speed (four particles at once below).
     const Real rho0 = massScaling_ * body.density();
     auto sound = [&](Index i, const StressUpdateResult& r) {
       b.rho[i] = rho0 / r.J;
-      b.c[i] = std::sqrt(std::max(r.waveModulus, 0.0) / b.rho[i] * std::max(r.J, 0.0));
+      b.c[i] = soundSpeed(r.waveModulus, b.rho[i], r.J);
     };
     // F^{n+1} from the drifted positions; Fdot with v^{n+1/2} equals the chord
     // (F^{n+1} - F^n) / dt to round-off, since F is linear in x (deformation_gradient.hpp).
@@ -561,13 +591,13 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
         for (int k = 0; k < 4; ++k)
           store(i0 + k, mp[k], r[k], F1[k], Fdot[k], internal, plastic, bad);
         store4(&b.stretchRoot[i0], sqrt(smallestStretchBound(gather(F1p))));
-        // sound(): max(0, x) is std::max(x, 0.0) lane-wise, NaN included (the second operand).
+        // sound() of the four.
         const Lanes4 J(_mm256_set_pd(r[3].J, r[2].J, r[1].J, r[0].J));
         const Lanes4 wave(_mm256_set_pd(r[3].waveModulus, r[2].waveModulus, r[1].waveModulus,
                                         r[0].waveModulus));
-        const Lanes4 rho = Lanes4(rho0) / J, zero(0.0);
+        const Lanes4 rho = Lanes4(rho0) / J;
         store4(&b.rho[i0], rho);
-        store4(&b.c[i0], sqrt(max(zero, wave) / rho * max(zero, J)));
+        store4(&b.c[i0], soundSpeed(wave, rho, J));
       }
     }  // each thread's busy time ends before the region's closing barrier
 #else
@@ -598,7 +628,8 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
     const std::size_t n = v.size();
     Real norm = 0.0, hg = 0.0, av = 0.0, con = 0.0, rp = 0.0, k = 0.0;
     Index bad = b.firstBad;
-    // With v^{n+1}, the stable step's pass 1 (as in stableStep) and its smallest bound.
+    // With v^{n+1}: the stable step's pass 1 (stableStep's bounds, up to the last bits of
+    // |v|, which do not change the step: see byproductsFresh_) and its smallest bound.
     const Real h = b.body->h();
     Real* lbs = b.stepBound.data();
     Real lowest = std::numeric_limits<Real>::infinity();
@@ -615,13 +646,12 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
         v[i] = vi;
         k += 0.5 * b.mass[i] * vi.squaredNorm();
         if (!vi.allFinite()) bad = std::min(bad, static_cast<Index>(i));
-        const Real lb = h / (b.c[i] + vi.norm()) * b.stretchRoot[i];
+        const Real lb = stepBoundOf(h, b.c[i], vi.norm(), b.stretchRoot[i]);
         lbs[i] = lb;
         if (lb < myLowest) myLowest = lb, myAt = static_cast<Index>(i);
       }
 #pragma omp critical
-      if (myLowest < lowest || (myLowest == lowest && myAt < lowestAt))
-        lowest = myLowest, lowestAt = myAt;
+      mergeLowest(myLowest, myAt, lowest, lowestAt);
     }
     b.firstBad = bad;
     b.lowestBound = lowest;

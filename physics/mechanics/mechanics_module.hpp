@@ -12,6 +12,11 @@
 //   4. forces f^{n+1}: stress + hourglass + viscosity, then contact with the tools;
 //   5. kick   v^{n+1} = v^{n+1/2} + dt/2 f^{n+1} / m, then the prescribed components;
 //   6. energy account.
+// On the way, steps 2, 3 and 5 check the values they make (finite x, v, sigma, J > 0) and
+// steps 3 and 5 compute the stable step's first pass, which stableStep() and checkState()
+// then use instead of two more passes over the particles (byproductsFresh_ below). Hence:
+// after initialize(), only this module writes positions, velocity, deformation_gradient,
+// cauchy_stress and jacobian; other modules, exchanges and callers read them.
 //
 // Fields declared on each body (the contract with the coupling layer):
 //   velocity (m/s), deformation_gradient (1), cauchy_stress (Pa), plastic_strain (1),
@@ -104,12 +109,15 @@ class MechanicsModule : public Module {
   // accumulators and the contact forces are not in it).
   ThreadBusy stressBusy_, forceBusy_;
   bool initialized_ = false;
-  // advance() leaves, for each body, the stable step's pass-1 bounds and the
-  // first particle that fails the state check, computed where it makes the values (the
-  // stress phase, the drift and the last kick) instead of in two more passes over the
-  // particles. True from the end of an advance() to the next initialize() or restoreState();
-  // stableStep() and checkState() recompute everything while it is false. Valid because no
-  // other module writes x, v, F, sigma, J or c between advance() and those two calls.
+  // advance() leaves, for each body, the stable step's pass-1 bounds and the first particle
+  // that fails the state check, computed where it makes the values (the drift, the stress
+  // phase and the last kick) instead of in two more passes over the particles. True from the
+  // end of an advance() to the next advance(), initialize() or restoreState(); stableStep()
+  // and checkState() run the full passes while it is false. Valid because nothing else writes
+  // x, v, F, sigma or J (file comment). The step is the full passes' to the last bit; the
+  // bounds themselves may differ from theirs in the last bits of |v| (scalar here, four
+  // lanes there), which cannot change it: the particle with the smallest exact step is a
+  // candidate of pass 2 whenever its bound is below its exact step (kBoundMargin).
   bool byproductsFresh_ = false;
 };
 

@@ -243,10 +243,43 @@ std::unique_ptr<MechanicsModule> shearedBlock(Scene& scene, int steps) {
   return m;
 }
 
+// Drops what advance() prepared (restoreState of the module's own state): the next
+// stableStep() and checkState() run the full passes.
+void dropByproducts(MechanicsModule& m) {
+  ModuleArrays state;
+  m.saveState(state);
+  m.restoreState(state);
+}
+
+// The state check's definition, from the fields: the first particle whose position, velocity
+// or stress is not finite, or whose J <= 0 (the body's size if none).
+Index firstBadByDefinition(Body& b) {
+  const Index n = static_cast<Index>(b.size());
+  const auto& sigma = b.fields.require<Mat3>("cauchy_stress", "test");
+  const auto& J = b.fields.require<Real>("jacobian", "test");
+  for (Index i = 0; i < n; ++i)
+    if (!(b.x()[i].allFinite() && velocity(b, i).allFinite() && sigma[i].allFinite() &&
+          J[i] > 0.0))
+      return i;
+  return n;
+}
+
+// checkState()'s diagnosis ("" if it passes).
+std::string stateCheckMessage(const MechanicsModule& m, const Scene& scene) {
+  try {
+    m.checkState(scene);
+  } catch (const InstabilityError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 // Requirement: after a step the stable step comes from the bounds advance() computed on its
 // way (mechanics_module.hpp, byproductsFresh_) and equals, bit for bit, the two full passes
 // that a module without them runs: restoreState() drops them. Reference: the full passes,
-// which the three tests above check against the exact step of every particle.
+// which the three tests above check against the exact step of every particle. (Bounds too
+// low, or a wrong first candidate, would only cost exact solves: the step stays exact. Bounds
+// too high, e.g. from the last step's F or c, drop the minimum: this test fails then.)
 TEST(MechanicsModule, StableStepAfterAStepEqualsTheFullPasses) {
   Scene scene;
   auto m = shearedBlock(scene, 0);
@@ -256,17 +289,29 @@ TEST(MechanicsModule, StableStepAfterAStepEqualsTheFullPasses) {
     scene.time += dt;
     ++scene.step;
     const Real fromAdvance = m->stableStep(scene);
-    ModuleArrays state;
-    m->saveState(state);
-    m->restoreState(state);
+    dropByproducts(*m);
     ASSERT_EQ(m->stableStep(scene), fromAdvance) << "step " << s;
   }
   // The run deformed the block unevenly (else every particle would have one step).
   const auto& F = scene.bodies[0]->fields.require<Mat3>("deformation_gradient", "test");
-  Real lo = 1.0, hi = 0.0;
+  Real lo = std::numeric_limits<Real>::infinity(), hi = 0.0;
   for (const Mat3& f : F)
     lo = std::min(lo, smallestStretch(f)), hi = std::max(hi, smallestStretch(f));
   EXPECT_LT(lo, 0.999 * hi);
+}
+
+// Requirement: the step after advance() is the one advance() prepared, from the state it made
+// (the contract in mechanics_module.hpp: nothing else writes the velocity): a velocity written
+// afterwards shows only in the full passes, which restoreState() brings back. This is what
+// makes the test above compare the two paths, not one path with itself.
+TEST(MechanicsModule, StableStepAfterAStepIsTheOneAdvancePrepared) {
+  Scene scene;
+  auto m = shearedBlock(scene, 3);
+  const Real prepared = m->stableStep(scene);
+  velocity(*scene.bodies[0], 20) = Vec3(0.0, 0.0, 1e5);  // a much smaller step for particle 20
+  EXPECT_EQ(m->stableStep(scene), prepared);
+  dropByproducts(*m);
+  EXPECT_LT(m->stableStep(scene), 0.5 * prepared);
 }
 
 // Requirement: after a step the state check reads what advance() found where it made each
@@ -278,34 +323,42 @@ TEST(MechanicsModule, StateCheckAfterAStepNamesTheFirstBadParticle) {
   Scene scene;
   auto m = shearedBlock(scene, 5);
   Body& b = *scene.bodies[0];
-  const Index n = static_cast<Index>(b.size());
   velocity(b, 57) = Vec3(std::nan(""), 0.0, 0.0);
   m->advance(scene, scene.time, 1e-9);
-  const auto& sigma = b.fields.require<Mat3>("cauchy_stress", "test");
-  const auto& J = b.fields.require<Real>("jacobian", "test");
-  Index first = n;
-  for (Index i = 0; i < n && first == n; ++i)
-    if (!(b.x()[i].allFinite() && velocity(b, i).allFinite() && sigma[i].allFinite() &&
-          J[i] > 0.0))
-      first = i;
+  const Index first = firstBadByDefinition(b);
   ASSERT_LT(first, 57) << "the NaN should reach lower-numbered neighbours through F";
-  std::string fromAdvance, fullScan;
-  try {
-    m->checkState(scene);
-  } catch (const InstabilityError& e) {
-    fromAdvance = e.what();
-  }
+  const std::string fromAdvance = stateCheckMessage(*m, scene);
   EXPECT_NE(fromAdvance.find("particle " + std::to_string(first) + " "), std::string::npos)
       << fromAdvance;
-  ModuleArrays state;
-  m->saveState(state);
-  m->restoreState(state);
-  try {
-    m->checkState(scene);
-  } catch (const InstabilityError& e) {
-    fullScan = e.what();
-  }
-  EXPECT_EQ(fromAdvance, fullScan);
+  dropByproducts(*m);
+  EXPECT_EQ(stateCheckMessage(*m, scene), fromAdvance);
+}
+
+// Requirement: the same with two bodies, the bad particle in the second: the check names that
+// body and its first bad particle (its own index), as the full scan does.
+TEST(MechanicsModule, StateCheckAfterAStepNamesTheBodyOfTheBadParticle) {
+  Scene scene;
+  scene.bodies.push_back(makeBody(
+      "first", "{type: box, min: [0, 0, 0], max: [0.003, 0.003, 0.003]}", 0.0005, armcoIron()));
+  scene.bodies.push_back(makeBody(
+      "second", "{type: box, min: [0.01, 0, 0], max: [0.013, 0.003, 0.003]}", 0.0005,
+      armcoIron()));
+  auto m = makeMechanics(scene, "{cfl: 0.3}");
+  Body& b = *scene.bodies[1];
+  m->advance(scene, 0.0, 1e-9);
+  EXPECT_EQ(stateCheckMessage(*m, scene), "");
+  velocity(b, 30) = Vec3(0.0, std::nan(""), 0.0);
+  m->advance(scene, 1e-9, 1e-9);
+  const Index first = firstBadByDefinition(b);
+  ASSERT_LT(first, static_cast<Index>(b.size()));
+  Body& other = *scene.bodies[0];
+  EXPECT_EQ(firstBadByDefinition(other), static_cast<Index>(other.size()));  // untouched
+  const std::string fromAdvance = stateCheckMessage(*m, scene);
+  EXPECT_NE(fromAdvance.find("body 'second', particle " + std::to_string(first) + " "),
+            std::string::npos)
+      << fromAdvance;
+  dropByproducts(*m);
+  EXPECT_EQ(stateCheckMessage(*m, scene), fromAdvance);
 }
 
 // Requirement: a body the module does not act on keeps no mechanics fields.
