@@ -74,8 +74,14 @@ if(TLSPH_ASAN_TESTS)
   target_link_options(tlsph_lib_asan PUBLIC ${TLSPH_ASAN_FLAGS})
 endif()
 
-add_executable(tlsph app/main.cpp)
-target_link_libraries(tlsph PRIVATE tlsph_lib CLI11::CLI11)
+# The command line is two executables: `tlsph`, a C launcher that sets the huge-page malloc
+# tunable and executes `tlsph-main` beside it, the program proper (app/launcher.c says why).
+add_executable(tlsph_main app/main.cpp)
+set_target_properties(tlsph_main PROPERTIES OUTPUT_NAME tlsph-main)
+target_link_libraries(tlsph_main PRIVATE tlsph_lib CLI11::CLI11)
+add_executable(tlsph app/launcher.c)
+target_compile_options(tlsph PRIVATE -Wall -Wextra)
+add_dependencies(tlsph tlsph_main)
 
 enable_testing()
 if(TLSPH_FUZZ OR TLSPH_ASAN_TESTS)

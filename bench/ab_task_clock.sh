@@ -8,7 +8,8 @@
 #   e.g. bench/ab_task_clock.sh 6 /tmp/lib_base /tmp/lib_new 30e-6 1
 # Outputs are off; the answers are not compared here (see the fifth pass of bench/README.md).
 # A directory that holds its own `tlsph` too runs that one (needed when the library's classes
-# changed layout, which the binary inlines: copy both aside, `cp build/tlsph build/libtlsph.so`).
+# changed layout, which the binary inlines: copy them aside, `cp build/tlsph build/tlsph-main
+# build/libtlsph.so DIR`; the launcher `tlsph` runs the `tlsph-main` beside it).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 tlsph="${TLSPH:-$root/build/tlsph}"

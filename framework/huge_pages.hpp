@@ -9,8 +9,9 @@
 //
 // Debian's kernels give huge pages only to memory that asks for them (THP mode "madvise"),
 // and glibc's malloc asks when its tunable glibc.malloc.hugetlb is 1. Tunables are read when
-// a process starts, so the command line sets it and re-executes itself once, before anything
-// else happens.
+// a process starts: the `tlsph` launcher (app/launcher.c) sets it before it executes
+// tlsph-main; tlsph-main started directly (and bench_pair_loops) sets it and re-executes
+// itself once, before anything else happens.
 namespace tlsph {
 
 // Re-executes this program (/proc/self/exe, same arguments) with glibc.malloc.hugetlb=1 added
