@@ -80,6 +80,7 @@ add_executable(tlsph_main app/main.cpp)
 set_target_properties(tlsph_main PROPERTIES OUTPUT_NAME tlsph-main)
 target_link_libraries(tlsph_main PRIVATE tlsph_lib CLI11::CLI11)
 add_executable(tlsph app/launcher.c)
+target_include_directories(tlsph PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(tlsph PRIVATE -Wall -Wextra)
 add_dependencies(tlsph tlsph_main)
 

@@ -1,4 +1,5 @@
-// The tlsph command line: run, check, help, study.
+// The tlsph command line: run, check, help, study. This is tlsph-main, which the `tlsph`
+// launcher (app/launcher.c) executes with the huge-page tunable set.
 //   tlsph run CASE [-o OUT] [--set key.path=value]... [--overwrite]
 //   tlsph run CASE --restart OUT/checkpoint.h5    continue a run in OUT/ from its checkpoint
 //   tlsph check CASE [--set ...]      validate and print the plan; runs nothing
@@ -55,7 +56,8 @@ int printHelp(const std::string& name) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  reexecWithHugePageMalloc(argv);  // first: it may replace this process
+  // First: started directly (not by the launcher), it may replace this process.
+  reexecWithHugePageMalloc(argv);
   CLI::App app{"tlsph: coupled thermomechanical total-Lagrangian SPH for solids"};
   app.set_version_flag("--version", std::string("tlsph ") + TLSPH_VERSION);
   app.require_subcommand(1);

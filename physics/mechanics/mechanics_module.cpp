@@ -705,7 +705,7 @@ void MechanicsModule::checkState(const Scene& scene) const {
         if (!ok) bad = std::min(bad, i);
       }
     }
-    if (bad == n) continue;
+    if (bad >= n) continue;
     const Index i = bad;
     std::ostringstream os;
     os << "step " << scene.step << " (t = " << scene.time << " s): body '" << body.name()

@@ -2,7 +2,8 @@
 // same arguments and environment, glibc's huge-page malloc tunable added
 // unless the user named it or set TLSPH_HUGE_PAGES=0, and says what is missing if there is no
 // tlsph-main beside it. Reference: what a stand-in tlsph-main (a shell script beside a copy of
-// the launcher) records of its arguments and environment.
+// the launcher) records of its arguments and environment. (The copy runs from the system's
+// temp directory: a temp directory mounted noexec fails these tests with exit code 126.)
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -12,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "framework/huge_pages_tunable.h"
 #include "scratch_path.hpp"
 
 namespace {
@@ -86,6 +88,33 @@ TEST_F(LauncherTest, KeepsTheUsersTunablesAndHonoursTheOptOut) {
             std::string::npos);
   EXPECT_NE(run("TLSPH_HUGE_PAGES=0", "x").recorded.find("tunables:<unset>\n"),
             std::string::npos);
+  EXPECT_NE(run("TLSPH_HUGE_PAGES=1", "x").recorded.find("tunables:glibc.malloc.hugetlb=1\n"),
+            std::string::npos);
+  EXPECT_NE(run("GLIBC_TUNABLES=", "x").recorded.find("tunables:glibc.malloc.hugetlb=1\n"),
+            std::string::npos);
+}
+
+// The decision itself (framework/huge_pages_tunable.h), which tlsph-main's own re-execution
+// uses too: the same cases, without a process.
+TEST(HugePageTunable, AddedUnlessOptedOutOrNamed) {
+  EXPECT_TRUE(tlsphShouldRequestHugePages(nullptr, nullptr));
+  EXPECT_TRUE(tlsphShouldRequestHugePages("", "1"));
+  EXPECT_TRUE(tlsphShouldRequestHugePages("glibc.malloc.check=0", nullptr));
+  EXPECT_FALSE(tlsphShouldRequestHugePages(nullptr, "0"));
+  EXPECT_FALSE(tlsphShouldRequestHugePages("glibc.malloc.hugetlb=0", nullptr));
+  for (const char* current : {static_cast<const char*>(nullptr), "", "glibc.malloc.check=0"}) {
+    char* value = tlsphTunablesWithHugePages(current);
+    ASSERT_NE(value, nullptr);
+    EXPECT_EQ(std::string(value), current && *current
+                                      ? std::string(current) + ":glibc.malloc.hugetlb=1"
+                                      : std::string("glibc.malloc.hugetlb=1"));
+    std::free(value);
+  }
+  const std::string longValue(5000, 'a');  // longer than any fixed buffer would be
+  char* value = tlsphTunablesWithHugePages(longValue.c_str());
+  ASSERT_NE(value, nullptr);
+  EXPECT_EQ(std::string(value), longValue + ":glibc.malloc.hugetlb=1");
+  std::free(value);
 }
 
 TEST_F(LauncherTest, NamesTheMissingProgram) {
@@ -93,6 +122,7 @@ TEST_F(LauncherTest, NamesTheMissingProgram) {
   EXPECT_EQ(l.exitCode, 127);
   EXPECT_NE(l.stderrText.find((dir_ / "tlsph-main").string()), std::string::npos)
       << l.stderrText;
+  EXPECT_NE(l.stderrText.find("copy tlsph-main"), std::string::npos) << l.stderrText;
 }
 
 }  // namespace
