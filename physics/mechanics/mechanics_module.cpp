@@ -43,10 +43,9 @@ struct MechanicsModule::BodyState {
   mutable std::vector<Real> stepBound;    // the stable step's pass-1 bounds, for its pass 2
   // What advance() found on its way through the particles (byproductsFresh_ in the header),
   // for the stable step and the state check that follow it: sqrt(smallestStretchBound(F^{n+1})) per
-  // particle from the stress phase; pass 1's smallest bound and its particle from the last
+  // particle from the stress phase; the particle of pass 1's smallest bound from the last
   // kick; the smallest index whose x, v, sigma is not finite or J <= 0 (n if none).
   std::vector<Real> stretchRoot;
-  Real lowestBound = 0.0;
   Index lowestAt = 0;
   Index firstBad = std::numeric_limits<Index>::max();
   ParticleForces forces;                  // f^{n+1} (stress + hourglass + viscosity)
@@ -74,10 +73,10 @@ std::vector<std::string> splitNames(const std::string& s) {
 
 using std::sqrt;  // soundSpeed's Real form; Lanes4's sqrt is found through its type
 
-// Shared by the scalar and the four-lane forms (S = Real or Lanes4): each lane computes what
-// the scalar does, bit for bit (IEEE division and square root; no operation to contract).
-// max(x, 0) keeping a NaN x as std::max(x, 0.0) does: vector max returns its second operand
-// for a NaN.
+// soundSpeed is shared by the scalar and the four-lane forms (S = Real or Lanes4): each lane
+// computes what the scalar does, bit for bit (IEEE division and square root; no operation
+// to contract). max(x, 0) keeping a NaN x as std::max(x, 0.0) does: vector max returns its
+// second operand for a NaN.
 inline Real nonNegative(Real x) { return std::max(x, 0.0); }
 #if TLSPH_SIMD
 inline Lanes4 nonNegative(Lanes4 x) { return max(Lanes4(0.0), x); }
@@ -90,9 +89,8 @@ S soundSpeed(S waveModulus, S rho, S J) {
 }
 // The stable step's cheap lower bound h sqrt(bound(lambda)) / (c + |v|) (stableStep), from
 // the square root of smallestStretchBound.
-template <class S>
-S stepBoundOf(Real h, S c, S speed, S stretchRoot) {
-  return S(h) / (c + speed) * stretchRoot;
+inline Real stepBoundOf(Real h, Real c, Real speed, Real stretchRoot) {
+  return h / (c + speed) * stretchRoot;
 }
 // Merges a thread's smallest value and its index into the team's (inside a critical
 // section): the smallest, the lower index on a tie, as a serial scan finds it.
@@ -388,46 +386,23 @@ Real MechanicsModule::stableStep(const Scene&) const {
                          std::sqrt(smallestStretchBound(F[i])));
     };
     auto exact = [&](Index i) { return scale(i) * std::sqrt(smallestStretch(F[i])); };
-    // Pass 1: the particle with the smallest bound; its exact step is the first candidate.
-    // The bounds are kept for pass 2 (recomputing them there was half of this function).
+    // Pass 1: every particle's bound, kept for pass 2, and the particle with the smallest,
+    // whose exact step is the first candidate. After a step advance()'s last kick has done it
+    // (byproductsFresh_); here it runs for the first step and after a restart only.
     Real* lbs = b.stepBound.data();
-    Real lowest = std::numeric_limits<Real>::infinity();
     Index arg = 0;
-    if (byproductsFresh_) {  // advance()'s last kick computed the bounds
-      lowest = b.lowestBound;
+    if (byproductsFresh_) {
       arg = b.lowestAt;
     } else {
+      Real lowest = std::numeric_limits<Real>::infinity();
 #pragma omp parallel
       {
         Real myLowest = std::numeric_limits<Real>::infinity();
         Index myArg = 0;
-        // Four particles per instruction (the bound's square roots and divisions are most of
-        // its cost), a last partial block one by one. The inputs are finite: F follows from the
-        // positions and c from J and the stress, and checkState stops the run at the step that
-        // makes x, v, the stress or J non-finite (or J <= 0). That matters: vector min/max
-        // return their second operand for a NaN, std::min/max their first.
-        const Index blocks = (n + 3) / 4;
 #pragma omp for schedule(static) nowait
-        for (Index blk = 0; blk < blocks; ++blk) {
-          const Index i0 = 4 * blk, i1 = std::min(i0 + 4, n);
-#if TLSPH_SIMD
-          if (i1 == i0 + 4) {
-            const Mat3* Fp[4] = {&F[i0], &F[i0 + 1], &F[i0 + 2], &F[i0 + 3]};
-            auto lane = [&](int c) {
-              return Lanes4(_mm256_set_pd(v[i0 + 3][c], v[i0 + 2][c], v[i0 + 1][c], v[i0][c]));
-            };
-            const Lanes4 vx = lane(0), vy = lane(1), vz = lane(2);
-            const Lanes4 speed = sqrt(vx * vx + vy * vy + vz * vz);
-            const Lanes4 c = initialized_ ? load4(&b.c[i0]) : Lanes4(c0);
-            store4(lbs + i0, stepBoundOf(h, c, speed, sqrt(smallestStretchBound(gather(Fp)))));
-          } else {
-            for (Index i = i0; i < i1; ++i) lbs[i] = bound(i);
-          }
-#else
-          for (Index i = i0; i < i1; ++i) lbs[i] = bound(i);
-#endif
-          for (Index i = i0; i < i1; ++i)
-            if (lbs[i] < myLowest) myLowest = lbs[i], myArg = i;
+        for (Index i = 0; i < n; ++i) {
+          lbs[i] = bound(i);
+          if (lbs[i] < myLowest) myLowest = lbs[i], myArg = i;
         }
 #pragma omp critical
         mergeLowest(myLowest, myArg, lowest, arg);
@@ -628,8 +603,7 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
     const std::size_t n = v.size();
     Real norm = 0.0, hg = 0.0, av = 0.0, con = 0.0, rp = 0.0, k = 0.0;
     Index bad = b.firstBad;
-    // With v^{n+1}: the stable step's pass 1 (stableStep's bounds, up to the last bits of
-    // |v|, which do not change the step: see byproductsFresh_) and its smallest bound.
+    // With v^{n+1}: the stable step's pass 1 (stableStep's bounds) and its smallest bound.
     const Real h = b.body->h();
     Real* lbs = b.stepBound.data();
     Real lowest = std::numeric_limits<Real>::infinity();
@@ -654,7 +628,6 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
       mergeLowest(myLowest, myAt, lowest, lowestAt);
     }
     b.firstBad = bad;
-    b.lowestBound = lowest;
     b.lowestAt = lowestAt;
     energy_.integrationDefect += dt * dt / 8.0 * (norm - b.forceNorm);
     b.forceNorm = norm;

@@ -114,10 +114,11 @@ class MechanicsModule : public Module {
   // phase and the last kick) instead of in two more passes over the particles. True from the
   // end of an advance() to the next advance(), initialize() or restoreState(); stableStep()
   // and checkState() run the full passes while it is false. Valid because nothing else writes
-  // x, v, F, sigma or J (file comment). The step is the full passes' to the last bit; the
-  // bounds themselves may differ from theirs in the last bits of |v| (scalar here, four
-  // lanes there), which cannot change it: the particle with the smallest exact step is a
-  // candidate of pass 2 whenever its bound is below its exact step (kBoundMargin).
+  // x, v, F, sigma or J (file comment). The step is the full passes' to the last bit, though
+  // the bounds may differ from theirs in the last bits (the stress phase computes the stretch
+  // bound four particles at a time, stableStep one by one): the particle with the smallest
+  // exact step is a candidate of pass 2 whenever its bound is below its exact step
+  // (kBoundMargin), so pass 2 finds the same minimum.
   bool byproductsFresh_ = false;
 };
 

@@ -192,12 +192,11 @@ TEST(MechanicsModule, StableStepFindsTheMinimumWhenStretchesNearlyCoincide) {
   EXPECT_NEAR(m->stableStep(scene), 0.3 * expect, 1e-14 * expect);
 }
 
-// Requirement: the same exact minimum where the first pass runs four particles per
-// instruction, after initialize() (the sound speeds the module computed): with the minimum in
-// the last, partial block (n % 4 = 2), and in lane 2 of a full block whose particle alone
-// moves fast, so that a bound computed with a neighbour's speed would drop it from the
-// candidates (particle 40, at rest, then has the smallest step). Reference: the exact step of
-// every particle.
+// Requirement: the same exact minimum after initialize() (the sound speeds the module
+// computed): with the minimum in the last particle (n % 4 = 2, the partial block of the
+// four-lane stress phase), and at particle 102 whose particle alone moves fast, so that a
+// bound computed with a neighbour's speed would drop it from the candidates (particle 40, at
+// rest, then has the smallest step). Reference: the exact step of every particle.
 TEST(MechanicsModule, StableStepIsTheExactMinimumInEveryLaneAndThePartialBlock) {
   Scene scene;
   scene.bodies.push_back(makeBody(
