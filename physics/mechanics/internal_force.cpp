@@ -16,6 +16,20 @@ InternalForce::InternalForce(const Body& body, HourglassControl hourglass,
       hourglass_(std::move(hourglass)),
       viscosity_(std::move(viscosity)) {}
 
+// A row's work in the split: its pairs plus a fixed part (its own loads, the viscosity
+// block's set-up, its accumulator slots). Measured on the Taylor impact, vectorised loop on
+// 2 threads: a fixed part of 4 pairs balances the threads' busy time (1.73 / 1.73 s; 0: 1.76 /
+// 1.70; equal row counts: 1.80 / 1.67). The general loop takes the same (not tuned there).
+constexpr long long kRowWork = 4;
+
+template <class Spill>
+void InternalForce::splitRows(const NeighbourGraph& graph, int team,
+                              std::vector<Spill>& spill) const {
+  blocks_ = RowBlocks::build(graph, pairs_, team, kRowWork);
+  spill.resize(team);
+  for (int o = 0; o < team; ++o) spill[o].resize(blocks_.spillTargets(o).size());
+}
+
 #if TLSPH_SIMD
 // The shipped Taylor case's terms (stress and viscosity, no hourglass control), vectorised
 // (framework/simd.hpp). Each row in two phases:
@@ -24,8 +38,9 @@ InternalForce::InternalForce(const Body& body, HourglassControl hourglass,
 //     and the division are one instruction for the four;
 //  2. the forces, one pair at a time with 3-vectors in registers: (V_j B_i + V_i B_j) g_ij as
 //     six FMAs of matrix columns (for a body of one volume V, (B_i + B_j) g_ij as three
-//     additions, scaled by V in the sum over the threads), the viscous force as coefficient
-//     times x_ij, both added to the thread's padded accumulators.
+//     additions, scaled by V when the accumulators are read out), the viscous force as
+//     coefficient times x_ij, both added to the padded accumulators: the shared ones within
+//     the thread's rows, its spill past them (internal_force.hpp).
 void InternalForce::computeStressAndViscosity(const Body& body, const ForceState& s,
                                               ParticleForces& out, ThreadBusy* busy) const {
   const NeighbourGraph& graph = body.graph();
@@ -33,11 +48,8 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
   const std::vector<Real>& V = body.V();
   const Index n = static_cast<Index>(body.size());
   const int threads = omp_get_max_threads();
-  if (padded_.size() != static_cast<std::size_t>(threads) ||
-      padded_[0].stress.size() != static_cast<std::size_t>(n)) {
-    padded_.resize(threads);
-    for (PaddedForces& f : padded_) f.stress.resize(n), f.viscous.resize(n);
-  }
+  if (shared_.stress.size() != static_cast<std::size_t>(n))
+    shared_.stress.resize(n), shared_.viscous.resize(n);
   if (rowCoefficients_.size() != static_cast<std::size_t>(threads)) {
     Offset longest = 0;
     for (Index i = 0; i < n; ++i) longest = std::max(longest, graph.end(i) - pairs_.first[i]);
@@ -54,46 +66,22 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num(), team = omp_get_num_threads();
-    // Thread t takes the rows [r0, r1) and, a pair (i, j) being stored in the row of i < j,
-    // writes only the particles r0 .. reach[t]: only those slots of its accumulators are
-    // zeroed and summed. With T threads that is about (T + 1) / 2 arrays of slots, not T.
 #pragma omp single
-    if (rowBegin_.size() != static_cast<std::size_t>(team) + 1) {
-      rowBegin_.resize(team + 1);
-      reach_.resize(team);
-      // Contiguous blocks of about equal work: a row costs its pairs plus a fixed part
-      // (its own loads, the viscosity block's set-up, its accumulator slots). Measured on
-      // the Taylor impact (2 threads): a fixed part of 4 pairs balances the threads' busy
-      // time (1.73 / 1.73 s; 0: 1.76 / 1.70; equal row counts: 1.80 / 1.67). A row goes to
-      // the block where most of its work falls.
-      constexpr long long kPerRow = 4;
-      auto work = [&](Index r) { return kPerRow + (graph.end(r) - pairs_.first[r]); };
-      long long total = 0;
-      for (Index r = 0; r < n; ++r) total += work(r);
-      rowBegin_[0] = 0;
-      long long done = 0;
-      Index row = 0;
-      for (int o = 1; o < team; ++o) {
-        const long long target = total * o / team;
-        while (row < n && 2 * done + work(row) <= 2 * target) done += work(row++);
-        rowBegin_[o] = row;
-      }
-      rowBegin_[team] = n;
-      for (int o = 0; o < team; ++o) {
-        Index last = rowBegin_[o + 1] - 1;
-        for (Index i = rowBegin_[o]; i < rowBegin_[o + 1]; ++i)
-          if (graph.end(i) > pairs_.first[i])  // a row is sorted: its last neighbour is largest
-            last = std::max(last, graph.neighbours[graph.end(i) - 1]);
-        reach_[o] = last;
-      }
-    }  // implicit barrier: the split is complete
+    if (blocks_.team() != team) splitRows(graph, team, paddedSpill_);
+    // implicit barrier: the split is complete
     std::optional<ThreadBusy::Scope> timed;
     if (busy) timed.emplace(*busy);
-    const Index r0 = rowBegin_[t], r1 = rowBegin_[t + 1];
-    Vec4Slot* __restrict fs = padded_[t].stress.data();
-    Vec4Slot* __restrict fv = padded_[t].viscous.data();
-    std::fill(fs + r0, fs + reach_[t] + 1, Vec4Slot{});
-    std::fill(fv + r0, fv + reach_[t] + 1, Vec4Slot{});
+    const Index r0 = blocks_.begin(t), r1 = blocks_.end(t);
+    PaddedForces& spill = paddedSpill_[t];
+    Vec4Slot* __restrict fs = shared_.stress.data();
+    Vec4Slot* __restrict fv = shared_.viscous.data();
+    Vec4Slot* __restrict ss = spill.stress.data();
+    Vec4Slot* __restrict sv = spill.viscous.data();
+    const Index* __restrict spillSlot = blocks_.spillSlots(t).data();
+    std::fill(fs + r0, fs + r1, Vec4Slot{});
+    std::fill(fv + r0, fv + r1, Vec4Slot{});
+    std::fill(spill.stress.begin(), spill.stress.end(), Vec4Slot{});
+    std::fill(spill.viscous.begin(), spill.viscous.end(), Vec4Slot{});
     Real* __restrict coef = rowCoefficients_[t].data();
     // Raw pointers: through the vectors' references the compiler reloads their data pointers
     // after every store to the accumulators. (The gradients come through withGradients' view
@@ -115,18 +103,20 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
     // whether its volumes are one.
     auto rows = [&](const auto& grad, auto uniformTag) {
       constexpr bool kUniform = decltype(uniformTag)::value;
+      Offset spilled = 0;  // the thread's pairs so far that reach past its rows
       for (Index i = r0; i < r1; ++i) {
         const Offset k0 = pairs_.first[i], k1 = graph.end(i), p0 = pairs_.index[i];
         // What the rows `lead` ahead will read of particles that are likely not in the cache
         // (framework/prefetch_schedule.hpp): x, v, c, rho, B (V and m where they differ) and
-        // the thread's two accumulator slots, which the row will write.
+        // the two shared accumulator slots, which the row will write (in the thread's rows
+        // only: asking for another thread's lines to write would take them from its core).
         for (Offset q = prefetch_.begin(i); q < prefetch_.end(i); ++q) {
           const Index j = prefetch_.particles[q];
           prefetchObject(x[j]), prefetchObject(v[j]), prefetchObject(cP[j]);
           prefetchObject(rhoP[j]), prefetchObject(B[j]);
           if constexpr (!kUniform) prefetchObject(Vp[j]);
           if (!oneMass) prefetchObject(mP[j]);
-          prefetchObject(fs[j], true), prefetchObject(fv[j], true);
+          if (j < r1) prefetchObject(fs[j], true), prefetchObject(fv[j], true);
         }
         const __m256d xi = simd::load3(s.x[i].data()), vi = simd::load3(s.v[i].data());
         // Phase 1: four pairs at a time, then the rest of the row one by one.
@@ -186,8 +176,10 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
         const __m256d bi0 = simd::load3(Bi), bi1 = simd::load3(Bi + 3), bi2 = simd::load3(Bi + 6);
         const __m256d Vi = _mm256_set1_pd(Vp[i]);
         __m256d si = _mm256_setzero_pd(), ai = si;
-        for (k = k0; k < k1; ++k) {
-          const Index j = nb[k];
+        // Pair (i, j) at q, applied to the slots of j: shared or in the spill. Inlined, as the
+        // general loop's pair (below).
+        auto pair = [&](Offset q, Index j, Vec4Slot& stressJ, Vec4Slot& viscousJ)
+                        __attribute__((always_inline)) {
           const Real* Bj = B[j].data();
           // Columns 0 and 1 of B_j by plain loads, whose lane 3 is the next column's first entry
           // (inside the matrix; it only reaches the accumulators' padding lane), instead of
@@ -204,15 +196,21 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
             m2 = simd::fma(Vi, simd::load3(Bj + 6), _mm256_mul_pd(Vj, bi2));
           }
           const __m256d f =
-              simd::fma(m2, _mm256_set1_pd(grad.component(k, 2)),
-                        simd::fma(m1, _mm256_set1_pd(grad.component(k, 1)),
-                                  _mm256_mul_pd(m0, _mm256_set1_pd(grad.component(k, 0)))));
+              simd::fma(m2, _mm256_set1_pd(grad.component(q, 2)),
+                        simd::fma(m1, _mm256_set1_pd(grad.component(q, 1)),
+                                  _mm256_mul_pd(m0, _mm256_set1_pd(grad.component(q, 0)))));
           si = _mm256_add_pd(si, f);
-          subtract(fs[j], f);
-          const __m256d a = _mm256_mul_pd(_mm256_set1_pd(coef[k - k0]),
+          subtract(stressJ, f);
+          const __m256d a = _mm256_mul_pd(_mm256_set1_pd(coef[q - k0]),
                                           _mm256_sub_pd(xi, simd::load3(x[j].data())));
           ai = _mm256_add_pd(ai, a);
-          subtract(fv[j], a);
+          subtract(viscousJ, a);
+        };
+        const Offset kc = RowBlocks::tailBegin(nb, k0, k1, r1);
+        for (k = k0; k < kc; ++k) pair(k, nb[k], fs[nb[k]], fv[nb[k]]);
+        for (; k < k1; ++k, ++spilled) {
+          const Index c = spillSlot[spilled];
+          pair(k, nb[k], ss[c], sv[c]);
         }
         add(fs[i], si);
         add(fv[i], ai);
@@ -227,14 +225,18 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
     timed.reset();
 #pragma omp barrier  // every accumulator is complete
 
-#pragma omp for schedule(static)
-    for (Index i = 0; i < n; ++i) {
-      __m256d st = _mm256_setzero_pd(), a = st;
-      for (int o = 0; o < team && rowBegin_[o] <= i; ++o) {
-        if (i > reach_[o]) continue;
-        st = _mm256_add_pd(st, _mm256_load_pd(padded_[o].stress[i].v));
-        a = _mm256_add_pd(a, _mm256_load_pd(padded_[o].viscous[i].v));
+    // The spills of the earlier threads that fall in this thread's rows, in thread order, then
+    // the rows read out.
+    for (int o = 0; o < t; ++o) {
+      const auto [first, last] = blocks_.spillInto(o, t);
+      for (std::size_t c = first; c < last; ++c) {
+        const Index j = blocks_.spillTargets(o)[c];
+        add(fs[j], _mm256_load_pd(paddedSpill_[o].stress[c].v));
+        add(fv[j], _mm256_load_pd(paddedSpill_[o].viscous[c].v));
       }
+    }
+    for (Index i = r0; i < r1; ++i) {
+      const __m256d st = _mm256_load_pd(fs[i].v), a = _mm256_load_pd(fv[i].v);
       simd::store3(out.viscous[i].data(), a);
       simd::store3(out.total[i].data(), uniform ? simd::fma(Vu, st, a) : _mm256_add_pd(st, a));
     }  // out.hourglass stays as resize() left it, zero: this loop has no hourglass term
@@ -254,38 +256,43 @@ void InternalForce::compute(const Body& body, const ForceState& s, ParticleForce
 #if TLSPH_SIMD
   if (av && !hg) return computeStressAndViscosity(body, s, out, busy);
 #endif
-  if (scratch_.size() != static_cast<std::size_t>(threads - 1) ||
-      (threads > 1 && scratch_[0].total.size() != static_cast<std::size_t>(n))) {
-    scratch_.resize(threads - 1);
-    for (ParticleForces& f : scratch_) f.resize(n);
-  }
   if (out.total.size() != static_cast<std::size_t>(n)) out.resize(n);
 
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num(), team = omp_get_num_threads();  // team <= threads
+#pragma omp single
+    if (blocks_.team() != team) splitRows(graph, team, spill_);
+    // implicit barrier: the split is complete
     std::optional<ThreadBusy::Scope> timed;
     if (busy) timed.emplace(*busy);
-    ParticleForces& acc = t == 0 ? out : scratch_[t - 1];
-    std::fill(acc.total.begin(), acc.total.end(), Vec3::Zero());
-    std::fill(acc.hourglass.begin(), acc.hourglass.end(), Vec3::Zero());
-    std::fill(acc.viscous.begin(), acc.viscous.end(), Vec3::Zero());
-    Vec3* __restrict fs = acc.total.data();  // stress part until the sum below
-    Vec3* __restrict fh = acc.hourglass.data();
-    Vec3* __restrict fv = acc.viscous.data();
-#pragma omp for schedule(static) nowait
-    for (Index i = 0; i < n; ++i) {
+    const Index r0 = blocks_.begin(t), r1 = blocks_.end(t);
+    ParticleForces& spill = spill_[t];
+    std::fill(out.total.begin() + r0, out.total.begin() + r1, Vec3::Zero());
+    std::fill(out.hourglass.begin() + r0, out.hourglass.begin() + r1, Vec3::Zero());
+    std::fill(out.viscous.begin() + r0, out.viscous.begin() + r1, Vec3::Zero());
+    for (std::vector<Vec3>* a : {&spill.total, &spill.hourglass, &spill.viscous})
+      std::fill(a->begin(), a->end(), Vec3::Zero());
+    Vec3* __restrict fs = out.total.data();  // stress part until the read-out below
+    Vec3* __restrict fh = out.hourglass.data();
+    Vec3* __restrict fv = out.viscous.data();
+    const Index* spillSlot = blocks_.spillSlots(t).data();
+    Offset spilled = 0;  // the thread's pairs so far that reach past its rows
+    for (Index i = r0; i < r1; ++i) {
       Vec3 si = Vec3::Zero(), hi = Vec3::Zero(), vi_ = Vec3::Zero();
       const Vec3 Xi = X[i], xi = s.x[i], vi = s.v[i];
       const Mat3 Bi = s.B[i], Fi = s.F[i];
       const Real Vi = V[i];
-      for (Offset k = pairs_.first[i], p = pairs_.index[i]; k < graph.end(i); ++k, ++p) {
-        const Index j = graph.neighbours[k];
+      // Pair (i, j) applied to slot d of the arrays S, H, A: the shared ones (d = j) or the
+      // spill. Called from two loops, GCC would not inline it (the hourglass case 20 % slower
+      // on one thread): always_inline.
+      auto pair = [&](Offset k, Offset p, Index j, Vec3* __restrict S, Vec3* __restrict H,
+                      Vec3* __restrict A, Index d) __attribute__((always_inline)) {
         const Vec3 gk = cg.g(k);
         const Vec3 f = V[j] * (Bi * gk) + Vi * (s.B[j] * gk);
         si += f;
-        fs[j] -= f;
-        if (!(hg || av)) continue;
+        S[d] -= f;
+        if (!(hg || av)) return;
         // One division for both central terms: R = 1 / (r2 den), so 1 / r2 = R den and
         // 1 / den = R r2.
         const Vec3 xij = s.x[j] - xi;
@@ -298,14 +305,26 @@ void InternalForce::compute(const Body& body, const ForceState& s, ParticleForce
                                               0.5 * (s.hourglassModulus[i] + s.hourglassModulus[j]),
                                               R * den);
           hi += h;
-          fh[j] -= h;
+          H[d] -= h;
         }
         if (av) {
           const Vec3 a = viscosity_.pairForce(p, s.mass[i], s.mass[j], -xij, vi - s.v[j],
                                               0.5 * (s.c[i] + s.c[j]), rho, r, R * r2);
           vi_ += a;
-          fv[j] -= a;
+          A[d] -= a;
         }
+      };
+      const Offset k1 = graph.end(i);
+      const Offset kc = RowBlocks::tailBegin(graph.neighbours.data(), pairs_.first[i], k1, r1);
+      Offset k = pairs_.first[i], p = pairs_.index[i];
+      for (; k < kc; ++k, ++p) {
+        const Index j = graph.neighbours[k];
+        pair(k, p, j, fs, fh, fv, j);
+      }
+      for (; k < k1; ++k, ++p, ++spilled) {
+        const Index c = spillSlot[spilled];
+        pair(k, p, graph.neighbours[k], spill.total.data(), spill.hourglass.data(),
+             spill.viscous.data(), c);
       }
       fs[i] += si;
       fh[i] += hi;
@@ -314,18 +333,18 @@ void InternalForce::compute(const Body& body, const ForceState& s, ParticleForce
     timed.reset();
 #pragma omp barrier  // every accumulator is complete
 
-#pragma omp for schedule(static)
-    for (Index i = 0; i < n; ++i) {
-      Vec3 st = out.total[i], h = out.hourglass[i], a = out.viscous[i];
-      for (int o = 0; o + 1 < team; ++o) {
-        st += scratch_[o].total[i];
-        h += scratch_[o].hourglass[i];
-        a += scratch_[o].viscous[i];
+    // The spills of the earlier threads that fall in this thread's rows, in thread order, then
+    // the rows read out.
+    for (int o = 0; o < t; ++o) {
+      const auto [first, last] = blocks_.spillInto(o, t);
+      for (std::size_t c = first; c < last; ++c) {
+        const Index j = blocks_.spillTargets(o)[c];
+        fs[j] += spill_[o].total[c];
+        fh[j] += spill_[o].hourglass[c];
+        fv[j] += spill_[o].viscous[c];
       }
-      out.hourglass[i] = h;
-      out.viscous[i] = a;
-      out.total[i] = st + h + a;
     }
+    for (Index i = r0; i < r1; ++i) fs[i] = fs[i] + fh[i] + fv[i];
   }
 }
 

@@ -8,16 +8,15 @@
 //    to round-off, and sum_i x_i x f_i = 0 because F_i P_i^T = J sigma is symmetric;
 //  - hourglass control (hourglass_control.hpp) and artificial viscosity
 //    (artificial_viscosity.hpp), both central pair forces.
-// Threads: each thread takes a static block of rows and accumulates into its own force arrays
-// (in the general loop the first thread writes straight into the output), summed after the
-// pair loop. The symmetric update writes to j outside the thread's rows, so shared
-// accumulation would race; per-thread arrays keep the result independent of scheduling for a
-// given thread count. The general loop zeroes and sums every thread's arrays over all
-// particles; the vectorised loop only over the particles each thread's rows reach (about
-// (T + 1) / 2 arrays for T threads instead of T).
+// Threads: each thread takes a contiguous block of rows of about equal work and accumulates
+// into one shared array per quantity (the output itself in the general loop; padded slots,
+// read out into it, in the vectorised one), writing only its own rows there; the pairs that
+// reach past them go to the thread's compact spill, added once all threads are done
+// (framework/row_blocks.hpp). The result does not depend on scheduling for a given team.
 #include <vector>
 
 #include "framework/prefetch_schedule.hpp"
+#include "framework/row_blocks.hpp"
 #include "framework/simd.hpp"
 #include "framework/thread_busy.hpp"
 #include "framework/undirected_pairs.hpp"
@@ -67,23 +66,25 @@ class InternalForce {
  private:
   UndirectedPairs pairs_;
   PrefetchSchedule prefetch_;  // of the undirected rows: built from pairs_, declared after it
-  // Accumulators of threads 1.. (thread 0 writes the output). Sized on the first call with a
-  // given thread count, so the time loop does not allocate.
-  mutable std::vector<ParticleForces> scratch_;
+  // The split of the rows over the current team and, per thread, its spill (row_blocks.hpp):
+  // rebuilt when the team changes (the graph is static), so the time loop does not allocate.
+  mutable RowBlocks blocks_;
+  mutable std::vector<ParticleForces> spill_;  // of the general loop
   // The vectorised two-phase loop for stress and viscosity without hourglass control
   // (internal_force.cpp; machines without AVX2 run the general loop). Per thread: the
-  // viscosity coefficients of the current row, sized to the longest row on the first call, and
-  // the stress and viscous accumulators in 32-byte slots, one aligned load and store per update
-  // (only the arrays of the loop that runs are allocated).
+  // viscosity coefficients of the current row, sized to the longest row on the first call.
   mutable std::vector<std::vector<Real>> rowCoefficients_;
+  // Its stress and viscous accumulators, in 32-byte slots for one aligned load and store per
+  // update: one slot per particle, and the threads' spills.
   struct PaddedForces {
     Vec4Array stress, viscous;
+    void resize(std::size_t n) { stress.assign(n, Vec4Slot{}), viscous.assign(n, Vec4Slot{}); }
   };
-  mutable std::vector<PaddedForces> padded_;
-  // The vectorised loop's rows of each thread of a team of T: thread t takes rows
-  // [rowBegin_[t], rowBegin_[t + 1]) and writes to particles up to reach_[t]. Recomputed when
-  // the team changes (the graph is static).
-  mutable std::vector<Index> rowBegin_, reach_;
+  mutable PaddedForces shared_;
+  mutable std::vector<PaddedForces> paddedSpill_;
+  // Sizes the split and the spills for `team` threads (called by one thread of the team).
+  template <class Spill>
+  void splitRows(const NeighbourGraph& graph, int team, std::vector<Spill>& spill) const;
   void computeStressAndViscosity(const Body& body, const ForceState& s, ParticleForces& out,
                                  ThreadBusy* busy) const;
   HourglassControl hourglass_;

@@ -2,7 +2,7 @@
 // method.md §2 evaluated directly, per particle over every directed pair of the graph: the
 // stress term V_i V_j (P_i L_i^-1 + P_j L_j^-1) g_ij, and the hourglass and viscosity terms
 // written out from their definitions (hourglass_control.hpp, artificial_viscosity.hpp). Also:
-// with two threads (per-thread accumulators) the result is the same, to round-off.
+// with 2, 3 and 4 threads the result is the same, to round-off.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -181,21 +181,32 @@ TEST_P(InternalForcePairs, MatchesTheDirectedPairFormulas) {
   }
 }
 
-TEST_P(InternalForcePairs, TwoThreadsGiveTheSameForces) {
+// Threads: the general loop's per-thread arrays and the vectorised loop's shared array with
+// its spills (internal_force.hpp). With 4 threads the first block's rows reach past the next
+// block, so its spill feeds two later threads. Changing the team rebuilds the split; a second
+// call with a team reuses it.
+TEST_P(InternalForcePairs, AnyThreadCountGivesTheSameForces) {
   for (const Real alphaHg : {10.0, 0.0}) {
     const InternalForce force(*body, HourglassControl(*body, alphaHg),
                               ArtificialViscosity(*body, 0.7, 2.0));
-    ParticleForces one, two;
+    const Forces ref = reference(*body, state(), alphaHg, 0.7, 2.0);
+    ParticleForces one;
     const int before = omp_get_max_threads();
     omp_set_num_threads(1);
     force.compute(*body, state(), one);
-    omp_set_num_threads(2);
-    force.compute(*body, state(), two);
-    force.compute(*body, state(), two);  // second call reuses the scratch arrays
-    omp_set_num_threads(before);
-    EXPECT_LT(worst(two.total, one.total), 1e-13) << alphaHg;
-    if (alphaHg > 0.0) EXPECT_LT(worst(two.hourglass, one.hourglass), 1e-13);
-    EXPECT_LT(worst(two.viscous, one.viscous), 1e-13) << alphaHg;
+    for (const int threads : {2, 3, 4, 2}) {
+      SCOPED_TRACE("hourglass " + std::to_string(alphaHg) + ", " + std::to_string(threads) +
+                   " threads");
+      ParticleForces many;
+      omp_set_num_threads(threads);
+      force.compute(*body, state(), many);
+      force.compute(*body, state(), many);
+      omp_set_num_threads(before);
+      EXPECT_LT(worst(many.total, one.total), 1e-13);
+      if (alphaHg > 0.0) EXPECT_LT(worst(many.hourglass, one.hourglass), 1e-13);
+      EXPECT_LT(worst(many.viscous, one.viscous), 1e-13);
+      EXPECT_LT(worst(many.viscous, ref.viscous), 1e-6);  // and the formulas, independently
+    }
   }
 }
 
