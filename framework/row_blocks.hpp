@@ -16,7 +16,7 @@
 // every step, and in Morton order the first block reaches most of the body: on the Taylor rod
 // of 864864 particles on two threads, rows 0 .. 428255 reach particle 702624, so the force
 // pass streamed 1.3 arrays of the body instead of one. That block's spill holds 17605
-// particles (201388 pairs). Measured: the force pass 5-7 % faster there, 60 bytes per
+// particles (201388 pairs). Measured: the force pass 4-7 % faster there, 60 bytes per
 // particle less memory, no change at 8600 (bench/README.md, seventeenth pass).
 #include <utility>
 #include <vector>
@@ -52,6 +52,16 @@ class RowBlocks {
 
   // The slots [first, last) of block o's spill whose particles are in block t's rows (o < t).
   std::pair<std::size_t, std::size_t> spillInto(int o, int t) const;
+
+  // Calls f(o, c, j) for every slot c of an earlier block o's spill that falls in block t's
+  // rows (particle j), blocks in order and slots ascending: the one order of the spills' sum.
+  template <class F>
+  void forEachSpillInto(int t, F&& f) const {
+    for (int o = 0; o < t; ++o) {
+      const auto [first, last] = spillInto(o, t);
+      for (std::size_t c = first; c < last; ++c) f(o, c, spillTargets_[o][c]);
+    }
+  }
 
  private:
   std::vector<Index> begin_;  // size team + 1

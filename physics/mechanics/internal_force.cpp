@@ -25,7 +25,8 @@ constexpr long long kRowWork = 4;
 template <class Spill>
 void InternalForce::splitRows(const NeighbourGraph& graph, int team,
                               std::vector<Spill>& spill) const {
-  blocks_ = RowBlocks::build(graph, pairs_, team, kRowWork);
+  if (blocks_.team() == team && spill.size() == static_cast<std::size_t>(team)) return;
+  if (blocks_.team() != team) blocks_ = RowBlocks::build(graph, pairs_, team, kRowWork);
   spill.resize(team);
   for (int o = 0; o < team; ++o) spill[o].resize(blocks_.spillTargets(o).size());
 }
@@ -67,21 +68,22 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
   {
     const int t = omp_get_thread_num(), team = omp_get_num_threads();
 #pragma omp single
-    if (blocks_.team() != team) splitRows(graph, team, paddedSpill_);
+    splitRows(graph, team, paddedSpill_);
     // implicit barrier: the split is complete
     std::optional<ThreadBusy::Scope> timed;
     if (busy) timed.emplace(*busy);
     const Index r0 = blocks_.begin(t), r1 = blocks_.end(t);
     PaddedForces& spill = paddedSpill_[t];
+    // Zeroed before the restrict pointers below are taken: every later access goes through them.
+    std::fill(shared_.stress.begin() + r0, shared_.stress.begin() + r1, Vec4Slot{});
+    std::fill(shared_.viscous.begin() + r0, shared_.viscous.begin() + r1, Vec4Slot{});
+    std::fill(spill.stress.begin(), spill.stress.end(), Vec4Slot{});
+    std::fill(spill.viscous.begin(), spill.viscous.end(), Vec4Slot{});
     Vec4Slot* __restrict fs = shared_.stress.data();
     Vec4Slot* __restrict fv = shared_.viscous.data();
     Vec4Slot* __restrict ss = spill.stress.data();
     Vec4Slot* __restrict sv = spill.viscous.data();
     const Index* __restrict spillSlot = blocks_.spillSlots(t).data();
-    std::fill(fs + r0, fs + r1, Vec4Slot{});
-    std::fill(fv + r0, fv + r1, Vec4Slot{});
-    std::fill(spill.stress.begin(), spill.stress.end(), Vec4Slot{});
-    std::fill(spill.viscous.begin(), spill.viscous.end(), Vec4Slot{});
     Real* __restrict coef = rowCoefficients_[t].data();
     // Raw pointers: through the vectors' references the compiler reloads their data pointers
     // after every store to the accumulators. (The gradients come through withGradients' view
@@ -170,7 +172,7 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
                                   : 0.0;
         }
         // Phase 2: the columns of V_j B_i + V_i B_j, then their product with g_ij. A body of
-        // one volume V sums (B_i + B_j) g_ij and the sum below scales it by V: four
+        // one volume V sums (B_i + B_j) g_ij and the read-out below scales it by V: four
         // instructions per pair less.
         const Real* Bi = B[i].data();
         const __m256d bi0 = simd::load3(Bi), bi1 = simd::load3(Bi + 3), bi2 = simd::load3(Bi + 6);
@@ -227,14 +229,10 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
 
     // The spills of the earlier threads that fall in this thread's rows, in thread order, then
     // the rows read out.
-    for (int o = 0; o < t; ++o) {
-      const auto [first, last] = blocks_.spillInto(o, t);
-      for (std::size_t c = first; c < last; ++c) {
-        const Index j = blocks_.spillTargets(o)[c];
-        add(fs[j], _mm256_load_pd(paddedSpill_[o].stress[c].v));
-        add(fv[j], _mm256_load_pd(paddedSpill_[o].viscous[c].v));
-      }
-    }
+    blocks_.forEachSpillInto(t, [&](int o, std::size_t c, Index j) {
+      add(fs[j], _mm256_load_pd(paddedSpill_[o].stress[c].v));
+      add(fv[j], _mm256_load_pd(paddedSpill_[o].viscous[c].v));
+    });
     for (Index i = r0; i < r1; ++i) {
       const __m256d st = _mm256_load_pd(fs[i].v), a = _mm256_load_pd(fv[i].v);
       simd::store3(out.viscous[i].data(), a);
@@ -262,7 +260,7 @@ void InternalForce::compute(const Body& body, const ForceState& s, ParticleForce
   {
     const int t = omp_get_thread_num(), team = omp_get_num_threads();  // team <= threads
 #pragma omp single
-    if (blocks_.team() != team) splitRows(graph, team, spill_);
+    splitRows(graph, team, spill_);
     // implicit barrier: the split is complete
     std::optional<ThreadBusy::Scope> timed;
     if (busy) timed.emplace(*busy);
@@ -335,15 +333,11 @@ void InternalForce::compute(const Body& body, const ForceState& s, ParticleForce
 
     // The spills of the earlier threads that fall in this thread's rows, in thread order, then
     // the rows read out.
-    for (int o = 0; o < t; ++o) {
-      const auto [first, last] = blocks_.spillInto(o, t);
-      for (std::size_t c = first; c < last; ++c) {
-        const Index j = blocks_.spillTargets(o)[c];
-        fs[j] += spill_[o].total[c];
-        fh[j] += spill_[o].hourglass[c];
-        fv[j] += spill_[o].viscous[c];
-      }
-    }
+    blocks_.forEachSpillInto(t, [&](int o, std::size_t c, Index j) {
+      fs[j] += spill_[o].total[c];
+      fh[j] += spill_[o].hourglass[c];
+      fv[j] += spill_[o].viscous[c];
+    });
     for (Index i = r0; i < r1; ++i) fs[i] = fs[i] + fh[i] + fv[i];
   }
 }

@@ -54,8 +54,9 @@ class InternalForce {
   InternalForce() = default;
   InternalForce(const Body& body, HourglassControl hourglass, ArtificialViscosity viscosity);
 
-  // Not reentrant: uses this object's per-thread scratch arrays. With `busy`, each thread's
-  // time in the pair loop (up to the barrier before the sum of the accumulators) is added to it.
+  // Not reentrant: uses this object's accumulators and spills. `body` is the constructor's.
+  // With `busy`, each thread's time in the pair loop (up to the barrier before the spills are
+  // added) is added to it.
   void compute(const Body& body, const ForceState& s, ParticleForces& out,
                ThreadBusy* busy = nullptr) const;
 
@@ -82,7 +83,8 @@ class InternalForce {
   };
   mutable PaddedForces shared_;
   mutable std::vector<PaddedForces> paddedSpill_;
-  // Sizes the split and the spills for `team` threads (called by one thread of the team).
+  // Splits the rows over `team` threads and sizes `spill` (of the loop that runs) for them, if
+  // not done yet. Called by one thread of the team.
   template <class Spill>
   void splitRows(const NeighbourGraph& graph, int team, std::vector<Spill>& spill) const;
   void computeStressAndViscosity(const Body& body, const ForceState& s, ParticleForces& out,

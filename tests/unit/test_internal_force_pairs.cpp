@@ -10,6 +10,7 @@
 #include <string>
 #include <utility>
 
+#include "framework/row_blocks.hpp"
 #include "framework/undirected_pairs.hpp"
 #include "physics/mechanics/deformation_gradient.hpp"
 #include "physics/mechanics/internal_force.hpp"
@@ -181,15 +182,20 @@ TEST_P(InternalForcePairs, MatchesTheDirectedPairFormulas) {
   }
 }
 
-// Threads: the general loop's per-thread arrays and the vectorised loop's shared array with
-// its spills (internal_force.hpp). With 4 threads the first block's rows reach past the next
-// block, so its spill feeds two later threads. Changing the team rebuilds the split; a second
-// call with a team reuses it.
+// Threads: both loops' shared accumulators with the threads' spills (internal_force.hpp),
+// against one thread and against the formulas. With 4 threads the first block's rows reach
+// past the next block, so its spill feeds two later threads (checked). Changing the team
+// rebuilds the split; a second call with a team reuses it and must zero what the first left,
+// and give the same bits (the sum's order does not depend on scheduling).
 TEST_P(InternalForcePairs, AnyThreadCountGivesTheSameForces) {
   for (const Real alphaHg : {10.0, 0.0}) {
     const InternalForce force(*body, HourglassControl(*body, alphaHg),
                               ArtificialViscosity(*body, 0.7, 2.0));
     const Forces ref = reference(*body, state(), alphaHg, 0.7, 2.0);
+    const UndirectedPairs pairs = UndirectedPairs::build(body->graph());
+    const RowBlocks four = RowBlocks::build(body->graph(), pairs, 4, 4);
+    ASSERT_GT(four.spillInto(0, 1).second, four.spillInto(0, 1).first);
+    ASSERT_GT(four.spillInto(0, 2).second, four.spillInto(0, 2).first);
     ParticleForces one;
     const int before = omp_get_max_threads();
     omp_set_num_threads(1);
@@ -197,15 +203,26 @@ TEST_P(InternalForcePairs, AnyThreadCountGivesTheSameForces) {
     for (const int threads : {2, 3, 4, 2}) {
       SCOPED_TRACE("hourglass " + std::to_string(alphaHg) + ", " + std::to_string(threads) +
                    " threads");
-      ParticleForces many;
+      ParticleForces first, many;
       omp_set_num_threads(threads);
-      force.compute(*body, state(), many);
+      force.compute(*body, state(), first);
+      many = first;
       force.compute(*body, state(), many);
       omp_set_num_threads(before);
+      for (std::size_t i = 0; i < many.total.size(); ++i) {
+        ASSERT_EQ(many.total[i], first.total[i]) << "particle " << i;
+        ASSERT_EQ(many.viscous[i], first.viscous[i]) << "particle " << i;
+      }
       EXPECT_LT(worst(many.total, one.total), 1e-13);
       if (alphaHg > 0.0) EXPECT_LT(worst(many.hourglass, one.hourglass), 1e-13);
       EXPECT_LT(worst(many.viscous, one.viscous), 1e-13);
-      EXPECT_LT(worst(many.viscous, ref.viscous), 1e-6);  // and the formulas, independently
+      // And the formulas, independently (tolerances of MatchesTheDirectedPairFormulas).
+      std::vector<Vec3> stress(many.total.size());
+      for (std::size_t i = 0; i < stress.size(); ++i)
+        stress[i] = many.total[i] - many.hourglass[i] - many.viscous[i];
+      EXPECT_LT(worst(stress, ref.stress), 1e-12);
+      if (alphaHg > 0.0) EXPECT_LT(worst(many.hourglass, ref.hourglass), 1e-6);
+      EXPECT_LT(worst(many.viscous, ref.viscous), 1e-6);
     }
   }
 }

@@ -1,5 +1,5 @@
 // The split of an undirected pair loop's rows over a team (framework/row_blocks.hpp), checked
-// against its definition on a Morton-ordered body: the blocks tile the rows in order with
+// against its definition on a cylinder in fill order: the blocks tile the rows in order with
 // about equal work, each block's spill lists exactly the particles its pairs reach past it,
 // each such pair maps to its particle's slot in loop order, and the spills' ranges per
 // receiving block partition them.
@@ -104,6 +104,8 @@ INSTANTIATE_TEST_SUITE_P(Teams, RowBlocksOfABody, ::testing::Values(1, 2, 3, 5),
                            return std::to_string(p.param) + "Threads";
                          });
 
+// Empty blocks: the blocks still tile the rows, and every spill slot still lands in the one
+// later block that holds its particle.
 TEST(RowBlocks, MoreThreadsThanRowsAndBadTeams) {
   auto body = makeBody("b", "{type: box, min: [0, 0, 0], max: [1e-3, 1e-3, 1e-3]}", 0.5e-3,
                        elasticSteel());
@@ -118,6 +120,16 @@ TEST(RowBlocks, MoreThreadsThanRowsAndBadTeams) {
     rows += b.end(t) - b.begin(t);
   }
   EXPECT_EQ(rows, n);
+  for (int t = 0; t < team; ++t) {
+    std::size_t covered = 0;
+    for (int o = t + 1; o < team; ++o) {
+      const auto [first, last] = b.spillInto(t, o);
+      for (std::size_t c = first; c < last; ++c)
+        EXPECT_TRUE(b.begin(o) <= b.spillTargets(t)[c] && b.spillTargets(t)[c] < b.end(o));
+      covered += last - first;
+    }
+    EXPECT_EQ(covered, b.spillTargets(t).size()) << "block " << t;
+  }
   EXPECT_THROW(RowBlocks::build(g, pairs, 0, 4), std::invalid_argument);
 }
 
