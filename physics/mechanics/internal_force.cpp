@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
+#include <string>
 #include <type_traits>
 
 namespace tlsph {
@@ -244,6 +246,12 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
 
 void InternalForce::compute(const Body& body, const ForceState& s, ParticleForces& out,
                             ThreadBusy* busy) const {
+  // The pairs, the split and the spills index the constructor's body: another would read and
+  // write out of bounds.
+  if (body.size() != pairs_.first.size())
+    throw std::invalid_argument("InternalForce::compute: body '" + body.name() + "' has " +
+                                std::to_string(body.size()) + " particles; this force pass " +
+                                "was built for a body of " + std::to_string(pairs_.first.size()));
   const NeighbourGraph& graph = body.graph();
   const CorrectedGradient& cg = body.gradient();
   const std::vector<Vec3>& X = body.X();

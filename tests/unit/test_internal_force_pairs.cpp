@@ -7,6 +7,7 @@
 #include <omp.h>
 
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -224,6 +225,27 @@ TEST_P(InternalForcePairs, AnyThreadCountGivesTheSameForces) {
       if (alphaHg > 0.0) EXPECT_LT(worst(many.hourglass, ref.hourglass), 1e-6);
       EXPECT_LT(worst(many.viscous, ref.viscous), 1e-6);
     }
+  }
+}
+
+// The pass indexes the body it was built for: another body is refused, not run out of bounds.
+TEST_P(InternalForcePairs, AnotherBodyIsRefused) {
+  const InternalForce force(*body, HourglassControl(*body, 0.0),
+                            ArtificialViscosity(*body, 0.7, 0.0));
+  auto other = makeBody("other", "{type: box, min: [0, 0, 0], max: [1e-3, 1e-3, 1e-3]}", 0.4e-3,
+                        elasticSteel());
+  ASSERT_NE(other->size(), body->size());
+  ParticleForces out;
+  try {
+    force.compute(*other, state(), out);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("'other' has " + std::to_string(other->size())), std::string::npos)
+        << what;
+    EXPECT_NE(what.find("built for a body of " + std::to_string(body->size())),
+              std::string::npos)
+        << what;
   }
 }
 
