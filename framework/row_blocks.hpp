@@ -47,6 +47,18 @@ class RowBlocks {
     return k;
   }
 
+  // Row i of block t, its pairs neighbours[k0 .. k1): own(k) for each pair within the block,
+  // then past(k, c) for each in its tail, c its spill slot. `spilled` counts the block's tail
+  // pairs so far: 0 before the block's first row. Rows in order walk the slots in the order
+  // build() numbered them.
+  template <class Own, class Past>
+  void forEachPairOfRow(int t, const Index* neighbours, Offset k0, Offset k1, Offset& spilled,
+                        Own&& own, Past&& past) const {
+    const Offset kc = tailBegin(neighbours, k0, k1, end(t));
+    for (Offset k = k0; k < kc; ++k) own(k);
+    for (Offset k = kc; k < k1; ++k) past(k, spillSlots_[t][spilled++]);
+  }
+
   const std::vector<Index>& spillTargets(int t) const { return spillTargets_[t]; }
   const std::vector<Index>& spillSlots(int t) const { return spillSlots_[t]; }
 

@@ -51,8 +51,7 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
   const std::vector<Real>& V = body.V();
   const Index n = static_cast<Index>(body.size());
   const int threads = omp_get_max_threads();
-  if (shared_.stress.size() != static_cast<std::size_t>(n))
-    shared_.stress.resize(n), shared_.viscous.resize(n);
+  if (shared_.stress.size() != static_cast<std::size_t>(n)) shared_.resize(n);
   if (rowCoefficients_.size() != static_cast<std::size_t>(threads)) {
     Offset longest = 0;
     for (Index i = 0; i < n; ++i) longest = std::max(longest, graph.end(i) - pairs_.first[i]);
@@ -85,7 +84,6 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
     Vec4Slot* __restrict fv = shared_.viscous.data();
     Vec4Slot* __restrict ss = spill.stress.data();
     Vec4Slot* __restrict sv = spill.viscous.data();
-    const Index* __restrict spillSlot = blocks_.spillSlots(t).data();
     Real* __restrict coef = rowCoefficients_[t].data();
     // Raw pointers: through the vectors' references the compiler reloads their data pointers
     // after every store to the accumulators. (The gradients come through withGradients' view
@@ -210,12 +208,9 @@ void InternalForce::computeStressAndViscosity(const Body& body, const ForceState
           ai = _mm256_add_pd(ai, a);
           subtract(viscousJ, a);
         };
-        const Offset kc = RowBlocks::tailBegin(nb, k0, k1, r1);
-        for (k = k0; k < kc; ++k) pair(k, nb[k], fs[nb[k]], fv[nb[k]]);
-        for (; k < k1; ++k, ++spilled) {
-          const Index c = spillSlot[spilled];
-          pair(k, nb[k], ss[c], sv[c]);
-        }
+        blocks_.forEachPairOfRow(
+            t, nb, k0, k1, spilled, [&](Offset q) { pair(q, nb[q], fs[nb[q]], fv[nb[q]]); },
+            [&](Offset q, Index c) { pair(q, nb[q], ss[c], sv[c]); });
         add(fs[i], si);
         add(fv[i], ai);
       }
@@ -282,7 +277,6 @@ void InternalForce::compute(const Body& body, const ForceState& s, ParticleForce
     Vec3* __restrict fs = out.total.data();  // stress part until the read-out below
     Vec3* __restrict fh = out.hourglass.data();
     Vec3* __restrict fv = out.viscous.data();
-    const Index* spillSlot = blocks_.spillSlots(t).data();
     Offset spilled = 0;  // the thread's pairs so far that reach past its rows
     for (Index i = r0; i < r1; ++i) {
       Vec3 si = Vec3::Zero(), hi = Vec3::Zero(), vi_ = Vec3::Zero();
@@ -320,18 +314,15 @@ void InternalForce::compute(const Body& body, const ForceState& s, ParticleForce
           A[d] -= a;
         }
       };
-      const Offset k1 = graph.end(i);
-      const Offset kc = RowBlocks::tailBegin(graph.neighbours.data(), pairs_.first[i], k1, r1);
-      Offset k = pairs_.first[i], p = pairs_.index[i];
-      for (; k < kc; ++k, ++p) {
-        const Index j = graph.neighbours[k];
-        pair(k, p, j, fs, fh, fv, j);
-      }
-      for (; k < k1; ++k, ++p, ++spilled) {
-        const Index c = spillSlot[spilled];
-        pair(k, p, graph.neighbours[k], spill.total.data(), spill.hourglass.data(),
-             spill.viscous.data(), c);
-      }
+      const Index* nb = graph.neighbours.data();
+      const Offset k0 = pairs_.first[i], p0 = pairs_.index[i];
+      blocks_.forEachPairOfRow(
+          t, nb, k0, graph.end(i), spilled,
+          [&](Offset k) { pair(k, p0 + (k - k0), nb[k], fs, fh, fv, nb[k]); },
+          [&](Offset k, Index c) {
+            pair(k, p0 + (k - k0), nb[k], spill.total.data(), spill.hourglass.data(),
+                 spill.viscous.data(), c);
+          });
       fs[i] += si;
       fh[i] += hi;
       fv[i] += vi_;

@@ -1,8 +1,8 @@
 // The split of an undirected pair loop's rows over a team (framework/row_blocks.hpp), checked
 // against its definition on a cylinder in fill order: the blocks tile the rows in order with
 // about equal work, each block's spill lists exactly the particles its pairs reach past it,
-// each such pair maps to its particle's slot in loop order, and the spills' ranges per
-// receiving block partition them.
+// each such pair maps to its particle's slot in loop order (also as the loops walk a row), and
+// the spills' ranges per receiving block partition them.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,6 +19,26 @@ namespace {
 
 using testing::elasticSteel;
 using testing::makeBody;
+
+// Every slot of block t's spill lands in exactly one later block's range, none in its own or an
+// earlier one.
+void expectSpillLandsInLaterBlocks(const RowBlocks& b, int t) {
+  const std::vector<Index>& target = b.spillTargets(t);
+  for (int o = 0; o <= t; ++o) {
+    const auto [first, last] = b.spillInto(t, o);
+    EXPECT_EQ(first, last) << "block " << t << " spills into earlier block " << o;
+  }
+  std::size_t covered = 0;
+  for (int o = t + 1; o < b.team(); ++o) {
+    const auto [first, last] = b.spillInto(t, o);
+    for (std::size_t c = first; c < last; ++c) {
+      EXPECT_GE(target[c], b.begin(o));
+      EXPECT_LT(target[c], b.end(o));
+    }
+    covered += last - first;
+  }
+  EXPECT_EQ(covered, target.size()) << "block " << t;
+}
 
 class RowBlocksOfABody : public ::testing::TestWithParam<int> {
  protected:
@@ -78,22 +98,25 @@ TEST_P(RowBlocksOfABody, SpillsHoldExactlyThePairsPastTheirBlock) {
       ASSERT_LT(slot[c], target.size());
       EXPECT_EQ(target[slot[c]], past[c]);
     }
+    // The loops' walk (forEachPairOfRow) visits each pair once, the tail with its slot.
+    Offset spilled = 0;
+    for (Index i = b.begin(t); i < b.end(t); ++i) {
+      Offset next = pairs.first[i];
+      b.forEachPairOfRow(
+          t, g.neighbours.data(), pairs.first[i], g.end(i), spilled,
+          [&](Offset k) {
+            EXPECT_EQ(k, next++);
+            EXPECT_LT(g.neighbours[k], b.end(t));
+          },
+          [&](Offset k, Index c) {
+            EXPECT_EQ(k, next++);
+            EXPECT_EQ(target[c], g.neighbours[k]);
+          });
+      EXPECT_EQ(next, g.end(i)) << "row " << i;
+    }
+    EXPECT_EQ(static_cast<std::size_t>(spilled), past.size()) << "block " << t;
     spilledPairs += past.size();
-    // Every slot lands in exactly one later block's range.
-    std::size_t covered = 0;
-    for (int o = 0; o <= t; ++o) {
-      const auto [first, last] = b.spillInto(t, o);
-      EXPECT_EQ(first, last) << "block " << t << " spills into earlier block " << o;
-    }
-    for (int o = t + 1; o < team; ++o) {
-      const auto [first, last] = b.spillInto(t, o);
-      for (std::size_t c = first; c < last; ++c) {
-        EXPECT_GE(target[c], b.begin(o));
-        EXPECT_LT(target[c], b.end(o));
-      }
-      covered += last - first;
-    }
-    EXPECT_EQ(covered, target.size()) << "block " << t;
+    expectSpillLandsInLaterBlocks(b, t);
   }
   if (team == 1) EXPECT_EQ(spilledPairs, 0u);
   else EXPECT_GT(spilledPairs, 0u);  // the checks above saw spills
@@ -120,16 +143,7 @@ TEST(RowBlocks, MoreThreadsThanRowsAndBadTeams) {
     rows += b.end(t) - b.begin(t);
   }
   EXPECT_EQ(rows, n);
-  for (int t = 0; t < team; ++t) {
-    std::size_t covered = 0;
-    for (int o = t + 1; o < team; ++o) {
-      const auto [first, last] = b.spillInto(t, o);
-      for (std::size_t c = first; c < last; ++c)
-        EXPECT_TRUE(b.begin(o) <= b.spillTargets(t)[c] && b.spillTargets(t)[c] < b.end(o));
-      covered += last - first;
-    }
-    EXPECT_EQ(covered, b.spillTargets(t).size()) << "block " << t;
-  }
+  for (int t = 0; t < team; ++t) expectSpillLandsInLaterBlocks(b, t);
   EXPECT_THROW(RowBlocks::build(g, pairs, 0, 4), std::invalid_argument);
 }
 
