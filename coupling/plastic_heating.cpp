@@ -64,6 +64,7 @@ class PlasticHeating : public Exchange {
       if (adiabatic_) {
 #pragma omp parallel for reduction(+ : total)
         for (Index i = 0; i < n; ++i) {
+          if (dep[i] == 0.0) continue;  // elastic: no heat (most particles of most steps)
           const Real q = l.beta * J[i] * sy[i] * dep[i];  // J/m^3 of reference volume
           target[i] += q / (rho0 * l.material->specificHeat(target[i]));
           total += q * l.body->V()[i];

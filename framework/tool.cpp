@@ -23,4 +23,9 @@ Tool::Tool(const Input& in)
     in.fail("friction", std::to_string(friction_), "a coefficient >= 0, or -1 for sticking");
 }
 
+void Tool::signedDistances(const Vec3* p, std::size_t n, Real* d) const {
+  Vec3 normal;
+  for (std::size_t k = 0; k < n; ++k) d[k] = signedDistance(p[k], normal);
+}
+
 }  // namespace tlsph

@@ -3,6 +3,7 @@
 // temperature. Contact with bodies is computed by the mechanics module (forces) and the thermal
 // module (contact conductance); the tool only answers geometric questions and accumulates the
 // reaction force that is written to history.csv.
+#include <cstddef>
 #include <string>
 
 #include "framework/input.hpp"
@@ -20,6 +21,12 @@ class Tool {
   // Signed distance from p to the tool surface: negative inside the tool. `normal` receives the
   // outward unit normal of the tool surface at the closest point.
   virtual Real signedDistance(const Vec3& p, Vec3& normal) const = 0;
+  // signedDistance of the n points p[0..n) into d, without the normals: the contact's
+  // screening of a block of particles, one call per block instead of one per particle (most
+  // particles are nowhere near a tool). It may differ from signedDistance by round-off
+  // (ToolContact allows for that). The default calls signedDistance; a shape overrides it
+  // where a loop of its own vectorises.
+  virtual void signedDistances(const Vec3* p, std::size_t n, Real* d) const;
 
   const Vec3& velocity() const { return velocity_; }    // m/s
   const Vec3& displacement() const { return displacement_; }  // m, since t = 0

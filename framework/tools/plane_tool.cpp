@@ -21,6 +21,15 @@ class PlaneTool : public Tool {
     normal = n_;
     return (p - point_ - displacement()).dot(n_);
   }
+  // The same as (p - o) . n with o the plane's point now: one subtraction per coordinate
+  // less, which can change the last bits (screening only, see Tool).
+  void signedDistances(const Vec3* p, std::size_t n, Real* d) const override {
+    const Vec3 o = point_ + displacement();
+    const Real nx = n_.x(), ny = n_.y(), nz = n_.z();
+    const Real offset = o.dot(n_);
+    for (std::size_t k = 0; k < n; ++k)
+      d[k] = p[k].x() * nx + p[k].y() * ny + p[k].z() * nz - offset;
+  }
 
  private:
   Vec3 point_, n_;

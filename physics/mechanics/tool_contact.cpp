@@ -1,8 +1,42 @@
 #include "physics/mechanics/tool_contact.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace tlsph {
+
+namespace {
+// Particles per screening block: the distances of a block to one tool fit in L1 beside the
+// block's positions.
+constexpr Index kScreenBlock = 256;
+// The screening keeps every particle within this fraction beyond the contact radius: the
+// batched distances differ from signedDistance by round-off, a few ulps of the coordinates,
+// which stays below it for coordinates up to ~10^9 contact radii.
+constexpr Real kScreenSlack = 1e-6;
+}  // namespace
+
+bool ToolContact::forceOn(const Tool& tool, const Vec3& x, const Vec3& v, Real m, Real dt,
+                          Vec3& f, Real& power) const {
+  Vec3 normal;
+  const Real pen = radius_ - tool.signedDistance(x, normal);
+  if (!(pen > 0.0)) return false;
+  const Vec3 vrel = v - tool.velocity();
+  const Real vn = vrel.dot(normal);
+  Real fn = k_ * pen;
+  if (p_.damping > 0.0 && vn < 0.0) fn -= 2.0 * p_.damping * std::sqrt(k_ * m) * vn;
+  f = fn * normal;
+  power = 0.0;
+  const Vec3 vt = vrel - vn * normal;
+  const Real vtNorm = vt.norm();
+  const Real mu = tool.friction();
+  if (vtNorm > 0.0 && mu != 0.0) {
+    const Real stop = m * vtNorm / dt;  // stops the sliding within one step
+    const Real ft = mu < 0.0 ? stop : std::min(mu * fn, stop);
+    f -= (ft / vtNorm) * vt;
+    power = ft * vtNorm;
+  }
+  return true;
+}
 
 long ToolContact::compute(const std::vector<std::unique_ptr<Tool>>& tools,
                           const std::vector<Vec3>& x, const std::vector<Vec3>& v,
@@ -19,39 +53,39 @@ long ToolContact::compute(const std::vector<std::unique_ptr<Tool>>& tools,
     }
     return 0;
   }
+  // Blocks of particles, tool by tool: the tool's batched distances screen the block, and the
+  // few particles near its surface get the exact test and force (forceOn). A particle's forces
+  // are summed in tool order, as one loop over the tools per particle would.
+  const Real screen = radius_ * (1.0 + kScreenSlack);
+  const Index blocks = (n + kScreenBlock - 1) / kScreenBlock;
   long touching = 0;
-#pragma omp parallel for schedule(static) reduction(+ : toolSum[:3 * nt], touching)
-  for (Index i = 0; i < n; ++i) {
-    Vec3 f = Vec3::Zero();
-    Real power = 0.0;
-    for (int t = 0; t < nt; ++t) {
-      const Tool& tool = *tools[t];
-      Vec3 normal;
-      const Real d = tool.signedDistance(x[i], normal);
-      const Real pen = radius_ - d;
-      if (!(pen > 0.0)) continue;
-      ++touching;
-      const Vec3 vrel = v[i] - tool.velocity();
-      const Real vn = vrel.dot(normal);
-      Real fn = k_ * pen;
-      if (p_.damping > 0.0 && vn < 0.0) fn -= 2.0 * p_.damping * std::sqrt(k_ * mass[i]) * vn;
-      Vec3 fc = fn * normal;
-      const Vec3 vt = vrel - vn * normal;
-      const Real vtNorm = vt.norm();
-      const Real mu = tool.friction();
-      if (vtNorm > 0.0 && mu != 0.0) {
-        const Real stop = mass[i] * vtNorm / dt;  // stops the sliding within one step
-        const Real ft = mu < 0.0 ? stop : std::min(mu * fn, stop);
-        fc -= (ft / vtNorm) * vt;
-        power += ft * vtNorm;
+#pragma omp parallel reduction(+ : toolSum[:3 * nt], touching)
+  {
+    Real d[kScreenBlock];
+#pragma omp for schedule(static)
+    for (Index blk = 0; blk < blocks; ++blk) {
+      const Index i0 = blk * kScreenBlock, i1 = std::min(n, i0 + kScreenBlock);
+      for (Index i = i0; i < i1; ++i) {
+        fContact[i].setZero();
+        frictionPower[i] = 0.0;
       }
-      f += fc;
-      toolSum[3 * t] += fc.x();
-      toolSum[3 * t + 1] += fc.y();
-      toolSum[3 * t + 2] += fc.z();
+      for (int t = 0; t < nt; ++t) {
+        const Tool& tool = *tools[t];
+        tool.signedDistances(&x[i0], static_cast<std::size_t>(i1 - i0), d);
+        for (Index i = i0; i < i1; ++i) {
+          Vec3 fc;
+          Real power;
+          if (!(d[i - i0] < screen) || !forceOn(tool, x[i], v[i], mass[i], dt, fc, power))
+            continue;
+          ++touching;
+          fContact[i] += fc;
+          frictionPower[i] += power;
+          toolSum[3 * t] += fc.x();
+          toolSum[3 * t + 1] += fc.y();
+          toolSum[3 * t + 2] += fc.z();
+        }
+      }
     }
-    fContact[i] = f;
-    frictionPower[i] = power;
   }
   return touching;
 }

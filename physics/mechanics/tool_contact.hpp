@@ -38,6 +38,11 @@ class ToolContact {
                const std::vector<Vec3>& v, const std::vector<Real>& mass, Real dt,
                std::vector<Vec3>& fContact, Real* toolSum, std::vector<Real>& frictionPower) const;
 
+  // The force f of one tool on one particle at x with velocity v and mass m, and its friction
+  // power (W); false (f, power untouched) when the particle does not touch the tool.
+  bool forceOn(const Tool& tool, const Vec3& x, const Vec3& v, Real m, Real dt, Vec3& f,
+               Real& power) const;
+
   Real stiffness() const { return k_; }
   Real radius() const { return radius_; }
 
