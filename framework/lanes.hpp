@@ -68,6 +68,7 @@ inline Lanes4 max(Lanes4 a, Lanes4 b) { return Lanes4(_mm256_max_pd(a.v, b.v)); 
 inline Lanes4 operator<(Lanes4 a, Lanes4 b) { return Lanes4(_mm256_cmp_pd(a.v, b.v, _CMP_LT_OQ)); }
 inline Lanes4 operator>(Lanes4 a, Lanes4 b) { return Lanes4(_mm256_cmp_pd(a.v, b.v, _CMP_GT_OQ)); }
 inline Lanes4 operator<=(Lanes4 a, Lanes4 b) { return Lanes4(_mm256_cmp_pd(a.v, b.v, _CMP_LE_OQ)); }
+inline Lanes4 operator==(Lanes4 a, Lanes4 b) { return Lanes4(_mm256_cmp_pd(a.v, b.v, _CMP_EQ_OQ)); }
 inline Lanes4 operator&(Lanes4 a, Lanes4 b) { return Lanes4(_mm256_and_pd(a.v, b.v)); }
 inline Lanes4 operator|(Lanes4 a, Lanes4 b) { return Lanes4(_mm256_or_pd(a.v, b.v)); }
 inline Lanes4 andNot(Lanes4 mask, Lanes4 a) { return Lanes4(_mm256_andnot_pd(mask.v, a.v)); }

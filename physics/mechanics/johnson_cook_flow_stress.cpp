@@ -99,10 +99,20 @@ class JohnsonCookFlowStress : public FlowStress {
       rate = one + (flowing & (Lanes4(C_) * log(select(flowing, epdot / Lanes4(rate0_), one))));
       dRate = flowing & (Lanes4(C_) / select(flowing, epdot, one));
     }
-    const Lanes4 hot = T > Lanes4(Tref_);
-    const Lanes4 Tstar = min(one, (T - Lanes4(Tref_)) / Lanes4(Tmelt_ - Tref_));
-    const Lanes4 thermal =
-        select(hot, -expm1(Lanes4(m_) * log(select(hot, Tstar, one))), one);
+    // The thermal factor, kept per thread as evaluate's: the return mapping evaluates a block
+    // at one set of temperatures 2-5 times, and its log and expm1 are two of the five vector
+    // calls (1.35 % of a Taylor run on one thread, the factor about half of it).
+    struct alignas(32) Memo4 {
+      Lanes4 T, factor;
+      std::uint64_t owner;
+    };
+    thread_local Memo4 memo{Lanes4(0.0), Lanes4(1.0), 0};
+    if (memo.owner != id_ || bits(memo.T == T) != 0xF) {  // a NaN lane never matches
+      const Lanes4 hot = T > Lanes4(Tref_);
+      const Lanes4 Tstar = min(one, (T - Lanes4(Tref_)) / Lanes4(Tmelt_ - Tref_));
+      memo = Memo4{T, select(hot, -expm1(Lanes4(m_) * log(select(hot, Tstar, one))), one), id_};
+    }
+    const Lanes4 thermal = memo.factor;
     return Value4{strain * rate * thermal, dStrain * rate * thermal, strain * dRate * thermal};
   }
 #endif

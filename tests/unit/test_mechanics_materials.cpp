@@ -93,6 +93,41 @@ TEST(MechanicsFlowStress, JohnsonCookFourLanesMatchEvaluate) {
 #endif
 }
 
+// Requirement: evaluate4 keeps its thermal factor (1 - T*^m) from one call to the next only
+// for the same law and the same four temperatures. Two laws with different softening called
+// alternately at the same temperatures, then one law at temperatures that change one lane at
+// a time: each call gives what evaluate gives (tolerances of the test above).
+TEST(MechanicsFlowStress, JohnsonCookFourLanesKeepNoStaleThermalFactor) {
+#if TLSPH_SIMD
+  auto soft = flow("{type: johnson-cook, A: 175.0e6, B: 380.0e6, n: 0.32, C: 0.06, m: 0.55, "
+                   "reference_temperature: 293.0, melt_temperature: 1811.0}");
+  auto hard = flow("{type: johnson-cook, A: 175.0e6, B: 380.0e6, n: 0.32, C: 0.06, m: 1.7, "
+                   "reference_temperature: 350.0, melt_temperature: 1811.0}");
+  alignas(32) double e[4] = {0.01, 0.1, 0.3, 1.0}, r[4] = {10.0, 1e3, 1e4, 1e5},
+                     t[4] = {400.0, 600.0, 800.0, 1200.0};
+  auto check = [&](const FlowStress& law, const char* what) {
+    const FlowStress::Value4 v = law.evaluate4(load4(e), load4(r), load4(t), 0xF);
+    alignas(32) double s[4];
+    store4(s, v.stress);
+    for (int k = 0; k < 4; ++k) {
+      const Real want = law.evaluate(e[k], r[k], t[k]).stress;
+      EXPECT_NEAR(s[k], want, 1e-13 * want) << what << ", lane " << k << " at " << t[k] << " K";
+    }
+  };
+  for (int round = 0; round < 3; ++round) {
+    check(*soft, "soft");
+    check(*hard, "hard");
+    e[round] *= 1.5;  // a new strain at the same temperatures
+  }
+  for (int k = 0; k < 4; ++k) {
+    t[k] += 50.0;  // one lane's temperature changes
+    check(*soft, "soft, after a temperature change");
+  }
+#else
+  GTEST_SKIP() << "built without AVX2: evaluate4 does not exist";
+#endif
+}
+
 // Requirement: the tabulated law interpolates bilinearly and holds its end values. Reference:
 // hand-computed interpolation of a 2 x 2 table; tolerance: round-off.
 TEST(MechanicsFlowStress, TabulatedIsBilinearAndClamped) {
