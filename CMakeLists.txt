@@ -15,6 +15,10 @@ option(TLSPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(TLSPH_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
 option(TLSPH_FUZZ "Build the libFuzzer targets (clang)" OFF)
 option(TLSPH_ASAN_TESTS "Also build and run the unit tests under ASan + UBSan" ON)
+option(TLSPH_TSAN_TESTS
+       "Also build a ThreadSanitizer tree with clang (build/tsan) to run the OpenMP loops in" ON)
+# Set in that tree only (it is this project again, built by the one above).
+option(TLSPH_TSAN_TREE "This is the ThreadSanitizer tree" OFF)
 # The build machine is the machine that runs (a source build): let the compiler use its vector
 # units and FMA. bench/README.md gives the measured gain.
 option(TLSPH_NATIVE "Compile for the build machine's instruction set (-march=native)" ON)
@@ -28,6 +32,10 @@ set(TLSPH_ASAN_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer
 if(TLSPH_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(TLSPH_TSAN_TREE)
+  add_compile_options(-fsanitize=thread)
+  add_link_options(-fsanitize=thread)
 endif()
 if(TLSPH_SANITIZE)  # everything instrumented, e.g. to run the command line under ASan
   add_compile_options(${TLSPH_ASAN_FLAGS})
@@ -89,6 +97,48 @@ if(TLSPH_FUZZ OR TLSPH_ASAN_TESTS)
   add_subdirectory(tools/fuzz)
 endif()
 add_subdirectory(tests)
+
+# ThreadSanitizer over the OpenMP loops. GCC's libgomp is not instrumented, so TSan reports its
+# every barrier as a race; LLVM's OpenMP runtime with its Archer tool tells TSan what the
+# barriers, reductions and critical sections order. So a second tree of this project, built
+# with clang against libomp (Debian's clang-14 and libomp-14-dev), holds the command line and
+# the threaded unit tests, and the `tsan` tests (tests/tsan/run.sh) run them on two threads,
+# failing on any report. Its build is part of the default target (about 3 minutes from clean
+# on two cores, seconds when up to date), not of `tlsph`.
+if(TLSPH_TSAN_TESTS AND NOT TLSPH_TSAN_TREE)
+  find_program(TLSPH_TSAN_CC NAMES clang-14)
+  find_program(TLSPH_TSAN_CXX NAMES clang++-14)
+  find_library(TLSPH_ARCHER NAMES archer PATHS /usr/lib/llvm-14/lib NO_DEFAULT_PATH)
+  find_library(TLSPH_TSAN_LIBOMP NAMES omp PATHS /usr/lib/llvm-14/lib NO_DEFAULT_PATH)
+  if(TLSPH_TSAN_CC AND TLSPH_TSAN_CXX AND TLSPH_ARCHER AND TLSPH_TSAN_LIBOMP)
+    include(ExternalProject)
+    include(ProcessorCount)
+    ProcessorCount(tsan_jobs)
+    set(tsan_tree ${CMAKE_BINARY_DIR}/tsan)
+    # The executables tests/tsan/run.sh runs.
+    set(tsan_targets tlsph test_internal_force_pairs test_row_blocks test_tool_contact
+        test_thermal_units test_mechanics_module test_stability_guards)
+    list(TRANSFORM tsan_targets PREPEND "--target;" OUTPUT_VARIABLE tsan_target_args)
+    ExternalProject_Add(tlsph_tsan
+      SOURCE_DIR ${PROJECT_SOURCE_DIR}
+      BINARY_DIR ${tsan_tree}
+      CMAKE_ARGS -DCMAKE_C_COMPILER=${TLSPH_TSAN_CC} -DCMAKE_CXX_COMPILER=${TLSPH_TSAN_CXX}
+                 -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTLSPH_TSAN_TREE=ON -DTLSPH_TSAN_TESTS=OFF
+                 -DTLSPH_ASAN_TESTS=OFF -DTLSPH_BUILD_BENCH=OFF -DTLSPH_NATIVE=${TLSPH_NATIVE}
+      BUILD_COMMAND ${CMAKE_COMMAND} --build ${tsan_tree} -j ${tsan_jobs} ${tsan_target_args}
+      INSTALL_COMMAND ""
+      BUILD_ALWAYS ON)  # its own build decides what is out of date
+    foreach(mode units cases)
+      add_test(NAME tsan.${mode}
+               COMMAND bash ${PROJECT_SOURCE_DIR}/tests/tsan/run.sh ${mode} ${tsan_tree}
+                       ${TLSPH_ARCHER} ${PROJECT_SOURCE_DIR})
+      # Two threads each: ctest -j2 runs nothing beside it.
+      set_tests_properties(tsan.${mode} PROPERTIES LABELS tsan PROCESSORS 2 TIMEOUT 900)
+    endforeach()
+  else()
+    message(STATUS "tlsph: no ThreadSanitizer tests (needs clang-14 and libomp-14-dev)")
+  endif()
+endif()
 if(TLSPH_BUILD_BENCH)
   find_package(benchmark QUIET)
   if(benchmark_FOUND)

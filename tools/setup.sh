@@ -13,6 +13,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib python3-yaml
+  clang-14 libomp-14-dev  # the ThreadSanitizer tree of the `tsan` tests (CMakeLists.txt)
 )
 missing=()
 for p in "${packages[@]}"; do

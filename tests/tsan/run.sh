@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# The threaded code under ThreadSanitizer (ctest label `tsan`): a second tree built with clang
+# and LLVM's OpenMP runtime, whose Archer tool tells TSan about OpenMP's barriers, reductions
+# and locks (GCC's libgomp is not instrumented: TSan over it reports every barrier as a race).
+#   tests/tsan/run.sh units|cases TSAN_TREE ARCHER ROOT
+# `units`: the unit tests of the threaded loops; `cases`: short runs of the shipped cases; both
+# on two threads (CMakeLists.txt builds the tree and registers both as ctest tests, label
+# `tsan`). ARCHER is libarcher.so, ROOT the source tree. Fails on any TSan report, as on a
+# failing test or run.
+set -euo pipefail
+mode="$1" tree="$2" archer="$3" root="$4"
+# Passive waiting: a spinning barrier would only slow the instrumented threads.
+export OMP_TOOL_LIBRARIES="$archer" OMP_NUM_THREADS=2 OMP_WAIT_POLICY=passive
+# Reports inside the uninstrumented libraries (libomp's own, HDF5, VTK) are false positives;
+# exitcode 66 on any other report, after all of them are printed.
+export TSAN_OPTIONS="ignore_noninstrumented_modules=1 halt_on_error=0 exitcode=66"
+export ARCHER_OPTIONS="verbose=1"  # it says when it loads: checked below
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failed=0
+check() {  # name, command...: runs it, fails on a non-zero exit or a report
+  local name="$1"
+  shift
+  local rc=0
+  "$@" > "$work/log" 2>&1 || rc=$?
+  local reports
+  reports=$(grep -c "WARNING: ThreadSanitizer" "$work/log" || true)
+  # Without Archer, TSan would not know OpenMP's synchronisation (and report it as races).
+  if ! grep -q "Archer detected OpenMP application with TSan" "$work/log"; then
+    echo "$name: Archer did not load ($archer)"
+    failed=1
+    return
+  fi
+  echo "$name: exit $rc, $reports ThreadSanitizer reports"
+  if [ "$rc" != 0 ] || [ "$reports" != 0 ]; then
+    sed -n '1,200p' "$work/log"
+    failed=1
+  fi
+}
+case "$mode" in
+  units)
+    for t in test_internal_force_pairs test_row_blocks test_tool_contact test_thermal_units \
+             test_mechanics_module test_stability_guards; do
+      check "$t" "$tree/tests/$t"
+    done
+    ;;
+  cases)
+    run() {  # name, case file and its --set overrides
+      local name="$1"
+      shift
+      check "$name" "$tree/tlsph" run "$@" -o "$work/$name" --overwrite -q
+    }
+    run taylor "$root/cases/taylor_impact/taylor_impact.yaml" --set time.end=4e-6
+    run taylor-hourglass "$root/cases/taylor_impact/taylor_impact.yaml" --set time.end=2e-6 \
+      --set modules.mechanics.hourglass_coefficient=10
+    run forging-coupled "$root/cases/hot_forging/coupled.yaml" --set time.end=0.3
+    run block-between-bars "$root/cases/hot_forging/block_between_bars.yaml" --set time.end=0.2
+    for integrator in arkode-dirk arkode-imex arkode-erk forward-euler; do
+      run "slab-$integrator" "$root/cases/stability/copper_slab.yaml" \
+        --set modules.thermal.integrator.type=$integrator --set time.end=7.27e-3 \
+        --set coupling.window=7.27e-3
+    done
+    run slab-pairwise-cholesky "$root/cases/stability/copper_slab.yaml" \
+      --set modules.thermal.integrator.preconditioner=pairwise-cholesky --set time.end=7.27e-3 \
+      --set coupling.window=7.27e-3
+    ;;
+  *) echo "usage: $0 units|cases TSAN_TREE ARCHER ROOT" >&2; exit 2 ;;
+esac
+exit $failed
