@@ -101,19 +101,30 @@ add_subdirectory(tests)
 # ThreadSanitizer over the OpenMP loops. GCC's libgomp is not instrumented, so TSan reports its
 # every barrier as a race; LLVM's OpenMP runtime with its Archer tool tells TSan what the
 # barriers, reductions and critical sections order. So a second tree of this project, built
-# with clang against libomp (Debian's clang-14 and libomp-14-dev), holds the command line and
-# the threaded unit tests, and the `tsan` tests (tests/tsan/run.sh) run them on two threads,
-# failing on any report. Its build is part of the default target (about 3 minutes from clean
-# on two cores, seconds when up to date), not of `tlsph`.
+# with clang against libomp (Debian 12: clang-14, libomp-14-dev, libclang-rt-14-dev), holds
+# the command line and the threaded unit tests, and the `tsan` tests (tests/tsan/run.sh) run
+# them on two threads, failing on any report. Its build is part of the default target (about
+# 3 minutes from clean on two cores, seconds when up to date), not of `tlsph`.
 if(TLSPH_TSAN_TESTS AND NOT TLSPH_TSAN_TREE)
   find_program(TLSPH_TSAN_CC NAMES clang-14)
   find_program(TLSPH_TSAN_CXX NAMES clang++-14)
   find_library(TLSPH_ARCHER NAMES archer PATHS /usr/lib/llvm-14/lib NO_DEFAULT_PATH)
   find_library(TLSPH_TSAN_LIBOMP NAMES omp PATHS /usr/lib/llvm-14/lib NO_DEFAULT_PATH)
-  if(TLSPH_TSAN_CC AND TLSPH_TSAN_CXX AND TLSPH_ARCHER AND TLSPH_TSAN_LIBOMP)
+  set(tsan_runtime "")
+  if(TLSPH_TSAN_CXX)  # clang prints the bare name when it has no such file
+    execute_process(COMMAND ${TLSPH_TSAN_CXX} -print-file-name=libclang_rt.tsan-x86_64.a
+                    OUTPUT_VARIABLE tsan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(NOT IS_ABSOLUTE "${tsan_runtime}" OR NOT EXISTS "${tsan_runtime}")
+      set(tsan_runtime "")
+    endif()
+  endif()
+  if(TLSPH_TSAN_CC AND TLSPH_TSAN_CXX AND TLSPH_ARCHER AND TLSPH_TSAN_LIBOMP AND tsan_runtime)
     include(ExternalProject)
     include(ProcessorCount)
     ProcessorCount(tsan_jobs)
+    if(tsan_jobs LESS 1)
+      set(tsan_jobs 1)
+    endif()
     set(tsan_tree ${CMAKE_BINARY_DIR}/tsan)
     # The executables tests/tsan/run.sh runs.
     set(tsan_targets tlsph test_internal_force_pairs test_row_blocks test_tool_contact
@@ -122,6 +133,9 @@ if(TLSPH_TSAN_TESTS AND NOT TLSPH_TSAN_TREE)
     ExternalProject_Add(tlsph_tsan
       SOURCE_DIR ${PROJECT_SOURCE_DIR}
       BINARY_DIR ${tsan_tree}
+      # Stamps inside the tree: deleting build/tsan makes the next build configure it again.
+      STAMP_DIR ${tsan_tree}/stamp
+      TMP_DIR ${tsan_tree}/tmp
       CMAKE_ARGS -DCMAKE_C_COMPILER=${TLSPH_TSAN_CC} -DCMAKE_CXX_COMPILER=${TLSPH_TSAN_CXX}
                  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTLSPH_TSAN_TREE=ON -DTLSPH_TSAN_TESTS=OFF
                  -DTLSPH_ASAN_TESTS=OFF -DTLSPH_BUILD_BENCH=OFF -DTLSPH_NATIVE=${TLSPH_NATIVE}
@@ -136,7 +150,8 @@ if(TLSPH_TSAN_TESTS AND NOT TLSPH_TSAN_TREE)
       set_tests_properties(tsan.${mode} PROPERTIES LABELS tsan PROCESSORS 2 TIMEOUT 900)
     endforeach()
   else()
-    message(STATUS "tlsph: no ThreadSanitizer tests (needs clang-14 and libomp-14-dev)")
+    message(WARNING "tlsph: no ThreadSanitizer tests: they need clang-14, libomp-14-dev and "
+                    "libclang-rt-14-dev (tools/setup.sh installs them), or -DTLSPH_TSAN_TESTS=OFF")
   endif()
 endif()
 if(TLSPH_BUILD_BENCH)

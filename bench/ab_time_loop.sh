@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Side-by-side wall time of two builds on the Taylor impact (or another case): runs A, B, A, B,
 # ... and prints, per run, summary.json's time loop, the mechanics phases (forces, stress,
-# kicks) with each thread's busy seconds, and the answer (H / D mm and steps, which must agree),
-# then the medians of the time loop. The wall-time companion of ab_task_clock.sh: two threads,
-# the whole run, where that one measures CPU time on one thread.
+# kicks) with each thread's busy seconds, and the answer (H / D mm and steps), then whether
+# every run gave the same answer and the medians of the time loop. The wall-time companion of
+# ab_task_clock.sh: two threads, the whole run, where that one measures CPU time on one thread.
 #   bench/ab_time_loop.sh REPS DIR_A DIR_B [THREADS] [--set key=value ...]
 #   e.g. bench/ab_time_loop.sh 5 /tmp/base /tmp/head 2
 #        bench/ab_time_loop.sh 2 /tmp/base /tmp/head 2 --set bodies[0].spacing=0.11e-3 \
@@ -12,8 +12,9 @@
 # build/tlsph-main build/libtlsph.so DIR`). CASE=path overrides the case file. Outputs are off.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-reps="$1" a="$2" b="$3" threads="${4:-2}"
-shift $(($# < 4 ? $# : 4))
+reps="$1" a="$2" b="$3" threads=2
+shift 3
+if [[ "${1:-}" =~ ^[0-9]+$ ]]; then threads="$1"; shift; fi  # else the overrides start here
 case_file="${CASE:-$root/cases/taylor_impact/taylor_impact.yaml}"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -41,6 +42,13 @@ print(sys.argv[1], f"{t['time_loop_s']:.3f}",
 EOF
   done
 done
+answers=$(sed 's/.* H\/D /H\/D /' "$work/runs" | sort -u)
+if [ "$(wc -l <<< "$answers")" = 1 ]; then
+  echo "every run: $answers"
+else
+  echo "the answers differ:"
+  echo "$answers"
+fi
 for dir in "$a" "$b"; do
   awk -v d="$dir" '$1 == d { print $2 }' "$work/runs" | sort -g |
     awk -v d="$dir" '{ v[NR] = $1 }

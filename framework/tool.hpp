@@ -23,9 +23,9 @@ class Tool {
   virtual Real signedDistance(const Vec3& p, Vec3& normal) const = 0;
   // signedDistance of the n points p[0..n) into d, without the normals: the contact's
   // screening of a block of particles, one call per block instead of one per particle (most
-  // particles are nowhere near a tool). It may differ from signedDistance by round-off
-  // (ToolContact allows for that). The default calls signedDistance; a shape overrides it
-  // where a loop of its own vectorises.
+  // particles are nowhere near a tool). It may differ from signedDistance by a few ulps of
+  // the coordinates involved (|p| and the tool's own); ToolContact allows 1e-6 spacings. The
+  // default calls signedDistance; a shape overrides it where a loop of its own vectorises.
   virtual void signedDistances(const Vec3* p, std::size_t n, Real* d) const;
 
   const Vec3& velocity() const { return velocity_; }    // m/s

@@ -13,7 +13,9 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib python3-yaml
-  clang-14 libomp-14-dev  # the ThreadSanitizer tree of the `tsan` tests (CMakeLists.txt)
+  # The ThreadSanitizer tree of the `tsan` tests (CMakeLists.txt): clang, LLVM's OpenMP with
+  # its Archer tool, and the TSan runtime (only recommended by clang, so named here).
+  clang-14 libomp-14-dev libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -21,8 +21,9 @@ class PlaneTool : public Tool {
     normal = n_;
     return (p - point_ - displacement()).dot(n_);
   }
-  // The same as (p - o) . n with o the plane's point now: one subtraction per coordinate
-  // less, which can change the last bits (screening only, see Tool).
+  // p . n - o . n with o the plane's point now: one subtraction per coordinate less than
+  // signedDistance. They differ by a few ulps of |p| and |o| (not of the distance: far from
+  // the origin the difference cancels), which is what Tool allows the screening.
   void signedDistances(const Vec3* p, std::size_t n, Real* d) const override {
     const Vec3 o = point_ + displacement();
     const Real nx = n_.x(), ny = n_.y(), nz = n_.z();

@@ -9,10 +9,6 @@ namespace {
 // Particles per screening block: the distances of a block to one tool fit in L1 beside the
 // block's positions.
 constexpr Index kScreenBlock = 256;
-// The screening keeps every particle within this fraction beyond the contact radius: the
-// batched distances differ from signedDistance by round-off, a few ulps of the coordinates,
-// which stays below it for coordinates up to ~10^9 contact radii.
-constexpr Real kScreenSlack = 1e-6;
 }  // namespace
 
 bool ToolContact::forceOn(const Tool& tool, const Vec3& x, const Vec3& v, Real m, Real dt,
@@ -56,7 +52,6 @@ long ToolContact::compute(const std::vector<std::unique_ptr<Tool>>& tools,
   // Blocks of particles, tool by tool: the tool's batched distances screen the block, and the
   // few particles near its surface get the exact test and force (forceOn). A particle's forces
   // are summed in tool order, as one loop over the tools per particle would.
-  const Real screen = radius_ * (1.0 + kScreenSlack);
   const Index blocks = (n + kScreenBlock - 1) / kScreenBlock;
   long touching = 0;
 #pragma omp parallel reduction(+ : toolSum[:3 * nt], touching)
@@ -75,7 +70,7 @@ long ToolContact::compute(const std::vector<std::unique_ptr<Tool>>& tools,
         for (Index i = i0; i < i1; ++i) {
           Vec3 fc;
           Real power;
-          if (!(d[i - i0] < screen) || !forceOn(tool, x[i], v[i], mass[i], dt, fc, power))
+          if (!(d[i - i0] < screen_) || !forceOn(tool, x[i], v[i], mass[i], dt, fc, power))
             continue;
           ++touching;
           fContact[i] += fc;

@@ -28,27 +28,34 @@ class ToolContact {
  public:
   ToolContact() = default;
   ToolContact(ContactParameters p, Real youngsModulus, Real spacing)
-      : p_(p), k_(p.penalty * youngsModulus * spacing), radius_(p.gap * spacing) {}
+      : p_(p), k_(p.penalty * youngsModulus * spacing), radius_(p.gap * spacing),
+        screen_(radius_ + kScreenSlack * spacing) {}
 
   // Contact forces on the particles against all tools into fContact (overwritten); toolSum
   // (3 per tool) receives the sum of the forces each tool exerts on the particles. Returns the
-  // number of particles in contact. frictionPower receives, per particle, the power dissipated
-  // by friction, |f_t| |v_t| (W), the source of the friction-heating exchange.
+  // number of contacts (a particle touching two tools counts twice). frictionPower receives,
+  // per particle, the power dissipated by friction, |f_t| |v_t| (W), the source of the
+  // friction-heating exchange.
   long compute(const std::vector<std::unique_ptr<Tool>>& tools, const std::vector<Vec3>& x,
                const std::vector<Vec3>& v, const std::vector<Real>& mass, Real dt,
                std::vector<Vec3>& fContact, Real* toolSum, std::vector<Real>& frictionPower) const;
-
-  // The force f of one tool on one particle at x with velocity v and mass m, and its friction
-  // power (W); false (f, power untouched) when the particle does not touch the tool.
-  bool forceOn(const Tool& tool, const Vec3& x, const Vec3& v, Real m, Real dt, Vec3& f,
-               Real& power) const;
 
   Real stiffness() const { return k_; }
   Real radius() const { return radius_; }
 
  private:
+  // compute() screens with the tools' batched distances (Tool::signedDistances), which may
+  // differ from signedDistance by a few ulps of the coordinates: every particle closer than
+  // the contact radius plus this many spacings gets the exact test, enough for coordinates
+  // up to ~10^9 spacings from the origin. In spacings, not radii: the gap may be zero.
+  static constexpr Real kScreenSlack = 1e-6;
+  // The force f of one tool on one particle at x with velocity v and mass m, and its friction
+  // power (W); false (f, power untouched) when the particle does not touch the tool.
+  bool forceOn(const Tool& tool, const Vec3& x, const Vec3& v, Real m, Real dt, Vec3& f,
+               Real& power) const;
+
   ContactParameters p_;
-  Real k_ = 0.0, radius_ = 0.0;
+  Real k_ = 0.0, radius_ = 0.0, screen_ = 0.0;
 };
 
 }  // namespace tlsph

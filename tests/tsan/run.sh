@@ -8,6 +8,10 @@
 # `tsan`). ARCHER is libarcher.so, ROOT the source tree. Fails on any TSan report, as on a
 # failing test or run.
 set -euo pipefail
+if [ $# -ne 4 ]; then
+  echo "usage: $0 units|cases TSAN_TREE ARCHER ROOT" >&2
+  exit 2
+fi
 mode="$1" tree="$2" archer="$3" root="$4"
 # Passive waiting: a spinning barrier would only slow the instrumented threads.
 export OMP_TOOL_LIBRARIES="$archer" OMP_NUM_THREADS=2 OMP_WAIT_POLICY=passive
@@ -21,19 +25,25 @@ failed=0
 check() {  # name, command...: runs it, fails on a non-zero exit or a report
   local name="$1"
   shift
+  if [ ! -x "$1" ]; then
+    echo "$name: $1 is missing (the tree is built by the default target: cmake --build build)"
+    failed=1
+    return
+  fi
   local rc=0
   "$@" > "$work/log" 2>&1 || rc=$?
   local reports
   reports=$(grep -c "WARNING: ThreadSanitizer" "$work/log" || true)
   # Without Archer, TSan would not know OpenMP's synchronisation (and report it as races).
   if ! grep -q "Archer detected OpenMP application with TSan" "$work/log"; then
-    echo "$name: Archer did not load ($archer)"
+    echo "$name: exit $rc, Archer did not load ($archer); the output's end:"
+    tail -n 40 "$work/log"
     failed=1
     return
   fi
   echo "$name: exit $rc, $reports ThreadSanitizer reports"
   if [ "$rc" != 0 ] || [ "$reports" != 0 ]; then
-    sed -n '1,200p' "$work/log"
+    head -n 3000 "$work/log"  # the reports, with their stacks
     failed=1
   fi
 }

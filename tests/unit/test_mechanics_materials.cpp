@@ -123,6 +123,16 @@ TEST(MechanicsFlowStress, JohnsonCookFourLanesKeepNoStaleThermalFactor) {
     t[k] += 50.0;  // one lane's temperature changes
     check(*soft, "soft, after a temperature change");
   }
+  // A kept factor is the bits a computed one has: the same law read again (a new instance,
+  // so nothing kept for it) at the same state, after `soft` has just kept its factor.
+  auto again = flow("{type: johnson-cook, A: 175.0e6, B: 380.0e6, n: 0.32, C: 0.06, m: 0.55, "
+                    "reference_temperature: 293.0, melt_temperature: 1811.0}");
+  soft->evaluate4(load4(e), load4(r), load4(t), 0xF);
+  const FlowStress::Value4 kept = soft->evaluate4(load4(e), load4(r), load4(t), 0xF);
+  const FlowStress::Value4 computed = again->evaluate4(load4(e), load4(r), load4(t), 0xF);
+  alignas(32) double a[4], c[4];
+  store4(a, kept.stress), store4(c, computed.stress);
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(a[k], c[k]) << "lane " << k;
 #else
   GTEST_SKIP() << "built without AVX2: evaluate4 does not exist";
 #endif

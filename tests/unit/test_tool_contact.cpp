@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "physics/mechanics/tool_contact.hpp"
@@ -31,7 +33,8 @@ std::vector<Vec3> pointsAround(std::size_t n, unsigned seed) {
 }
 
 // Requirement: every shape's batched distances are its signed distances (round-off apart:
-// the contact screens with them), also after the tool has moved.
+// the contact screens with them), also after the tool has moved. The box and the cylinder
+// use the default (the per-point call): checked as a guard for a future override.
 TEST(Tool, BatchedDistancesAreTheSignedDistances) {
   const char* shapes[] = {
       "{type: plane, name: p, point: [1.0e-3, 0, 0], normal: [1, 2, 3], velocity: [1, 0, -2]}",
@@ -41,7 +44,7 @@ TEST(Tool, BatchedDistancesAreTheSignedDistances) {
   const std::vector<Vec3> p = pointsAround(1000, 7);
   for (const char* text : shapes) {
     std::unique_ptr<Tool> t = tool(text);
-    t->move(1e-3);  // 1 mm along [1, 0, -2] for the plane; the others stand still
+    t->move(1e-3);  // by (1, 0, -2) mm for the plane; the others stand still
     std::vector<Real> d(p.size());
     t->signedDistances(p.data(), p.size(), d.data());
     for (std::size_t k = 0; k < p.size(); ++k) {
@@ -84,7 +87,9 @@ Expected contactLaw(const Tool& tool, const Vec3& x, const Vec3& v, Real m, Real
 // Requirement: compute() gives every particle the sum over the tools of the contact law, its
 // friction power, each tool the sum of its forces, and counts the contacts, on any number of
 // threads; the blocks of its screening (256 particles) do not show: 1000 particles (a partial
-// last block), many of them near the tools, some within round-off of the contact radius.
+// last block), many of them near the tools, some just inside and just outside the contact
+// radius. Tolerance: round-off (the compiler may fuse the law's multiply-adds differently
+// here and in the library; whole runs check that the forces kept their bits).
 TEST(ToolContact, EveryParticleGetsTheContactLawOfEveryTool) {
   std::vector<std::unique_ptr<Tool>> tools;
   tools.push_back(tool("{type: plane, name: wall, point: [0, 0, -4.0e-3], normal: [0.2, 0, 1], "
@@ -135,9 +140,9 @@ TEST(ToolContact, EveryParticleGetsTheContactLawOfEveryTool) {
     const long contacts = contact.compute(tools, x, v, mass, dt, f, toolSum.data(), power);
     EXPECT_EQ(contacts, contactsExpected) << threads << " threads";
     for (std::size_t i = 0; i < n; ++i) {
-      EXPECT_LE((f[i] - fExpected[i]).norm(), 1e-12 * (1.0 + fExpected[i].norm()))
+      EXPECT_LE((f[i] - fExpected[i]).norm(), 1e-13 * (1.0 + fExpected[i].norm()))
           << "particle " << i << ", " << threads << " threads";
-      EXPECT_NEAR(power[i], powerExpected[i], 1e-12 * (1.0 + powerExpected[i])) << i;
+      EXPECT_NEAR(power[i], powerExpected[i], 1e-13 * (1.0 + powerExpected[i])) << i;
     }
     for (std::size_t t = 0; t < tools.size(); ++t)
       EXPECT_LE((Vec3(toolSum[3 * t], toolSum[3 * t + 1], toolSum[3 * t + 2]) - toolExpected[t])
@@ -146,6 +151,67 @@ TEST(ToolContact, EveryParticleGetsTheContactLawOfEveryTool) {
           << "tool " << t << ", " << threads << " threads";
   }
   omp_set_num_threads(before);
+}
+
+// A plane z = 0 whose batched distances read `bias` farther than its exact ones: the most a
+// shape's signedDistances may be off by is round-off; this one is off by far more.
+class BiasedPlane : public Tool {
+ public:
+  explicit BiasedPlane(Real bias)
+      : Tool(yaml("{name: biased, friction: 0.2}")
+                 .validated(Tool::baseSchema("biased-plane", "a test plane"))),
+        bias_(bias) {}
+  Real signedDistance(const Vec3& p, Vec3& normal) const override {
+    normal = Vec3(0, 0, 1);
+    return p.z();
+  }
+  void signedDistances(const Vec3* p, std::size_t n, Real* d) const override {
+    for (std::size_t k = 0; k < n; ++k) d[k] = p[k].z() + bias_;
+  }
+
+ private:
+  Real bias_;
+};
+
+// Requirement: the screening misses no contact when the batched distances are off by up to
+// 1e-7 spacings (round-off is 10^-16 of the coordinates), also with a zero contact gap,
+// where the contact radius gives no margin: particles 1e-9 spacings inside the contact
+// radius and 1e-9 outside, against the contact law. (A bias of 1e-5 spacings, beyond that
+// margin, does hide the inner ones: the test reaches the screening.)
+TEST(ToolContact, ScreeningMissesNoContactWithinItsMargin) {
+  const Real E = 200e9, spacing = 0.5e-3, dt = 2e-8;
+  for (Real gap : {0.5, 0.0}) {
+    const ContactParameters params{1.0, gap, 0.0};
+    const ToolContact contact(params, E, spacing);
+    const Real k = params.penalty * E * spacing, radius = gap * spacing;
+    std::vector<Vec3> x;
+    for (int i = 0; i < 300; ++i)  // alternately just inside and just outside
+      x.emplace_back(1e-5 * i, 0.0, radius + (i % 2 ? 1e-9 : -1e-9) * spacing);
+    const std::vector<Vec3> v(x.size(), Vec3(1.0, 0.0, -2.0));
+    const std::vector<Real> mass(x.size(), 1e-6);
+    for (Real bias : {0.0, 1e-7 * spacing, 1e-5 * spacing}) {
+      std::vector<std::unique_ptr<Tool>> tools;
+      tools.push_back(std::make_unique<BiasedPlane>(bias));
+      std::vector<Vec3> f(x.size());
+      std::vector<Real> power(x.size()), toolSum(3);
+      const long contacts = contact.compute(tools, x, v, mass, dt, f, toolSum.data(), power);
+      long expected = 0;
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        const Expected e = contactLaw(*tools[0], x[i], v[i], mass[i], dt, k, radius, 0.0);
+        expected += e.touches;
+        if (bias < 1e-6 * spacing) {
+          EXPECT_LE((f[i] - e.f).norm(), 1e-13 * (1.0 + e.f.norm()))
+              << "gap " << gap << ", bias " << bias << ", particle " << i;
+          EXPECT_NEAR(power[i], e.power, 1e-13 * (1.0 + e.power)) << gap << " " << bias << " " << i;
+        }
+      }
+      ASSERT_EQ(expected, 150) << "gap " << gap;
+      if (bias < 1e-6 * spacing)
+        EXPECT_EQ(contacts, expected) << "gap " << gap << ", bias " << bias;
+      else
+        EXPECT_EQ(contacts, 0) << "gap " << gap << ", bias " << bias;
+    }
+  }
 }
 
 // Requirement: without tools every particle's contact force and friction power are zero.
