@@ -103,7 +103,7 @@ add_subdirectory(tests)
 # barriers, reductions and critical sections order. So a second tree of this project, built
 # with clang against libomp (Debian 12: clang-14, libomp-14-dev, libclang-rt-14-dev), holds
 # the command line and the threaded unit tests, and the `tsan` tests (tests/tsan/run.sh) run
-# them on two threads, failing on any report. Its build is part of the default target (about
+# them on two threads, failing on any report. Its build is part of the default target (under
 # 3 minutes from clean on two cores, seconds when up to date), not of `tlsph`.
 if(TLSPH_TSAN_TESTS AND NOT TLSPH_TSAN_TREE)
   find_program(TLSPH_TSAN_CC NAMES clang-14)
@@ -136,8 +136,13 @@ if(TLSPH_TSAN_TESTS AND NOT TLSPH_TSAN_TREE)
       # Stamps inside the tree: deleting build/tsan makes the next build configure it again.
       STAMP_DIR ${tsan_tree}/stamp
       TMP_DIR ${tsan_tree}/tmp
+      # -O1 with line tables (TSan's advice; its reports name file and line): the tree builds
+      # in 162 s instead of 210 s at -O2 -g, and its tests take 59 s instead of 55 s.
       CMAKE_ARGS -DCMAKE_C_COMPILER=${TLSPH_TSAN_CC} -DCMAKE_CXX_COMPILER=${TLSPH_TSAN_CXX}
-                 -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTLSPH_TSAN_TREE=ON -DTLSPH_TSAN_TESTS=OFF
+                 -DCMAKE_BUILD_TYPE=RelWithDebInfo
+                 "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only"
+                 "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only"
+                 -DTLSPH_TSAN_TREE=ON -DTLSPH_TSAN_TESTS=OFF
                  -DTLSPH_ASAN_TESTS=OFF -DTLSPH_BUILD_BENCH=OFF -DTLSPH_NATIVE=${TLSPH_NATIVE}
       BUILD_COMMAND ${CMAKE_COMMAND} --build ${tsan_tree} -j ${tsan_jobs} ${tsan_target_args}
       INSTALL_COMMAND ""
