@@ -126,10 +126,11 @@ if(TLSPH_TSAN_TESTS AND NOT TLSPH_TSAN_TREE)
       set(tsan_jobs 1)
     endif()
     set(tsan_tree ${CMAKE_BINARY_DIR}/tsan)
-    # The executables tests/tsan/run.sh runs.
-    set(tsan_targets tlsph test_internal_force_pairs test_row_blocks test_tool_contact
+    # The unit tests of the threaded loops that tests/tsan/run.sh runs (it is given this list),
+    # and the command line for its case runs: all the tree builds.
+    set(tsan_unit_tests test_internal_force_pairs test_row_blocks test_tool_contact
         test_thermal_units test_mechanics_module test_stability_guards)
-    list(TRANSFORM tsan_targets PREPEND "--target;" OUTPUT_VARIABLE tsan_target_args)
+    list(TRANSFORM tsan_unit_tests PREPEND "--target;" OUTPUT_VARIABLE tsan_target_args)
     ExternalProject_Add(tlsph_tsan
       SOURCE_DIR ${PROJECT_SOURCE_DIR}
       BINARY_DIR ${tsan_tree}
@@ -144,13 +145,16 @@ if(TLSPH_TSAN_TESTS AND NOT TLSPH_TSAN_TREE)
                  "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only"
                  -DTLSPH_TSAN_TREE=ON -DTLSPH_TSAN_TESTS=OFF
                  -DTLSPH_ASAN_TESTS=OFF -DTLSPH_BUILD_BENCH=OFF -DTLSPH_NATIVE=${TLSPH_NATIVE}
-      BUILD_COMMAND ${CMAKE_COMMAND} --build ${tsan_tree} -j ${tsan_jobs} ${tsan_target_args}
+      BUILD_COMMAND ${CMAKE_COMMAND} --build ${tsan_tree} -j ${tsan_jobs} --target tlsph
+                    ${tsan_target_args}
       INSTALL_COMMAND ""
       BUILD_ALWAYS ON)  # its own build decides what is out of date
+    set(tsan_run bash ${PROJECT_SOURCE_DIR}/tests/tsan/run.sh)
+    add_test(NAME tsan.units COMMAND ${tsan_run} units ${tsan_tree} ${TLSPH_ARCHER}
+                                     ${PROJECT_SOURCE_DIR} ${tsan_unit_tests})
+    add_test(NAME tsan.cases COMMAND ${tsan_run} cases ${tsan_tree} ${TLSPH_ARCHER}
+                                     ${PROJECT_SOURCE_DIR})
     foreach(mode units cases)
-      add_test(NAME tsan.${mode}
-               COMMAND bash ${PROJECT_SOURCE_DIR}/tests/tsan/run.sh ${mode} ${tsan_tree}
-                       ${TLSPH_ARCHER} ${PROJECT_SOURCE_DIR})
       # Two threads each: ctest -j2 runs nothing beside it.
       set_tests_properties(tsan.${mode} PROPERTIES LABELS tsan PROCESSORS 2 TIMEOUT 900)
     endforeach()

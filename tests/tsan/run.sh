@@ -2,17 +2,20 @@
 # The threaded code under ThreadSanitizer (ctest label `tsan`): a second tree built with clang
 # and LLVM's OpenMP runtime, whose Archer tool tells TSan about OpenMP's barriers, reductions
 # and locks (GCC's libgomp is not instrumented: TSan over it reports every barrier as a race).
-#   tests/tsan/run.sh units|cases TSAN_TREE ARCHER ROOT
-# `units`: the unit tests of the threaded loops; `cases`: short runs of the shipped cases; both
-# on two threads (CMakeLists.txt builds the tree and registers both as ctest tests, label
-# `tsan`). ARCHER is libarcher.so, ROOT the source tree. Fails on any TSan report, as on a
-# failing test or run.
+#   tests/tsan/run.sh units TSAN_TREE ARCHER ROOT TEST...   the tree's unit tests TEST...
+#   tests/tsan/run.sh cases TSAN_TREE ARCHER ROOT           short runs of the shipped cases
+# both on two threads (CMakeLists.txt builds the tree, registers both as ctest tests, label
+# `tsan`, and names the unit tests). ARCHER is libarcher.so, ROOT the source tree. Fails on
+# any TSan report, as on a failing test or run.
 set -euo pipefail
-if [ $# -ne 4 ]; then
-  echo "usage: $0 units|cases TSAN_TREE ARCHER ROOT" >&2
+usage() {
+  echo "usage: $0 units TSAN_TREE ARCHER ROOT TEST... | cases TSAN_TREE ARCHER ROOT" >&2
   exit 2
-fi
+}
+[ $# -ge 4 ] || usage
 mode="$1" tree="$2" archer="$3" root="$4"
+shift 4
+[ "$mode" != units ] || [ $# -gt 0 ] || usage
 # Passive waiting: a spinning barrier would only slow the instrumented threads.
 export OMP_TOOL_LIBRARIES="$archer" OMP_NUM_THREADS=2 OMP_WAIT_POLICY=passive
 # Reports inside the uninstrumented libraries (libomp's own, HDF5, VTK) are false positives;
@@ -49,10 +52,7 @@ check() {  # name, command...: runs it, fails on a non-zero exit or a report
 }
 case "$mode" in
   units)
-    for t in test_internal_force_pairs test_row_blocks test_tool_contact test_thermal_units \
-             test_mechanics_module test_stability_guards; do
-      check "$t" "$tree/tests/$t"
-    done
+    for t in "$@"; do check "$t" "$tree/tests/$t"; done
     ;;
   cases)
     run() {  # name, case file and its --set overrides
@@ -74,6 +74,6 @@ case "$mode" in
       --set modules.thermal.integrator.preconditioner=pairwise-cholesky --set time.end=7.27e-3 \
       --set coupling.window=7.27e-3
     ;;
-  *) echo "usage: $0 units|cases TSAN_TREE ARCHER ROOT" >&2; exit 2 ;;
+  *) usage ;;
 esac
 exit $failed
