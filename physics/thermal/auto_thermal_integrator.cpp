@@ -65,6 +65,8 @@ class AutoThermalIntegrator : public ThermalIntegrator {
   bool unconditionallyStable() const override {
     return picked_ && picked_->unconditionallyStable();
   }
+  // Before the pick: the first window's limit decides it.
+  bool usesExplicitLimit() const override { return !picked_ || picked_->usesExplicitLimit(); }
   nlohmann::json summary() const override {
     nlohmann::json j = picked_ ? picked_->summary() : ThermalIntegrator::summary();
     j["type"] = "auto";

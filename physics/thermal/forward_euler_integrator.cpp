@@ -36,6 +36,7 @@ class ForwardEulerIntegrator : public ThermalIntegrator {
     if (in.has("substep")) substep_ = in.real("substep");
   }
   std::string name() const override { return "forward-euler"; }
+  bool usesExplicitLimit() const override { return true; }  // the substep and the guard
 
   void advance(ThermalRhs& rhs, Real t, Real dt, std::vector<Real>& T) override {
     const std::size_t n = T.size();

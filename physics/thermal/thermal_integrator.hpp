@@ -48,8 +48,8 @@ class ThermalRhs {
   // The lumped heat capacity C_i = m_i c(T_i) (J/K): J = -C^-1 A is symmetric in the inner
   // product weighted by C, which the implicit integrators use to keep PCG applicable.
   virtual void capacity(const Real* T, Real* C) = 0;
-  // A sufficient forward-Euler stability limit at T (s): 1 / max_i |J_ii|, since by
-  // Gershgorin's theorem every eigenvalue of J lies in [-2 max_i |J_ii|, 0].
+  // The forward-Euler stability limit at T (s), 2 / lambda_max(-J) with a margin (the thermal
+  // module's estimate: Lanczos, see ThermalModule::estimateStableStep).
   virtual Real explicitStableStep(const Real* T) = 0;
   // True when g is linear in T (constant properties): implicit solvers need one Newton step.
   virtual bool linear() const = 0;
@@ -91,6 +91,12 @@ class ThermalIntegrator {
   // True when the method is stable at any step on the stiff (conduction) part: the implicit
   // integrators. The thermal module's range guard words its hint by it.
   virtual bool unconditionallyStable() const { return false; }
+  // True when advance() asks rhs.explicitStableStep on every window (forward Euler's
+  // substeps). The thermal module then estimates the limit at the start of every window (its
+  // memo serves the integrator's request); otherwise it only samples it for the report
+  // (ThermalModule::advance). An error-controlled method needs none: ARKODE's ERK finds the
+  // stable step itself.
+  virtual bool usesExplicitLimit() const { return false; }
   // Restart state (step size, history, statistics), saved by the thermal module under
   // "integrator."; see Module::saveState. Called between windows only.
   virtual void saveState(ModuleArrays& state) const {}

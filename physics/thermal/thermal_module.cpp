@@ -253,13 +253,14 @@ void ThermalModule::advance(Scene& scene, Real t, Real dt) {
     for (std::size_t i = 0; i < tb.body->size(); ++i)
       if (tb.prescribed[i]) state_[tb.offset + i] = tb.prescribedValue[i];
   // The explicit limit costs about 45 right-hand sides (24 Lanczos products and the O(deg^2)
-  // diagonal), more than an implicit integrator's whole work on a short coupled window (37 on
-  // the hot forging's windows of 50 steps). An explicit integrator needs it every window (forward
-  // Euler's substeps, the instability hint); for an unconditionally stable one it only
-  // reports (the stiffness ratio, the hint), so it is sampled on the first window and every
-  // kImplicitLimitEvery-th after.
+  // diagonal), more than an integrator's whole work on a short coupled window (37 for DIRK,
+  // 5 for ERK on the hot forging's windows of 50 steps). Forward Euler needs it every window
+  // (its substeps); for the others it only reports (the stiffness ratio, the range guard's
+  // hint), so it is sampled on the first window and every kReportLimitEvery-th after.
+  // (Estimated on every window, it took 5.9 s of the forging's 6.3 s of thermal time with
+  // arkode-erk, the integration 0.43 s.)
   limitCached_ = false;  // the operator and the boundary terms were just updated
-  const bool sample = !integrator_->unconditionallyStable() || windows_ % kImplicitLimitEvery == 0;
+  const bool sample = integrator_->usesExplicitLimit() || windows_ % kReportLimitEvery == 0;
   if (sample) lastStableStep_ = explicitStableStep(state_.data());
   lastWindow_ = dt;
   if (sample && lastStableStep_ > 0.0) maxRatio_ = std::max(maxRatio_, dt / lastStableStep_);
@@ -479,7 +480,8 @@ void ThermalModule::capacity(const Real* T, Real* C) {
 // Gershgorin bound 2 max_i |J_ii| of the old pair operator no longer holds; lambda_max is
 // estimated by 24 Lanczos steps on the symmetric form C^-1/2 (A + h a) C^-1/2 (a lower
 // bound that converges fast for the extreme eigenvalue), raised by 10 % and never below
-// max_i |J_ii| (Rayleigh quotient of a unit vector). The result is the limit 2 / lambda,
+// max_i |J_ii| (Rayleigh quotient of a unit vector; see the floor below). Checked against the
+// dense spectrum in test_thermal_units (ThermalStableStep). The result is the limit 2 / lambda,
 // i.e. about 1.8 / lambda_max: forward Euler's 0.9 safety factor then keeps a margin.
 Real ThermalModule::explicitStableStep(const Real* T) {
   const std::size_t n = size_;
@@ -499,7 +501,16 @@ Real ThermalModule::estimateStableStep(const Real* T) {
   w.qPrev.assign(n, 0.0);
   std::vector<Real>&C = w.C, &d = w.d, &q = w.q, &qPrev = w.qPrev, &z = w.z, &Jz = w.Jz;
   capacity(T, C.data());
-  jacobianDiagonal(0.0, T, d.data());
+  // For an integrator that asks every window (forward Euler), the floor's diagonal is the one
+  // kept within kPreconditionerDrift of J's (recomputed when the operator has moved further):
+  // the exact one is half the estimate's cost (its second-ring terms), and the floor is a
+  // guard 25-30 % below 1.1 x the Lanczos value (measured on the slab and the forging), so the
+  // limit is the same unless Lanczos falls short by that much. Elsewhere the exact one, as it
+  // also renews the kept diagonal the Jacobi preconditioner reads on the sampled windows.
+  if (integrator_->usesExplicitLimit())
+    preconditionerDiagonal(0.0, T, d.data());
+  else
+    jacobianDiagonal(0.0, T, d.data());
   Real worstDiag = 0.0;
   for (Real v : d) worstDiag = std::max(worstDiag, -v);
   std::vector<char>& free = w.free;
@@ -617,7 +628,9 @@ void ThermalModule::checkState(const Scene& scene) const {
               "and heat sources for unphysical values.";
       else
         os << "thermal window is " << r.str() << "x the explicit limit (window " << lastWindow_
-           << " s, limit " << lastStableStep_ << " s) with the explicit integrator "
+           << " s, limit " << lastStableStep_ << " s"
+           << (integrator_->usesExplicitLimit() ? "" : ", as last sampled") << ") with the "
+           << "explicit integrator "
            << integrator_->name()
            << (ratio > 1.0 ? ": use arkode-dirk (or integrator: {type: auto})."
                            : ": check the boundary conditions and heat sources.");
@@ -684,7 +697,7 @@ void ThermalModule::writeSummary(nlohmann::json& summary) const {
   j["heat_content_change_J"] = range_.set ? heatContent() - initialHeat_ : 0.0;
   j["window_s"] = lastWindow_;
   j["stiffness_ratio"] = maxRatio_;  // the largest window / explicit limit of the run
-  // (sampled every kImplicitLimitEvery windows with an unconditionally stable integrator)
+  // (sampled every kReportLimitEvery windows unless the integrator uses the limit)
   j["explicit_limit_estimates"] = limitEstimates_;
   j["physical_range_K"] = {range_.low(), range_.high()};
   for (const ThermalBody& tb : bodies_) {

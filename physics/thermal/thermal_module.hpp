@@ -147,9 +147,9 @@ class ThermalModule : public Module, public ThermalRhs {
   } lanczos_;
   std::vector<std::ptrdiff_t> pairwiseDiagonal_;  // pairwiseOperator: value index of (i, i)
   long windows_ = 0;
-  // With an unconditionally stable integrator the explicit limit is estimated every this
-  // many windows (advance()).
-  static constexpr long kImplicitLimitEvery = 16;
+  // Unless the integrator uses it (usesExplicitLimit), the explicit limit is estimated every
+  // this many windows (advance()).
+  static constexpr long kReportLimitEvery = 16;
   long limitEstimates_ = 0;    // explicit limit estimates this process made (memo misses)
   bool limitCached_ = false;   // limitCache_ is the limit at limitT_ under the current operator
   Real limitCache_ = 0.0;

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <random>
 
+#include <Eigen/Eigenvalues>
+
 #include "framework/body.hpp"
 #include "framework/geometry.hpp"
 #include "framework/scene.hpp"
@@ -456,14 +458,15 @@ TEST(ThermalPreconditioner, DiagonalKeptWhileConductivitiesDriftLessThanItsBound
 }
 
 // Requirement: the explicit limit (about 45 right-hand sides) is estimated every window for
-// an explicit integrator, forward Euler's own request for the same state served by the
-// module's memo, and on the first and every 16th window for an implicit one, where it only
-// reports; the memo is dropped when the operator changes. Reference: the counts from that
-// rule; F -> s F scales J by s exactly (see above), so the limit by 1/s, at a uniform
-// temperature that the windows leave bit for bit unchanged (the memo's key then still
-// matches, and only the operator change may refresh the estimate). Tolerance: round-off.
-TEST(ThermalStableStep, EstimatedPerWindowExplicitSampledImplicitRenewedWithTheOperator) {
-  for (const char* integrator : {"forward-euler", "arkode-dirk"}) {
+// forward Euler, which uses it (its own request for the same state served by the module's
+// memo), and on the first and every 16th window for the integrators that do not (implicit,
+// and the error-controlled arkode-erk, also as picked by auto), where it only reports; the
+// memo is dropped when the operator changes. Reference: the counts from that rule; F -> s F
+// scales J by s exactly (see above), so the limit by 1/s, at a uniform temperature that the
+// windows leave bit for bit unchanged (the memo's key then still matches, and only the
+// operator change may refresh the estimate). Tolerance: round-off.
+TEST(ThermalStableStep, EstimatedPerWindowWhereUsedSampledElseRenewedWithTheOperator) {
+  for (const char* integrator : {"forward-euler", "arkode-dirk", "arkode-erk", "auto"}) {
     Scene scene;
     scene.bodies.push_back(box(6, 5, 5, 1e-3));
     auto& F = scene.bodies[0]->fields.declare<Mat3>("deformation_gradient", "test", "1",
@@ -477,12 +480,74 @@ TEST(ThermalStableStep, EstimatedPerWindowExplicitSampledImplicitRenewedWithTheO
     EXPECT_EQ(s["thermal"]["explicit_limit_estimates"].get<long>(), fe ? 21 : 3) << integrator;
     for (Real T : *scene.bodies[0]->fields.find<Real>("temperature")) ASSERT_EQ(T, 300.0);
     for (Mat3& f : F) f *= 1.1;
-    // Window 20: forward Euler estimates again (the new operator), DIRK does not (20 % 16).
+    // Window 20: forward Euler estimates again (the new operator), the others do not
+    // (20 % 16).
     thermal->advance(scene, 10.0 * limit, 0.5 * limit);
     thermal->writeSummary(s);
     const Real reported = s["thermal"]["explicit_stable_step_s"].get<Real>();
     EXPECT_NEAR(reported, fe ? limit / 1.1 : limit, 1e-12 * limit) << integrator;
     EXPECT_NEAR(thermal->stableStep(scene), limit / 1.1, 1e-12 * limit) << integrator;
+  }
+}
+
+// The largest eigenvalue of -J at T, from J probed column by column (free particles only) and
+// solved densely: a reference independent of the module's Lanczos estimate.
+Real denseLargestRate(ThermalModule& thermal, const Body& body,
+                      const std::vector<Index>& prescribed) {
+  const std::size_t n = thermal.size();
+  const auto& field = *body.fields.find<Real>("temperature");
+  const std::vector<Real> T(field.begin(), field.end());
+  std::vector<char> held(n, 0);
+  for (Index i : prescribed) held[i] = 1;
+  std::vector<std::size_t> free;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!held[i]) free.push_back(i);
+  std::vector<Real> C(n), e(n, 0.0), Je(n);
+  thermal.capacity(T.data(), C.data());
+  const auto m = static_cast<Eigen::Index>(free.size());
+  Eigen::MatrixXd S(m, m);  // C^1/2 (-J) C^-1/2, symmetric (ThermalJacobian above)
+  for (Eigen::Index c = 0; c < m; ++c) {
+    e[free[c]] = 1.0;
+    thermal.jacobianTimes(0, T.data(), e.data(), Je.data());
+    e[free[c]] = 0.0;
+    for (Eigen::Index r = 0; r < m; ++r)
+      S(r, c) = -Je[free[r]] * std::sqrt(C[free[r]] / C[free[c]]);
+  }
+  const Eigen::MatrixXd sym = 0.5 * (S + S.transpose());
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(sym).eigenvalues().maxCoeff();
+}
+
+// Requirement: the explicit limit is forward Euler's stability bound: dt = limit keeps every
+// mode stable (dt lambda_max <= 2), with at most the documented 10 % margin (the estimate is
+// 2 / (1.1 x the Lanczos value), and a Ritz value never exceeds lambda_max), the Lanczos value
+// within 1 % of lambda_max (measured: 0.1 %; 5 iterations instead of 24 give 7 % on the second
+// case). Reference: the dense spectrum of the probed Jacobian (denseLargestRate). Cases: a box
+// with a held face and convection on every surface; a deformed box with temperature-dependent
+// conductivity at random temperatures (J at T). Tolerance: 1e-9 relative on the upper bound
+// (round-off).
+TEST(ThermalStableStep, LimitIsForwardEulersBoundAgainstTheDenseSpectrum) {
+  {
+    Scene scene;
+    std::vector<Index> left;
+    auto thermal = heldAndConvectingBox(scene, left);
+    randomTemperatures(*scene.bodies[0], 17);
+    const Real rate = 2.0 / thermal->stableStep(scene);
+    const Real exact = denseLargestRate(*thermal, *scene.bodies[0], left);
+    EXPECT_GE(rate, 1.1 * 0.99 * exact);  // Lanczos within 1 %, the margin left whole
+    EXPECT_LE(rate, 1.1 * exact * (1.0 + 1e-9));
+  }
+  {
+    Scene scene;
+    scene.bodies.push_back(box(
+        7, 6, 5, 1e-3,
+        "{conductivity_table: {temperature: [300, 600], value: [60, 20]}, specific_heat: 500}"));
+    deform(*scene.bodies[0]);
+    auto thermal = module(scene, "{integrator: {type: forward-euler}}");
+    randomTemperatures(*scene.bodies[0], 23);
+    const Real rate = 2.0 / thermal->stableStep(scene);
+    const Real exact = denseLargestRate(*thermal, *scene.bodies[0], {});
+    EXPECT_GE(rate, 1.1 * 0.99 * exact);  // Lanczos within 1 %, the margin left whole
+    EXPECT_LE(rate, 1.1 * exact * (1.0 + 1e-9));
   }
 }
 
