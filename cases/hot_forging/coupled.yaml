@@ -71,11 +71,15 @@ modules:
       - {name: bottom_die, body: billet, set: bottom, velocity: [0, 0, 0.5e-3]} # m/s
 
 # ---- PHYSICS: plastic heating into conduction, thermal expansion, thermal softening ----------
-  # Conduction inside the body (free surfaces adiabatic: no thermal boundary condition), the
-  # implicit DIRK integrator over windows of 50 mechanics steps (~15 ms at s = 1 mm, against a
-  # conduction time R^2 / alpha ~ 0.5 s and an explicit limit s^2 / (6 alpha) ~ 3.5 ms).
+  # Conduction inside the body (free surfaces adiabatic: no thermal boundary condition) over
+  # windows of 50 mechanics steps (11 ms on average at s = 1 mm, 2.5 ms at the end, against a
+  # conduction time R^2 / alpha ~ 0.5 s and an explicit limit of 2.5-3.5 ms): at most about 3.2
+  # limits per window, so `auto` picks the explicit arkode-erk (it says so on stderr and in
+  # summary.json thermal.integrator). arkode-dirk at the same tolerances, used before session
+  # 20, gives the same discrepancies to 0.004 points for 8x the integration time (3.6 against
+  # 0.45 s at s = 1 mm on 2 threads).
   thermal:
-    integrator: {type: arkode-dirk, rtol: 1.0e-6, atol: 1.0e-6}
+    integrator: {type: auto, rtol: 1.0e-6, atol: 1.0e-6}
 coupling:
   thermal_every_steps: 50
   exchanges:

@@ -17,9 +17,9 @@ class ForwardEulerIntegrator : public ThermalIntegrator {
   static Schema schema() {
     Schema s("forward-euler",
              "Explicit forward Euler (the paper's eq. 63), sub-stepped inside each window at "
-             "safety * the explicit stability limit 1/max_i(sum_j |J_ij|) (Gershgorin; about "
-             "dr^2/(2 d alpha)). Cheap per step but needs ~window/dt_T steps: for stiff cases "
-             "use arkode-dirk.");
+             "safety * the explicit stability limit 2 / (1.1 lambda_max), lambda_max of the "
+             "conduction Jacobian estimated by Lanczos every window (about dr^2/(2 d alpha)). "
+             "Cheap per step but needs ~window/dt_T steps: for stiff cases use arkode-dirk.");
     s.real("safety", "1", "fraction of the stability limit used as the substep")
         .defaultValue(0.9).positive().atMost(1.0);
     s.real("substep", "s",
@@ -67,7 +67,8 @@ class ForwardEulerIntegrator : public ThermalIntegrator {
   }
   IntegratorStats stats() const override { return stats_; }
   // One-step method: rate_, change_ and growth_ are reset at every window, so the statistics
-  // are all there is to restore (a restart is bit-exact).
+  // are all there is to restore (a restart is bit-exact, unless the limit's floor binds: it
+  // reads the kept diagonal, which a checkpoint does not hold; see estimateStableStep).
   void saveState(ModuleArrays& state) const override {
     StateWriter w(state);
     stats_.save(w);

@@ -501,13 +501,17 @@ Real ThermalModule::estimateStableStep(const Real* T) {
   w.qPrev.assign(n, 0.0);
   std::vector<Real>&C = w.C, &d = w.d, &q = w.q, &qPrev = w.qPrev, &z = w.z, &Jz = w.Jz;
   capacity(T, C.data());
-  // For an integrator that asks every window (forward Euler), the floor's diagonal is the one
-  // kept within kPreconditionerDrift of J's (recomputed when the operator has moved further):
-  // the exact one is half the estimate's cost (its second-ring terms), and the floor is a
-  // guard 25-30 % below 1.1 x the Lanczos value (measured on the slab and the forging), so the
-  // limit is the same unless Lanczos falls short by that much. Elsewhere the exact one, as it
-  // also renews the kept diagonal the Jacobi preconditioner reads on the sampled windows.
-  if (integrator_->usesExplicitLimit())
+  // For an integrator that asks every window (forward Euler), after the first window, the
+  // floor's diagonal is the kept one (ThermalRhs::preconditionerDiagonal: kept while every k_i
+  // and Khat_i stays within kPreconditionerDrift, 2 %, so the diagonal within about 4 %, more
+  // for a strongly anisotropic Khat). The exact one is half the estimate's cost (its
+  // second-ring terms), and the floor is a guard 25-30 % below 1.1 x the Lanczos value
+  // (measured on the slab and the forging), so the limit is the same unless Lanczos falls
+  // short by about 20 % or more (and then at most a few per cent larger than with the exact
+  // floor; a checkpoint does not hold the kept diagonal, so a restart is then not bit-exact).
+  // Elsewhere, and for the auto integrator's pick on the first window, the exact one: it also
+  // renews the kept diagonal that DIRK's Jacobi preconditioner reads on the sampled windows.
+  if (integrator_->usesExplicitLimit() && windows_ > 0)
     preconditionerDiagonal(0.0, T, d.data());
   else
     jacobianDiagonal(0.0, T, d.data());

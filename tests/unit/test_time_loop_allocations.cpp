@@ -122,10 +122,13 @@ TEST(TimeLoopAllocations, TaylorImpactStepsAllocateNothing) {
 }
 
 // The coupled hot forging at its default resolution: mechanics with velocity boundary
-// conditions and mass scaling, and every 50 steps a thermal window (ARKODE DIRK, Jacobi
-// preconditioner: the default) with the exchanges; 110 steps (2 windows) after 60.
+// conditions and mass scaling, and every 50 steps a thermal window with the exchanges, with
+// the case's integrator (auto, which picks ARKODE ERK there) and with ARKODE DIRK (Jacobi
+// preconditioner: the default); 110 steps (2 windows) after 60.
 TEST(TimeLoopAllocations, CoupledForgingWindowsAllocateNothing) {
   expectNoAllocationInTheLoop(kCases + "hot_forging/coupled.yaml", {}, 60, 110);
+  expectNoAllocationInTheLoop(kCases + "hot_forging/coupled.yaml",
+                              {"modules.thermal.integrator.type=arkode-dirk"}, 60, 110);
 }
 
 // The stiff slab (thermal only, one window per step) over windows of 10 explicit limits, with
