@@ -257,8 +257,8 @@ void ThermalModule::advance(Scene& scene, Real t, Real dt) {
   // 5 for ERK on the hot forging's windows of 50 steps). Forward Euler needs it every window
   // (its substeps); for the others it only reports (the stiffness ratio, the range guard's
   // hint), so it is sampled on the first window and every kReportLimitEvery-th after.
-  // (Estimated on every window, it took 5.9 s of the forging's 6.3 s of thermal time with
-  // arkode-erk, the integration 0.43 s.)
+  // (Estimated on every window, it took about 6.4 s of the coupled forging's 6.9 s of thermal
+  // time with arkode-erk, the integration 0.5 s: bench/README.md, nineteenth pass.)
   limitCached_ = false;  // the operator and the boundary terms were just updated
   const bool sample = integrator_->usesExplicitLimit() || windows_ % kReportLimitEvery == 0;
   if (sample) lastStableStep_ = explicitStableStep(state_.data());
@@ -381,8 +381,8 @@ void ThermalModule::jacobianDiagonal(Real, const Real* T, Real* diag) {
   diagonalOfJ(T, diag, 0.0);
 }
 
-// The conduction part within kPreconditionerDrift: on the coupled hot forging (windows of 50
-// steps) the exact diagonal every window cost as much as the integration itself.
+// The conduction part within kPreconditionerDrift: on the coupled hot forging with arkode-dirk
+// (windows of 50 steps) the exact diagonal every window cost as much as the integration itself.
 void ThermalModule::preconditionerDiagonal(Real, const Real* T, Real* diag) {
   diagonalOfJ(T, diag, kPreconditionerDrift);
 }

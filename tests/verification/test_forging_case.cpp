@@ -12,7 +12,7 @@
 // 5.68 % (coupled stress-strain) and 1.39 % (coupled temperature rise; 1.38 % with arkode-dirk
 // before session 20, the case's integrator is now auto, which picks arkode-erk); mass_scaling
 // moves them by 0.09 and 0.01 points between the factors 1e6 and 1e7 (the case's 1e7 is
-// quasi-static; 1e8 would add 1.3 points to the stress-strain discrepancy). Each
+// quasi-static; 1e8 would add 1.2 points to the stress-strain discrepancy). Each
 // tolerance is the measured value plus 10 % of it, which covers that spread and the rounding
 // differences of another compiler or thread count (the runs are deterministic on one build)
 // while a regression of a tenth of the discrepancy still fails. The studies show the
