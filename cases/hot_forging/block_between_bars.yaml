@@ -57,7 +57,9 @@ modules:
     hourglass_coefficient: 0.0    # as in coupled.yaml (measured there)
     contact_damping: 0.1          # fraction of critical: damps the contact chatter of a line contact
   thermal:
-    integrator: {type: arkode-dirk, rtol: 1.0e-6, atol: 1.0e-6}
+    # As coupled.yaml: at most about 2 explicit limits per window, so auto picks arkode-erk
+    # (6.8 s of time loop against 9.3 s with arkode-dirk, 2 threads, session 20).
+    integrator: {type: auto, rtol: 1.0e-6, atol: 1.0e-6}
 coupling:
   thermal_every_steps: 50
   exchanges:

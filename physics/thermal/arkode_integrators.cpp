@@ -133,6 +133,7 @@ class ArkodeIntegratorBase : public ThermalIntegrator {
     stats_.restore(r);
     restored_ = true;
   }
+  Real acceptedError(Real Tscale) const override { return 10.0 * (rtol_ * Tscale + atol_); }
   // Whether this window starts from a fresh integrator (see reset_every_window), and with which
   // first step (0: ARKODE's own estimate).
   bool freshWindow() const { return resetEveryWindow_ || restored_; }
@@ -208,11 +209,18 @@ class ArkodeErkIntegrator : public ArkodeIntegratorBase {
       if (nextStep_ > 0.0) ERKStepSetInitStep(mem_, nextStep_);
       restored_ = false;
     } else if (!mem_ || T.size() != lastT_.size()) create(rhs, t, T);
-    else if (mustRestart(t, T)) {
+    else if (stale_ || mustRestart(t, T)) {
+      // A new window's g (its sources and operator) or a state changed outside: restart. ERK
+      // takes its first stage f(t_n, y_n) from the end of the last step (FSAL or not), which
+      // for a new window is the old window's g: the step would then put in the old sources'
+      // heat (measured on the block between bars: 0.036 J of 181 J lost). The step size
+      // carries over (ERKStepReset would estimate a new first step).
       std::copy(T.begin(), T.end(), N_VGetArrayPointer(sun_.y));
       ERKStepReset(mem_, t, sun_.y);
+      if (nextStep_ > 0.0) ERKStepSetInitStep(mem_, nextStep_);
       ++stats_.resets;
     }
+    stale_ = false;
     long st0, nf0, ef0;
     ERKStepGetNumSteps(mem_, &st0);
     ERKStepGetNumRhsEvals(mem_, &nf0);
@@ -234,6 +242,8 @@ class ArkodeErkIntegrator : public ArkodeIntegratorBase {
     ERKStepGetCurrentStep(mem_, &nextStep_);
     remember(t + dt, T);
   }
+  // Every window after the first (ThermalModule::advance): its sources are new at least.
+  void problemChanged() override { stale_ = true; }
   IntegratorStats stats() const override { return stats_; }
   nlohmann::json summary() const override {
     nlohmann::json j = ThermalIntegrator::summary();
@@ -268,6 +278,7 @@ class ArkodeErkIntegrator : public ArkodeIntegratorBase {
   void* mem_ = nullptr;
   ThermalRhs* rhs_ = nullptr;
   SundialsState sun_;
+  bool stale_ = false;  // problemChanged() since the last window
 };
 
 // ---- arkode-dirk and arkode-imex -------------------------------------------------------------

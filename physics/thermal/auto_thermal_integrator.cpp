@@ -67,6 +67,9 @@ class AutoThermalIntegrator : public ThermalIntegrator {
   }
   // Before the pick: the first window's limit decides it.
   bool usesExplicitLimit() const override { return !picked_ || picked_->usesExplicitLimit(); }
+  Real acceptedError(Real Tscale) const override {
+    return picked_ ? picked_->acceptedError(Tscale) : 0.0;
+  }
   nlohmann::json summary() const override {
     nlohmann::json j = picked_ ? picked_->summary() : ThermalIntegrator::summary();
     j["type"] = "auto";

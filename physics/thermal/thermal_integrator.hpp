@@ -97,6 +97,12 @@ class ThermalIntegrator {
   // (ThermalModule::advance). An error-controlled method needs none: ARKODE's ERK finds the
   // stable step itself.
   virtual bool usesExplicitLimit() const { return false; }
+  // The temperature error (K) the method accepts by design at temperatures of magnitude
+  // Tscale: for the error-controlled ARKODE integrators ten times their local tolerance
+  // rtol Tscale + atol (the error test bounds a weighted RMS per step, so one particle and
+  // several steps may exceed it by a few times); 0 for forward Euler, whose error is not
+  // controlled. The range guard does not call an excursion within it unstable.
+  virtual Real acceptedError(Real /*Tscale*/) const { return 0.0; }
   // Restart state (step size, history, statistics), saved by the thermal module under
   // "integrator."; see Module::saveState. Called between windows only.
   virtual void saveState(ModuleArrays& state) const {}

@@ -294,7 +294,7 @@ void ThermalModule::updatePhysicalRange(Real window) {
   } else {
     // A temperature set from outside between windows (a test, a user exchange) is data; one
     // that the module itself left outside the band was stopped by checkState already.
-    const Real tol = range_.tolerance(overshootTolerance_);
+    const Real tol = rangeTolerance();
     for (Real T : state_) {
       if (T < range_.low() - tol) range_.dataLow -= range_.low() - T;
       if (T > range_.high() + tol) range_.dataHigh += T - range_.high();
@@ -601,8 +601,15 @@ std::string ThermalModule::describe(std::size_t k) const {
   return "entry " + std::to_string(k);
 }
 
+// The range guard's tolerance (K): overshoot_tolerance of the range, or the integrator's
+// accepted error at the range's temperatures if larger (PhysicalRange::tolerance).
+Real ThermalModule::rangeTolerance() const {
+  const Real scale = std::max(std::abs(range_.low()), std::abs(range_.high()));
+  return range_.tolerance(overshootTolerance_, integrator_->acceptedError(scale));
+}
+
 void ThermalModule::checkState(const Scene& scene) const {
-  const Real tol = range_.tolerance(overshootTolerance_);
+  const Real tol = rangeTolerance();
   for (const ThermalBody& tb : bodies_)
     for (std::size_t i = 0; i < tb.body->size(); ++i) {
       const Real T = (*tb.temperature)[i];
@@ -618,8 +625,9 @@ void ThermalModule::checkState(const Scene& scene) const {
         os << "is outside the physical range [" << range_.low() << ", " << range_.high()
            << "] K (initial and boundary temperatures [" << range_.dataLow << ", "
            << range_.dataHigh << "] K, widened by the heat put in: +" << range_.rise << " K, -"
-           << range_.drop << " K; tolerance " << tol << " K = overshoot_tolerance "
-           << overshootTolerance_ << " of the range)";
+           << range_.drop << " K; tolerance " << tol << " K: overshoot_tolerance "
+           << overshootTolerance_ << " of the range, or the integrator's accepted error if "
+           << "larger)";
       }
       os << ". Hint: ";
       const Real ratio = lastStableStep_ > 0.0 ? lastWindow_ / lastStableStep_ : 0.0;

@@ -127,11 +127,15 @@ class ThermalModule : public Module, public ThermalRhs {
     Real rise = 0.0, drop = 0.0;         // K: widening by the heat put in (taken out) so far
     Real low() const { return dataLow - drop; }
     Real high() const { return dataHigh + rise; }
-    Real tolerance(Real fraction) const {
-      return fraction * (high() - low()) + 1e-9 * std::abs(high());
+    // fraction of the range, or the integrator's accepted error (acceptedError) if larger:
+    // early in a coupled run the range is a few hundredths of a kelvin (measured: 0.02 K at
+    // 673 K), less than ARKODE's own error at rtol 1e-6 (about 7e-4 K), which is no instability.
+    Real tolerance(Real fraction, Real accepted) const {
+      return std::max(fraction * (high() - low()), accepted) + 1e-9 * std::abs(high());
     }
   };
 
+  Real rangeTolerance() const;
   std::vector<ThermalBody> bodies_;
   std::vector<Input> bcInputs_;
   std::vector<ThermalBoundaryCondition> bcs_;

@@ -551,6 +551,33 @@ TEST(ThermalStableStep, LimitIsForwardEulersBoundAgainstTheDenseSpectrum) {
   }
 }
 
+// Requirement: the range guard does not call an error-controlled integrator's own accepted
+// error an instability. Early in a coupled run the physical range is tiny (0.02 K at 673 K on
+// the 0.5 mm forging, where arkode-erk at rtol 1e-6 left a particle 1e-3 K below it and the
+// run was stopped), so its tolerance is the larger of overshoot_tolerance x range and
+// acceptedError = 10 (rtol T + atol). Reference: those definitions, at a uniform 300 K (range
+// of zero width): arkode-erk at rtol 1e-6, atol 1e-6 accepts 3.01e-3 K (2e-3 K below passes,
+// 1e-2 K below stops the run); forward Euler accepts round-off only (2e-3 K below stops it).
+TEST(ThermalRangeGuard, ToleratesTheIntegratorsAcceptedErrorOnly) {
+  for (const char* integrator : {"{type: arkode-erk, rtol: 1e-6, atol: 1e-6}",
+                                 "{type: forward-euler}"}) {
+    Scene scene;
+    scene.bodies.push_back(box(6, 5, 5, 1e-3));
+    auto thermal = module(scene, std::string("{integrator: ") + integrator + "}");
+    thermal->advance(scene, 0.0, 0.01);
+    auto& T = *scene.bodies[0]->fields.find<Real>("temperature");
+    for (Real v : T) ASSERT_NEAR(v, 300.0, 1e-9) << integrator;
+    const bool erk = std::string(integrator).find("erk") != std::string::npos;
+    T[0] = 300.0 - 2e-3;
+    if (erk)
+      EXPECT_NO_THROW(thermal->checkState(scene)) << integrator;
+    else
+      EXPECT_THROW(thermal->checkState(scene), InstabilityError) << integrator;
+    T[0] = 300.0 - 1e-2;
+    EXPECT_THROW(thermal->checkState(scene), InstabilityError) << integrator;
+  }
+}
+
 // Requirement: forward Euler beyond its limit is stopped with a clear InstabilityError that
 // names the step, the particle and the quantity and hints at arkode-dirk.
 TEST(ThermalForwardEuler, BeyondLimitThrowsInstabilityError) {
@@ -602,6 +629,40 @@ TEST(ThermalForwardEuler, BeyondLimitThrowsInstabilityError) {
   for (Real T : *ok.bodies[0]->fields.find<Real>("temperature")) {
     EXPECT_GE(T, 300.0 - 3.0);
     EXPECT_LE(T, 600.0 + 3.0);
+  }
+}
+
+// Requirement: each window integrates its own sources and operator: with adiabatic surfaces the
+// heat content rises by exactly the heat the windows' sources put in, sum_w sum_i V_i q_i^w dt,
+// while the source field and the deformation (hence the operator) change from window to window,
+// for every integrator. An integrator that carried a right-hand side evaluated in one window
+// into the next (ARKODE ERK reuses f(t_n, y_n) from the end of the last step as its first
+// stage) would put in the old window's heat instead. Reference: that sum (the conduction
+// operator conserves heat to round-off, ThermalConservation above). Tolerance: 1e-12 of the
+// heat content (round-off over 8 windows).
+TEST(ThermalConservation, EachWindowIntegratesItsOwnSources) {
+  for (const char* integrator : {"arkode-erk", "arkode-dirk", "arkode-imex", "forward-euler"}) {
+    Scene scene;
+    scene.bodies.push_back(box(7, 6, 5, 1e-3));
+    Body& body = *scene.bodies[0];
+    deform(body);
+    auto& F = *body.fields.find<Mat3>("deformation_gradient");
+    auto thermal = module(scene, std::string("{integrator: {type: ") + integrator + "}}");
+    randomTemperatures(body, 29);
+    auto& q = *body.fields.find<Real>("heat_source");
+    const Real before = thermal->heatContent();
+    Real added = 0.0;
+    const Real dt = 0.02;
+    for (int w = 0; w < 8; ++w) {
+      for (std::size_t i = 0; i < body.size(); ++i) {
+        q[i] = 4e8 * (1.0 + std::sin(0.7 * i + 1.3 * w)) * (w % 3 == 1 ? 0.0 : 1.0);  // W/m^3
+        added += body.V()[i] * q[i] * dt;
+      }
+      thermal->advance(scene, w * dt, dt);
+      for (Mat3& f : F) f *= 1.01;
+    }
+    EXPECT_GT(added, 0.01 * before) << integrator;  // the sources matter
+    EXPECT_NEAR(thermal->heatContent(), before + added, 1e-12 * before) << integrator;
   }
 }
 

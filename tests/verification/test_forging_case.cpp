@@ -9,8 +9,8 @@
 //
 // Tolerances at 1.5 mm, from the committed studies (cases/hot_forging/studies/): resolution
 // (coupled) and resolution_isothermal give, at 1.5 mm, 6.29 % (isothermal stress-strain),
-// 5.68 % (coupled stress-strain) and 1.39 % (coupled temperature rise; 1.38 % with arkode-dirk
-// before session 20, the case's integrator is now auto, which picks arkode-erk); mass_scaling
+// 5.68 % (coupled stress-strain) and 1.38 % (coupled temperature rise; the case's integrator is
+// auto, which picks arkode-erk, the same to 1e-4 points as arkode-dirk); mass_scaling
 // moves them by 0.09 and 0.01 points between the factors 1e6 and 1e7 (the case's 1e7 is
 // quasi-static; 1e8 would add 1.2 points to the stress-strain discrepancy). Each
 // tolerance is the measured value plus 10 % of it, which covers that spread and the rounding
@@ -80,7 +80,7 @@ void printForging(const char* what, const nlohmann::json& s) {
 // Discrepancies measured at 1.5 mm by the committed studies (%), see the comment at the top.
 constexpr double kIsothermalStressStrain = 6.29;  // studies/resolution_isothermal/study.csv
 constexpr double kCoupledStressStrain = 5.68;     // studies/resolution/study.csv
-constexpr double kCoupledTemperatureRise = 1.39;  // studies/resolution/study.csv (1.388)
+constexpr double kCoupledTemperatureRise = 1.38;  // studies/resolution/study.csv
 
 }  // namespace
 

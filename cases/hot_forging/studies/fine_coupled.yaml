@@ -1,6 +1,6 @@
 # Hot upsetting, coupled case, at the spacing 0.5 mm (9800 particles): the finest point of the
 # resolution study (resolution.yaml has 1.5, 1.0, 0.75 mm), kept apart because it takes
-# 3-4.5 min on one core (session 20: 184 s isothermal, 255 s coupled).
+# 3-4.5 min on one core (session 20: 184 s isothermal, 257 s coupled).
 # Regenerate: ./build/tlsph study cases/hot_forging/studies/fine_coupled.yaml
 # The curves: /usr/bin/python3 cases/hot_forging/plot.py coupled cases/hot_forging/studies/fine_coupled/curves.png \
 #   "cases/hot_forging/studies/resolution/runs/tlsph spacing_1.0mm=1.0 mm (1280)" \
