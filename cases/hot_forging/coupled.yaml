@@ -76,8 +76,8 @@ modules:
   # conduction time R^2 / alpha ~ 0.5 s and an explicit limit of 2.5-3.5 ms): at most about 3.2
   # limits per window, so `auto` picks the explicit arkode-erk (it says so on stderr and in
   # summary.json thermal.integrator). arkode-dirk at the same tolerances, used before session
-  # 20, gives the same discrepancies to 1e-4 points for about 8x the integration time (3.6
-  # against 0.45 s at s = 1 mm on 2 threads).
+  # 20, gives the same discrepancies to 1e-4 points for about 7x the integration time (4.0
+  # against 0.56 s at s = 1 mm on 2 threads).
   thermal:
     integrator: {type: auto, rtol: 1.0e-6, atol: 1.0e-6}
 coupling:

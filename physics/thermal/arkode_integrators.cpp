@@ -213,8 +213,9 @@ class ArkodeErkIntegrator : public ArkodeIntegratorBase {
       // A new window's g (its sources and operator) or a state changed outside: restart. ERK
       // takes its first stage f(t_n, y_n) from the end of the last step (FSAL or not), which
       // for a new window is the old window's g: the step would then put in the old sources'
-      // heat (measured on the block between bars: 0.036 J of 181 J lost). The step size
-      // carries over (ERKStepReset would estimate a new first step).
+      // heat (measured on the block between bars: 0.036 J of 181 J lost). ERKStepReset keeps
+      // the step size; ERKStepSetInitStep also starts the step controller's error history
+      // afresh at that step, as a fresh window does (reset_every_window, a checkpoint restart).
       std::copy(T.begin(), T.end(), N_VGetArrayPointer(sun_.y));
       ERKStepReset(mem_, t, sun_.y);
       if (nextStep_ > 0.0) ERKStepSetInitStep(mem_, nextStep_);

@@ -83,8 +83,10 @@ class ThermalIntegrator {
   // Advances T from t to t + dt. T may have been changed outside (e.g. adiabatic heating)
   // since the last call: integrators with history detect that and restart from T.
   virtual void advance(ThermalRhs& rhs, Real t, Real dt, std::vector<Real>& T) = 0;
-  // Tells the integrator that the problem itself changed (e.g. the deformation changed the
-  // conduction operator): restarting is optional for one-step methods, so this is a hint.
+  // Tells the integrator that the problem itself changed (the window's sources, the
+  // deformation's operator): called before every window after the first. A method that keeps
+  // a right-hand side evaluated in the last window must drop it (arkode-erk restarts: ARKODE's
+  // ERKStep would take the new window's first stage from the old one).
   virtual void problemChanged() {}
   virtual IntegratorStats stats() const = 0;
   virtual nlohmann::json summary() const;
@@ -99,9 +101,12 @@ class ThermalIntegrator {
   virtual bool usesExplicitLimit() const { return false; }
   // The temperature error (K) the method accepts by design at temperatures of magnitude
   // Tscale: for the error-controlled ARKODE integrators ten times their local tolerance
-  // rtol Tscale + atol (the error test bounds a weighted RMS per step, so one particle and
-  // several steps may exceed it by a few times); 0 for forward Euler, whose error is not
-  // controlled. The range guard does not call an excursion within it unstable.
+  // rtol Tscale + atol, a choice, not a bound (the error test bounds a weighted RMS over all
+  // particles per step, so one particle may exceed it by up to sqrt(N), and steps add up;
+  // measured: 1.5x on the 0.5 mm forging); 0 for forward Euler, whose error is not
+  // controlled. The range guard does not call an excursion within it unstable, so a loose
+  // rtol widens the guard with it (rtol 1e-3 at 673 K: 6.7 K), as the user asked for that
+  // error; a growing instability still leaves it.
   virtual Real acceptedError(Real /*Tscale*/) const { return 0.0; }
   // Restart state (step size, history, statistics), saved by the thermal module under
   // "integrator."; see Module::saveState. Called between windows only.
