@@ -167,10 +167,12 @@ cases:
   # plastic and friction heat). The conduction operator conserves heat to round-off
   # (conduction_operator.hpp) and a Runge-Kutta step y + h sum b_i f(z_i) keeps linear
   # invariants whatever the accuracy of its stages: bound 1e-6 for arkode-dirk (measured
-  # 1e-13). arkode-erk (also what auto picks at ~100x) returns a window end that conserves
-  # heat only to its tolerance: 7.8e-6 at rtol 1e-6, 1.5e-8 at rtol 1e-9 (the stage formula
-  # alone is exact, so it is ARKODE's output at the stop time; to be investigated): bound
-  # 100 rtol = 1e-4. Mechanical balance: 1 %.
+  # 1e-13), and for arkode-erk (also what auto picks at ~100x; measured 1.2e-13). Until
+  # session 20 arkode-erk conserved heat only to about its tolerance (7.8e-6 at rtol 1e-6,
+  # 1.5e-8 at rtol 1e-9) and had a bound of 1e-4: ERKStep took the first stage of each window
+  # from the last right-hand side of the one before, with the old window's sources; it now
+  # restarts every window (ThermalConservation.EachWindowIntegratesItsOwnSources).
+  # Mechanical balance: 1 %.
   - name: hot_compression_dirk_window_10_steps
     case: hot_compression.yaml
     set: ["coupling.thermal_every_steps=10"]
@@ -206,7 +208,7 @@ cases:
       verdict: stable
       reference: "thermal energy balance"
       error: "abs(v('thermal.heat_content_change_J') / (v('coupling.plastic_heat_J') + v('coupling.friction_heat_J')) - 1)"
-      max_error: 1.0e-4
+      max_error: 1.0e-6
       max_energy_error: 0.01
   - name: hot_compression_auto_window_1000_steps
     case: hot_compression.yaml
@@ -215,7 +217,7 @@ cases:
       verdict: stable
       reference: "thermal energy balance"
       error: "abs(v('thermal.heat_content_change_J') / (v('coupling.plastic_heat_J') + v('coupling.friction_heat_J')) - 1)"
-      max_error: 1.0e-4
+      max_error: 1.0e-6
       max_energy_error: 0.01
   - name: hot_compression_forward_euler_one_step_window_100_steps
     case: hot_compression.yaml
@@ -432,22 +434,26 @@ cases:
 notes: |
   - **Stiff conduction.** At 1000x the explicit limit arkode-dirk is stable and within 0.073 %
     of the Fourier series (of the amplitude left; 0.025 % of the range), the issue's 1 %
-    requirement. Every stable integrator shows the same error: it is the spatial error of
-    the 81 layers. arkode-erk and forward Euler stay stable at any window because they
+    requirement. Every stable ARKODE integrator shows the same error: it is the spatial error
+    of the 81 layers (forward Euler at its limit reads lower, 0.02 %: its time error cancels
+    part of the space error). arkode-erk and forward Euler stay stable at any window because they
     sub-step (0.73 and 1.1 steps per explicit limit); forward Euler with one step per window
     (the paper's eq. 63 scheme) is stopped by the range guard in its first window at 10x,
     100x and 1000x with the hint to use arkode-dirk.
   - **integrator: auto.** It picks arkode-erk up to 300 limits per window: on this slab the
     explicit method is the faster one at 10x and 100x, and still in the single window of 1000x
     (wall times above), where the implicit one spends most of its steps on the start-up
-    transient of the step initial condition. Over ten windows of 1000x DIRK takes 8.0 s and
-    ERK 20.0 s (measured with `tlsph run
-    cases/stability/copper_slab.yaml --set modules.thermal.integrator.type=arkode-dirk --set
-    time.end=0.727`, and arkode-erk), which puts the crossover near 300x.
-  - **Stiff coupling.** The coupled compression with windows of up to ~100 thermal limits is
-    stable with arkode-dirk and conserves heat to 1e-13; arkode-erk conserves it only to its
-    tolerance (7.8e-6 at rtol 1e-6, 1.5e-8 at rtol 1e-9), an effect of ARKODE's output at the
-    stop time still to be explained. Forward Euler with one step per window is stopped as
+    transient of the step initial condition. Over ten windows of 1000x DIRK takes 2.6 s and
+    ERK 6.0 s, over ten of 300x 2.05 and 1.86 s (session 21, one core, medians of 3: `tlsph
+    run cases/stability/copper_slab.yaml --set modules.thermal.integrator.type=arkode-dirk
+    --set time.end=0.727`, and arkode-erk; `coupling.window` and `time.end` scaled for 300x),
+    which puts the crossover near 350x (auto_thermal_integrator.cpp has the whole sweep).
+  - **Stiff coupling.** The coupled compression with windows of up to ~100 thermal limits (the
+    step ratio above is the largest of the windows sampled, the first and every 16th) is
+    stable with arkode-dirk and arkode-erk, and both conserve heat to 1e-13 (arkode-erk
+    did only to its tolerance, 7.8e-6 at rtol 1e-6, until it restarted every window in
+    session 20: ERKStep had carried the old window's last right-hand side into the first
+    stage of the next). Forward Euler with one step per window is stopped as
     soon as the window passes ~6 limits.
   - **Extreme impact.** The shipped Taylor case's cfl 0.5 is stable at 221 m/s but not at
     400 m/s (the energy guard stops it at 31 us, the impact face crushed to plastic strains
@@ -457,7 +463,7 @@ notes: |
     capture. At 0.75 mm the 221 m/s rod is 4.1 % from the experiment (eq. 73).
   - **Long time.** 10^5 steps of the free elastic bar drift by 0.15 % at cfl 0.15 (the
     issue's 0.5 % requirement). At the default cfl 0.3 the same run gains energy until the
-    guard stops it at ~54 000 steps (5 %): the whole imbalance is the integration defect
+    guard stops it at ~53 000 steps (5 %): the whole imbalance is the integration defect
     (imbalance minus defect < 1e-14 of the input), i.e. the forces are consistent and the step
     is too large for the hourglass penalty (coefficient 10) over long times; without hourglass
     control cfl 0.3 stays within 0.42 %.

@@ -6,10 +6,15 @@
 // one a handful of steps per window once the start-up transient is past, each a Newton-Krylov
 // solve (Jacobi-PCG, iterations growing like sqrt of its step) that costs ~20 explicit steps.
 // Measured on the copper slab of cases/stability (1296 particles, one core, default
-// tolerances): arkode-erk takes 0.73 steps per explicit limit, 2.1 ms per limit; arkode-dirk
-// 0.64 s per window of 1000 limits after the first (10 windows of 1000x: DIRK 8.0 s, ERK
-// 20.0 s), and at 100x ERK is faster (10 windows: 1.1 s against 3.0 s). The crossover is near
-// 300x; below it the explicit method is cheaper and has no linear solver to tune.
+// tolerances, 10 windows of r limits, medians of 3; re-measured in session 21 after arkode-erk
+// stopped estimating the limit every window and began restarting on each one): arkode-erk
+// takes 0.73-0.79 steps and 0.6-0.8 ms per explicit limit whatever r; arkode-dirk 0.09 / 0.14
+// / 0.20 / 0.26 s per window at r = 30 / 100 / 300 / 1000 (growing like log r). Whole runs,
+// ERK against DIRK: 0.23 / 0.92 s at 30x, 0.66 / 1.40 s at 100x, 1.86 / 2.05 s at 300x, 5.98
+// / 2.60 s at 1000x, with the same L2 error against the Fourier series (0.028, 0.025, 0.006 K;
+// under 5e-5 K at 1000x). The crossover is near 350x; below it the explicit method is cheaper
+// and has no linear solver to tune. Re-run: `--set coupling.window=W --set time.end=10W --set
+// modules.thermal.integrator.type=T` on cases/stability/copper_slab.yaml, W = 7.27e-5 s x r.
 //
 // The choice is made once: switching integrators between windows would restart the step-size
 // history at every switch and make the run depend on where the ratio crossed the threshold.
