@@ -120,6 +120,7 @@ int main(int argc, char** argv) {
     }
     options.outDir = outDir;
     options.overwrite = overwrite;
+    options.caseFile = caseFile;
     options.showProgress = !quiet;
     const auto summary = sim.run(options);
     if (!quiet) std::cout << SectionTimer::table(summary["timing"]);

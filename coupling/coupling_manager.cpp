@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <ostream>
+#include <set>
 
 namespace tlsph {
 
@@ -45,8 +46,15 @@ CouplingManager::CouplingManager(const Input& raw, Scene& scene,
     in.fail("window", "nothing",
             "a window length > 0 (s): no stepped module (mechanics) runs, so the coupling "
             "window sets the thermal module's step");
-  for (const auto& e : in.sectionList("exchanges"))
+  std::set<std::string> types;
+  for (const auto& e : in.sectionList("exchanges")) {
+    // An exchange acts on every body it finds fields on: listed twice, it would apply twice
+    // (plastic heat put in twice, say).
+    if (!types.insert(e.typeName()).second)
+      e.fail("type", "'" + e.typeName() + "' a second time",
+             "each exchange once (it acts on every body)");
     exchanges_.push_back(ExchangeRegistry::instance().create(e, scene));
+  }
 }
 
 CouplingManager::~CouplingManager() = default;

@@ -33,7 +33,7 @@ Schema caseSchema() {
 
 Schema bodySchema() {
   Schema s("body", "A deformable body filled with particles.");
-  s.string("name", "name of the body (outputs, references from other sections)");
+  s.string("name", "name of the body (outputs, references from other sections)").name();
   s.string("material", "name of a material of the materials section");
   s.section("geometry", "shape filled with particles (type: box, cylinder, sphere, file)")
       .documentedBy("cylinder");
@@ -54,7 +54,7 @@ Schema bodySchema() {
 
 Schema particleSetSchema() {
   Schema s("set", "A named particle set: the particles whose reference position lies in a region.");
-  s.string("name", "name of the set");
+  s.string("name", "name of the set").name();
   s.section("region", "region (type: box, cylinder, sphere)").documentedBy("box");
   return s;
 }

@@ -1,8 +1,13 @@
 #include "framework/input.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
+#include <set>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 namespace tlsph {
 
@@ -49,6 +54,17 @@ const std::map<std::string, UnitConversion>& unitTable() {
   return table;
 }
 
+// Strings end up in summary.json, whose writer refuses what is not UTF-8 (after the whole run):
+// ask the writer itself, so that the two cannot disagree (overlong forms, surrogates).
+bool validUtf8(const std::string& s) {
+  try {
+    (void)nlohmann::json(s).dump();
+    return true;
+  } catch (const nlohmann::json::exception&) {
+    return false;
+  }
+}
+
 }  // namespace
 
 std::string yamlText(const YAML::Node& n) {
@@ -70,8 +86,13 @@ std::string ParamSpec::expected() const {
     case ParamType::Real: s = "a number"; break;
     case ParamType::Integer: s = "an integer"; break;
     case ParamType::Bool: s = "true or false"; break;
-    case ParamType::String: s = "a string"; break;
-    case ParamType::Vec3: s = "a vector of 3 numbers [x, y, z]"; break;
+    case ParamType::String:
+      s = identifier ? "a name without '/', '\\', ',', double quotes or control characters"
+                     : "a string";
+      break;
+    case ParamType::Vec3:
+      s = direction ? "a non-zero direction [x, y, z]" : "a vector of 3 numbers [x, y, z]";
+      break;
     case ParamType::RealList: s = "a list of numbers"; break;
     case ParamType::Section: s = "a section (key: value map)"; break;
     case ParamType::SectionList: s = "a list of sections"; break;
@@ -141,7 +162,8 @@ std::string Schema::describe() const {
     os << (p.required ? ", required" : "");
     if (p.defaultText) os << ", default " << *p.defaultText;
     os << ")\n        " << p.doc;
-    if (p.min || p.max || !p.choices.empty()) os << "\n        expected: " << p.expected();
+    if (p.min || p.max || !p.choices.empty() || p.direction || p.identifier)
+      os << "\n        expected: " << p.expected();
     if (!p.sectionSchema.empty()) os << "\n        see: tlsph help " << p.sectionSchema;
     os << "\n";
   }
@@ -195,7 +217,10 @@ void applyOverride(YAML::Node root, const std::string& assignment, InputSource& 
     } else {
       if (parent.IsDefined() && !parent.IsNull() && !parent.IsMap())
         throw InputError("--set " + assignment + ": '" + canonical + "' is not a section");
+      const YAML::Node& existing = parent;  // const: looking a key up must not create it
+      const bool created = !parent.IsMap() || !existing[p];
       canonical += (canonical.empty() ? "" : ".") + p;
+      if (created) src.created.insert(canonical);
       chain.push_back(parent[p]);
     }
   }
@@ -217,6 +242,9 @@ Input load(YAML::Node root, const std::string& name, const std::vector<std::stri
 
 Input Input::loadFile(const std::string& file, const std::vector<std::string>& overrides) {
   YAML::Node root;
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw InputError(file + ": found a directory, expected a case file (YAML)");
   try {
     root = YAML::LoadFile(file);
   } catch (const YAML::BadFile&) {
@@ -260,6 +288,26 @@ std::string Input::where(const std::string& key) const {
   return file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
 }
 
+std::string Input::whereKey(const YAML::Node& keyNode, const std::string& key) const {
+  const std::string full = keyPath(key);
+  if (source_) {
+    for (const auto& o : source_->overridden) {
+      // Inside a --set value (`--set 'output={framez: 1}'`): its marks are positions in the
+      // value's text, not in the file.
+      if (full == o || full.rfind(o + ".", 0) == 0 || full.rfind(o + "[", 0) == 0)
+        return source_->file + ": --set " + o;
+      // A key only --set created (a typo in the override's path, `--set tim.end=1`).
+      if (source_->created.count(full) &&
+          (o.rfind(full + ".", 0) == 0 || o.rfind(full + "[", 0) == 0))
+        return source_->file + ": --set " + o;
+    }
+  }
+  const YAML::Mark m = keyNode.Mark();
+  if (m.is_null()) return where(key);
+  return (source_ ? source_->file : std::string("<input>")) + ":" + std::to_string(m.line + 1) +
+         ":" + std::to_string(m.column + 1);
+}
+
 void Input::fail(const std::string& key, const std::string& found,
                  const std::string& expected) const {
   std::string k = keyPath(key);
@@ -301,14 +349,23 @@ Input Input::validated(const Schema& schema) const {
   checked.schema_ = std::make_shared<Schema>(schema);
   if (node_ && !node_.IsNull() && !node_.IsMap())
     fail("", yamlText(node_), "a section with the keys of '" + schema.name() + "'");
-  // Unknown keys.
+  // Unknown and repeated keys, reported at the key itself (a block value starts a line below).
+  // yaml-cpp keeps both entries of a repeated key and reads the first: refuse it rather than
+  // let one of two values go unnoticed.
   if (node_.IsMap()) {
+    std::set<std::string> seen;
     for (const auto& kv : node_) {
+      if (!kv.first.IsScalar())
+        throw InputError(whereKey(kv.first, "") + ": " + (path_.empty() ? "case" : path_) +
+                         ": found the key " + yamlText(kv.first) + ", expected a key name");
       std::string k = kv.first.as<std::string>();
+      if (!seen.insert(k).second)
+        throw InputError(whereKey(kv.first, k) + ": " + keyPath(k) + ": found the key '" + k +
+                         "' a second time in this section, expected each key once");
       if (!schema.find(k)) {
         std::string known;
         for (const auto& p : schema.params()) known += (known.empty() ? "" : ", ") + p.key;
-        throw InputError(where(k) + ": " + keyPath(k) + ": unknown key '" + k +
+        throw InputError(whereKey(kv.first, k) + ": " + keyPath(k) + ": unknown key '" + k +
                          "' in a '" + schema.name() + "' section, expected one of: " + known +
                          " (see tlsph help " + schema.name() + ")");
       }
@@ -317,11 +374,14 @@ Input Input::validated(const Schema& schema) const {
   // Missing keys and value checks (types, ranges, choices).
   for (const auto& p : schema.params()) {
     if (!has(p.key)) {
-      if (p.required)
-        throw InputError(where() + ": " + (path_.empty() ? std::string("case") : path_) +
-                         ": missing required key '" + p.key + "' (" + p.doc + "), expected " +
-                         p.expected());
-      continue;
+      if (!p.required) continue;
+      // Written with an empty value (`density:`, `density: ~`, `--set time.end=`): say so, at
+      // that value, rather than call the key missing.
+      if (node_.IsMap() && node_[p.key])
+        fail(p.key, "an empty value", p.expected() + " (" + p.doc + ")");
+      throw InputError(where() + ": " + (path_.empty() ? std::string("case") : path_) +
+                       ": missing required key '" + p.key + "' (" + p.doc + "), expected " +
+                       p.expected());
     }
     switch (p.type) {
       case ParamType::Real: checked.real(p.key); break;
@@ -406,6 +466,15 @@ std::string Input::string(const std::string& key) const {
   YAML::Node v = valueNode(key);
   if (!v.IsScalar()) fail(key, yamlText(v), s.expected());
   std::string x = v.as<std::string>();
+  if (!validUtf8(x)) fail(key, "text that is not valid UTF-8", "UTF-8 text");
+  if (s.identifier) {
+    const bool bad = x.empty() || x == "." || x == ".." ||
+                     std::any_of(x.begin(), x.end(), [](char c) {
+                       return c == '/' || c == '\\' || c == ',' || c == '"' ||
+                              static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+                     });
+    if (bad) fail(key, "'" + x + "'", s.expected());
+  }
   if (!s.choices.empty() && std::find(s.choices.begin(), s.choices.end(), x) == s.choices.end())
     fail(key, "'" + x + "'", s.expected());
   return x;
@@ -419,6 +488,7 @@ Vec3 Input::vec3(const std::string& key) const {
   component.type = ParamType::Real;
   Vec3 x;
   for (int i = 0; i < 3; ++i) x[i] = number(v[i], component, key);
+  if (s.direction && x.norm() == 0.0) fail(key, yamlText(v), s.expected());
   return x;
 }
 

@@ -35,6 +35,8 @@ struct ParamSpec {
   bool minOpen = false, maxOpen = false;  // open bounds: value must be strictly inside
   std::vector<std::string> choices;       // for strings
   std::string sectionSchema;              // for sections: the help entry that documents it
+  bool direction = false;                 // for vectors: must not be [0, 0, 0]
+  bool identifier = false;                // for strings: a name used in file and column names
 
   // Builder methods, chained after Schema::add...
   ParamSpec& defaultValue(const std::string& yamlText) {
@@ -63,6 +65,17 @@ struct ParamSpec {
   ParamSpec& atMost(Real v, bool open = false) {
     max = v;
     maxOpen = open;
+    return *this;
+  }
+  // A vector that gives a direction (an axis, a normal), normalised where it is used.
+  ParamSpec& nonZero() {
+    direction = true;
+    return *this;
+  }
+  // A name that outputs use in file names (frames, checkpoint groups) and history.csv columns:
+  // not empty, no '/', '\\', ',', double quote or control character, not "." or "..".
+  ParamSpec& name() {
+    identifier = true;
     return *this;
   }
   ParamSpec& oneOf(std::vector<std::string> c) {
@@ -105,6 +118,7 @@ class Schema {
 struct InputSource {
   std::string file;
   std::set<std::string> overridden;  // paths set by --set (their marks are not file positions)
+  std::set<std::string> created;     // map keys that only --set put there (a mistyped path)
 };
 
 // A section of the case file. Created raw (unchecked) from a YAML node; `validated(schema)`
@@ -137,6 +151,9 @@ class Input {
   std::string keyPath(const std::string& key) const;
   // "file:line:col" of key (or of this section if key is empty or absent).
   std::string where(const std::string& key = "") const;
+  // "file:line:col" of a map key node itself (where() gives its value's), or the --set that
+  // created it.
+  std::string whereKey(const YAML::Node& keyNode, const std::string& key) const;
   [[noreturn]] void fail(const std::string& key, const std::string& found,
                          const std::string& expected) const;
   const YAML::Node& node() const { return node_; }

@@ -17,6 +17,7 @@
 #include "framework/case_schema.hpp"
 #include "framework/morton_order.hpp"
 #include "framework/output/checkpoint.hpp"
+#include "framework/output/output_folder.hpp"
 #include "framework/output/output_manager.hpp"
 
 namespace tlsph {
@@ -129,6 +130,11 @@ void Simulation::buildMaterialsAndBodies(const Input& root) {
     body->initialVelocity = b.vec3("initial_velocity");
     for (const auto& rawSet : b.sectionList("sets")) {
       const Input s = rawSet.validated(particleSetSchema());
+      if (s.string("name") == "all")
+        s.fail("name", "'all'", "another name ('all' is every particle of the body, built in)");
+      if (body->hasSet(s.string("name")))
+        s.fail("name", "'" + s.string("name") + "' again",
+               "a set name unique in body '" + name + "'");
       auto region = GeometryRegistry::instance().create(s.section("region"));
       std::vector<Index> members;
       for (Index i = 0; i < static_cast<Index>(body->size()); ++i)
@@ -219,6 +225,11 @@ nlohmann::json Simulation::baseSummary() const {
   return s;
 }
 
+bool Simulation::finished() const {
+  return !(scene_.time < endTime_ - 1e-12 * (endTime_ - startTime_)) ||
+         (maxSteps_ != 0 && scene_.step >= maxSteps_);
+}
+
 void Simulation::step(Real dt, bool last) {
   coupling_->advance(scene_, dt, last);
   scene_.time += dt;
@@ -227,20 +238,13 @@ void Simulation::step(Real dt, bool last) {
 }
 
 nlohmann::json Simulation::run(const RunOptions& options) {
-  namespace fs = std::filesystem;
-  const fs::path dir(options.outDir);
   const bool restart = !options.restartFrom.empty();
   if (restart) {
-    if (!fs::is_regular_file(options.restartFrom))
+    if (!std::filesystem::is_regular_file(options.restartFrom))
       throw InputError("--restart: no checkpoint file '" + options.restartFrom + "'");
-  } else if (fs::exists(dir) && !fs::is_empty(dir)) {
-    if (!options.overwrite)
-      throw InputError("output folder '" + options.outDir +
-                       "' exists and is not empty: choose another with -o, replace it with "
-                       "--overwrite, or continue it with --restart");
-    fs::remove_all(dir);
+  } else {
+    prepareOutputFolder(options.outDir, options.overwrite, options.caseFile);
   }
-  fs::create_directories(dir);
   OutputManager out(output_, options.outDir);
 
   // Restart: the scene, then every module's state, then the outputs, from the checkpoint.
@@ -248,6 +252,14 @@ nlohmann::json Simulation::run(const RunOptions& options) {
   std::vector<Real> restarts;    // the steps the run was restarted from
   if (restart) {
     ModuleState state = readCheckpoint(options.restartFrom, scene_);
+    if (finished()) {
+      std::ostringstream os;
+      os << "--restart " << options.restartFrom << ": found a checkpoint at t = " << scene_.time
+         << " s, step " << scene_.step << ", where the run is finished (time.end = " << endTime_
+         << " s, time.max_steps = " << maxSteps_
+         << "); expected a later end (--set time.end=...) or more steps to continue to";
+      throw InputError(os.str());
+    }
     static const ModuleArrays none;
     auto of = [&](const std::string& owner) -> const ModuleArrays& {
       auto it = state.find(owner);
@@ -353,8 +365,7 @@ nlohmann::json Simulation::run(const RunOptions& options) {
   const Real minStep = 1e-12 * duration;
   try {
     if (!restart) output(true);  // a restart's step is on disk already
-    while (scene_.time < endTime_ - 1e-12 * duration &&
-           (maxSteps_ == 0 || scene_.step < maxSteps_)) {
+    while (!finished()) {
       Real dt = coupling_->proposeStep(scene_);
       if (!(dt > minStep) || !std::isfinite(dt)) {
         std::ostringstream os;

@@ -21,7 +21,8 @@ class OutputManager;
 
 struct RunOptions {
   std::string outDir = "out";
-  bool overwrite = false;       // replace an existing output folder
+  bool overwrite = false;       // replace an existing output folder (only one tlsph wrote)
+  std::string caseFile;         // the case being run: an output folder holding it is refused
   bool showProgress = true;     // progress lines (only on a terminal)
   // Continue the run from this checkpoint.h5 (written by a run of the same case) instead of
   // starting at t = start: fields, tools, time, step and every module's state are restored, and
@@ -51,6 +52,8 @@ class Simulation {
   // last step of the run when `last`), the clock moves, the modules check their state (throws
   // InstabilityError). The step proposed for it is coupling().proposeStep(scene()).
   void step(Real dt, bool last);
+  // The run has reached time.end (to 1e-12 of its duration) or time.max_steps.
+  bool finished() const;
 
   Scene& scene() { return scene_; }
   const std::vector<std::unique_ptr<Module>>& modules() const { return modules_; }

@@ -104,6 +104,13 @@ std::string runStudy(const std::string& studyFile, const std::string& only) {
     for (const auto& rawSetting : f.sectionList("settings")) {
       const Input s = rawSetting.validated(settingSchema());
       Setting st{f.string("name"), s.string("label"), split(s.string("set"), ' ')};
+      // "<family>_<label>" names the run's folder under runs/: it must stay there.
+      auto inRunsFolder = [](const Input& in, const char* key, const std::string& text) {
+        if (text.find_first_of("/\\") != std::string::npos || text == "." || text == "..")
+          in.fail(key, "'" + text + "'", "text without '/' or '\\' (it names a run folder)");
+      };
+      inRunsFolder(f, "name", st.family);
+      inRunsFolder(s, "label", st.label);
       Simulation check(Input::loadFile(casePath.string(), st.overrides));
       settings.push_back(std::move(st));
     }
@@ -121,6 +128,7 @@ std::string runStudy(const std::string& studyFile, const std::string& only) {
     RunOptions opt;
     opt.outDir = (outDir / "runs" / (st.family + "_" + st.label)).string();
     opt.overwrite = true;
+    opt.caseFile = casePath.string();
     opt.showProgress = false;
     const nlohmann::json summary = sim.run(opt);
     if (!study.boolean("keep_frames")) fs::remove_all(fs::path(opt.outDir) / "frames");

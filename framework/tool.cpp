@@ -4,7 +4,7 @@ namespace tlsph {
 
 Schema Tool::baseSchema(const std::string& name, const std::string& doc) {
   Schema s(name, doc);
-  s.string("name", "name of the tool, used in history.csv columns");
+  s.string("name", "name of the tool, used in history.csv columns").name();
   s.vec3("velocity", "m/s", "prescribed constant velocity of the tool").defaultValue("[0, 0, 0]");
   s.real("temperature", "K", "tool temperature, for contact conductance").defaultValue(293.15)
       .positive();

@@ -13,16 +13,16 @@ class CylinderGeometry : public Geometry {
   static Schema schema() {
     Schema s("cylinder", "Solid circular cylinder from its base centre along an axis.");
     s.vec3("base", "m", "centre of the base face").defaultValue("[0, 0, 0]");
-    s.vec3("axis", "1", "direction of the axis (normalised here)").defaultValue("[0, 0, 1]");
+    s.vec3("axis", "1", "direction of the axis (normalised here)")
+        .defaultValue("[0, 0, 1]")
+        .nonZero();
     s.real("radius", "m", "radius").positive();
     s.real("length", "m", "length along the axis").positive();
     return s;
   }
   explicit CylinderGeometry(const Input& in)
       : base_(in.vec3("base")), frame_(in.vec3("axis")), radius_(in.real("radius")),
-        length_(in.real("length")) {
-    if (in.vec3("axis").norm() == 0.0) in.fail("axis", "[0, 0, 0]", "a non-zero direction");
-  }
+        length_(in.real("length")) {}
 
   // Axial layers: round(L/dr), so both end faces are exact. In each layer a square lattice of
   // spacing dr centred on the axis, keeping centres inside the radius. Volumes are scaled so that

@@ -10,7 +10,7 @@ class CylinderTool : public Tool {
   static Schema schema() {
     Schema s = baseSchema("cylinder-tool", "Rigid finite cylinder.");
     s.vec3("base", "m", "centre of the base face at t = 0");
-    s.vec3("axis", "1", "axis direction").defaultValue("[0, 0, 1]");
+    s.vec3("axis", "1", "axis direction").defaultValue("[0, 0, 1]").nonZero();
     s.real("radius", "m", "radius").positive();
     s.real("length", "m", "length along the axis").positive();
     return s;

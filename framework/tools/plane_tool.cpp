@@ -10,11 +10,10 @@ class PlaneTool : public Tool {
   static Schema schema() {
     Schema s = baseSchema("plane", "Infinite rigid plane; the tool is the half-space behind it.");
     s.vec3("point", "m", "a point of the plane at t = 0");
-    s.vec3("normal", "1", "normal pointing out of the tool, towards the bodies");
+    s.vec3("normal", "1", "normal pointing out of the tool, towards the bodies").nonZero();
     return s;
   }
   explicit PlaneTool(const Input& in) : Tool(in), point_(in.vec3("point")), n_(in.vec3("normal")) {
-    if (n_.norm() == 0.0) in.fail("normal", "[0, 0, 0]", "a non-zero direction");
     n_.normalize();
   }
   Real signedDistance(const Vec3& p, Vec3& normal) const override {

@@ -60,7 +60,8 @@ class ForgingMetric : public Metric {
     s.string("top_condition", "name of the top die's velocity boundary condition");
     s.string("bottom_condition", "name of the bottom die's velocity boundary condition");
     s.vec3("axis", "1", "compression axis, from the bottom die to the top die")
-        .defaultValue("[0, 0, 1]");
+        .defaultValue("[0, 0, 1]")
+        .nonZero();
     s.vec3("centre", "m", "reference position of the centre probe");
     s.real("initial_height", "m", "initial height H0 of the specimen").positive();
     s.real("initial_diameter", "m", "initial diameter D0 (V0 = pi D0^2 H0 / 4)").positive();
@@ -83,7 +84,6 @@ class ForgingMetric : public Metric {
         referenceForce_(besideCase(in, in.string("reference_force"))),
         referenceCentre_(besideCase(in, in.string("reference_centre"))),
         compareTemperature_(in.boolean("compare_temperature")) {
-    if (in.vec3("axis").norm() == 0.0) in.fail("axis", "[0, 0, 0]", "a non-zero direction");
     const Body& body = const_cast<Scene&>(scene).body(bodyName_, in, "body");
     top_ = body.set(in.string("top_set"), in, "top_set");
     bottom_ = body.set(in.string("bottom_set"), in, "bottom_set");

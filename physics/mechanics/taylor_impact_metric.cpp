@@ -39,7 +39,9 @@ class TaylorImpactMetric : public Metric {
              "Final dimensions of a Taylor impact rod measured from the particles (see extent) "
              "and their error against the experiment (paper eq. 73).");
     s.string("body", "the rod");
-    s.vec3("axis", "1", "rod axis from the impact face towards the rear").defaultValue("[0, 0, 1]");
+    s.vec3("axis", "1", "rod axis from the impact face towards the rear")
+        .defaultValue("[0, 0, 1]")
+        .nonZero();
     s.real("initial_length", "m", "initial length L0 of the rod").positive();
     s.real("fraction", "1", "W is measured at this fraction of L0 from the impact face")
         .defaultValue(0.2).positive().atMost(1.0);

@@ -1,6 +1,7 @@
 #include "physics/mechanics/velocity_bc.hpp"
 
 #include <algorithm>
+#include <sstream>
 
 #include "framework/registry.hpp"
 
@@ -20,7 +21,8 @@ Schema VelocityConstraints::schema() {
   s.string("name",
            "name of the entry in history.csv (<name>_reaction_force_x/y/z); default "
            "<body>_<set>")
-      .optional();
+      .optional()
+      .name();
   s.string("body", "name of the body");
   s.string("set", "particle set of the body (see the body's sets; 'all' is every particle)")
       .defaultValue("all");
@@ -57,8 +59,9 @@ void VelocityConstraints::add(const Body& body, const Input& e) {
     e.fail("", forms == 0 ? "no prescribed component" : "more than one of vx/vy/vz, velocity, fixed",
            "exactly one of: some of vx, vy, vz; velocity: [x, y, z]; fixed: true");
   const std::string name = e.has("name") ? e.string("name") : body.name() + "_" + e.string("set");
+  const char* nameKey = e.has("name") ? "name" : "set";  // where the entry's name comes from
   if (std::find(names_.begin(), names_.end(), name) != names_.end())
-    e.fail(e.has("name") ? "name" : "set", "'" + name + "' again",
+    e.fail(nameKey, "'" + name + "' again",
            "a unique name per boundary condition of a body (give the entry a name)");
   const int id = static_cast<int>(names_.size());
   if (owner_.size() != mask_.size()) owner_.assign(mask_.size(), {-1, -1, -1});
@@ -67,8 +70,19 @@ void VelocityConstraints::add(const Body& body, const Input& e) {
     mask_[i] |= mask;
     for (int c = 0; c < 3; ++c)
       if (mask & (1u << c)) {
+        // Overlapping sets may prescribe the same component only with the same value: two
+        // values would leave one entry silently ignored (and its reaction force zero).
+        const int before = owner_[i][c];
+        if (before >= 0 && value_[i][c] != value[c]) {
+          std::ostringstream os;
+          os << "'" << name << "' prescribing v" << "xyz"[c] << " = " << value[c]
+             << " m/s at particle " << i << " of body '" << body.name() << "', where '"
+             << names_[before] << "' prescribes " << value_[i][c] << " m/s";
+          e.fail(nameKey, os.str(), "boundary conditions that agree where their sets overlap");
+        }
         value_[i][c] = value[c];
-        owner_[i][c] = id;  // the later entry owns the component: its value is imposed
+        // The later entry takes the component's reaction force (the values agree).
+        owner_[i][c] = id;
       }
   }
   names_.push_back(name);

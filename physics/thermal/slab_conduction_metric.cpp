@@ -22,7 +22,7 @@ class SlabConductionMetric : public Metric {
              "faces held at face_temperature from a uniform initial_temperature (sides "
              "adiabatic, constant properties).");
     s.string("body", "the slab");
-    s.vec3("axis", "1", "slab normal").defaultValue("[1, 0, 0]");
+    s.vec3("axis", "1", "slab normal").defaultValue("[1, 0, 0]").nonZero();
     s.real("face", "m", "position of the first face along the axis").defaultValue(0.0);
     s.real("thickness", "m", "distance L between the faces").positive();
     s.real("face_temperature", "K", "temperature T0 held at both faces").positive();

@@ -93,7 +93,7 @@ ThermalMaterial ThermalMaterial::of(const Body& body, const std::string& who) {
     throw SetupError("'" + who + "' needs the thermal properties of body '" + body.name() +
                      "', but its material (" + material.where() +
                      ") has no `thermal:` section. Add one (see tlsph help thermal-material) "
-                     "or leave the body out of the thermal module's `bodies` list.");
+                     "or take '" + who + "' out of the case.");
   return ThermalMaterial(material.section("thermal").validated(schema()));
 }
 

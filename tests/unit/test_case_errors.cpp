@@ -204,3 +204,161 @@ TEST(CaseErrors, MissingCaseFile) {
   const std::string cmd = std::string(TLSPH_BINARY) + " run /nonexistent/case.yaml -q 2>/dev/null";
   EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2);
 }
+
+// ---- found by an audit of 190 bad inputs (session 21) ------------------------------------------
+
+// A mechanics case (the placeholder module replaced) for the checks that run at module set-up.
+std::string mechanicsCase(const std::string& extraBody = "", const std::string& mechanics = "{}") {
+  std::string c = validCase("7800\n    elastic: {youngs_modulus: 200.0e+9, poisson_ratio: 0.3}",
+                            extraBody);
+  c.replace(c.find("not-a-module-yet: {}"), 20, "mechanics: " + mechanics);
+  return c;
+}
+
+TEST(CaseErrors, RepeatedKeyIsRefusedAtItsSecondLine) {
+  // yaml-cpp keeps both and reads the first: the second value would be ignored silently.
+  auto r = runCase("repeated_key", validCase("7800", "    spacing: 1.0e-3\n"));
+  expectError(r, {"repeated_key.yaml:9:5", "bodies[0].spacing", "a second time"});
+}
+
+TEST(CaseErrors, UnknownKeyWithABlockValueIsReportedAtTheKey) {
+  auto r = runCase("unknown_block", validCase("7800", "    sets_typo:\n      - {name: a}\n"));
+  expectError(r, {"unknown_block.yaml:9:5", "bodies[0].sets_typo", "unknown key"});
+}
+
+TEST(CaseErrors, EmptyRequiredValueIsCalledEmptyNotMissing) {
+  auto r = runCase("empty_value", validCase("~"));
+  expectError(r, {"empty_value.yaml:3:14", "materials[0].density", "found an empty value",
+                  "expected a number > 0"});
+}
+
+TEST(CaseErrors, OverrideWithAMistypedPathNamesTheOverride) {
+  auto r = runCase("override_typo", validCase(), "--set tim.end=1");
+  expectError(r, {"--set tim.end", "unknown key 'tim'"});
+}
+
+TEST(CaseErrors, CaseFileThatIsADirectory) {
+  const fs::path dir = scratch() / "a_directory.yaml";
+  fs::create_directories(dir);
+  const fs::path err = scratch() / "a_directory.err";
+  const std::string cmd = std::string(TLSPH_BINARY) + " run " + dir.string() + " -o " +
+                          (scratch() / "a_directory_out").string() + " -q 2> " + err.string();
+  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2);
+  std::stringstream ss;
+  ss << std::ifstream(err).rdbuf();
+  EXPECT_NE(ss.str().find("found a directory, expected a case file"), std::string::npos)
+      << ss.str();
+}
+
+TEST(CaseErrors, NamesThatWouldEscapeOrBreakOutputsAreRefused) {
+  // Body names become frame file names, tool and boundary-condition names history columns.
+  std::string c = validCase();
+  c.replace(c.find("name: block"), 11, "name: ../../escaped");
+  expectError(runCase("name_slash", c), {"name_slash.yaml:5:", "bodies[0].name",
+                                         "found '../../escaped'", "a name without '/'"});
+  c = mechanicsCase("    sets:\n      - {name: top, region: {type: box, min: [-1, -1, 1.5e-3], "
+                    "max: [1, 1, 1]}}\n",
+                    "{boundary_conditions: [{name: 'top,die', body: block, set: top, vz: -1}]}");
+  expectError(runCase("name_comma", c),
+              {"name_comma.yaml:", "boundary_conditions[0].name", "found 'top,die'"});
+  c = validCase();
+  c.replace(c.find("name: block"), 11, "name: ''");
+  expectError(runCase("name_empty", c), {"name_empty.yaml:5:", "bodies[0].name", "found ''"});
+}
+
+TEST(CaseErrors, RepeatedSetName) {
+  auto r = runCase("repeated_set", validCase("7800",
+      "    sets:\n      - {name: s, region: {type: box, min: [-1, -1, -1], max: [1, 1, 1.0e-3]}}\n"
+      "      - {name: s, region: {type: box, min: [-1, -1, 1.0e-3], max: [1, 1, 1]}}\n"));
+  expectError(r, {"repeated_set.yaml:11:", "bodies[0].sets[1].name", "found 's' again"});
+}
+
+TEST(CaseErrors, ZeroDirectionOfAMetricAxis) {
+  std::string c = mechanicsCase();
+  c += "metrics:\n  - {type: taylor-impact, body: block, initial_length: 2.0e-3, "
+       "axis: [0, 0, 0]}\n";
+  expectError(runCase("zero_axis", c),
+              {"zero_axis.yaml:", "metrics[0].axis", "a non-zero direction"});
+}
+
+TEST(CaseErrors, ConflictingVelocityConditionsOnOverlappingSets) {
+  // Two entries prescribing vz on the same particles with different values: the later one
+  // used to win silently, and the earlier one's reaction force read zero.
+  const std::string sets = "    sets:\n      - {name: top, region: "
+                           "{type: box, min: [-1, -1, 1.5e-3], max: [1, 1, 1]}}\n";
+  auto r = runCase("bc_conflict", mechanicsCase(sets,
+      "{boundary_conditions: [{name: die, body: block, set: top, vz: -1}, "
+      "{name: held, body: block, set: top, fixed: true}]}"));
+  expectError(r, {"bc_conflict.yaml:", "boundary_conditions[1].name", "'held' prescribing vz = 0",
+                  "where 'die' prescribes -1 m/s", "agree where their sets overlap"});
+  // Agreeing values on the overlap are fine (a corner in two sets, say).
+  auto ok = runCase("bc_agree", mechanicsCase(sets,
+      "{boundary_conditions: [{name: die, body: block, set: top, vz: -1}, "
+      "{name: also, body: block, set: all, vz: -1}]}"));
+  EXPECT_EQ(ok.exitCode, 0) << ok.err;
+}
+
+TEST(CaseErrors, RepeatedExchange) {
+  std::string c = mechanicsCase();
+  c.replace(c.find("time:"), 5,
+            "coupling: {exchanges: [{type: plastic-heating}, {type: plastic-heating}]}\ntime:");
+  expectError(runCase("repeated_exchange", c),
+              {"repeated_exchange.yaml:", "coupling.exchanges[1].type",
+               "found 'plastic-heating' a second time", "each exchange once"});
+}
+
+TEST(CaseErrors, TextThatIsNotUtf8) {
+  // summary.json takes the title; its writer refused the bytes only after the whole run. An
+  // overlong form of '/' (C0 AF) too, which a check of the byte pattern alone lets through.
+  auto r = runCase("bad_utf8", "title: \"rod \xff\xfe\"\n" + validCase());
+  expectError(r, {"bad_utf8.yaml:1:", "title", "not valid UTF-8"});
+  r = runCase("overlong_utf8", "title: \"rod \xc0\xaf\"\n" + validCase());
+  expectError(r, {"overlong_utf8.yaml:1:", "title", "not valid UTF-8"});
+}
+
+TEST(CaseErrors, UnknownKeyInsideASetValueNamesTheSet) {
+  auto r = runCase("override_map", mechanicsCase(), "--set 'output={frames: false, framez: 1}'");
+  expectError(r, {"--set output", "output.framez", "unknown key 'framez'"});
+}
+
+TEST(CaseErrors, ConflictingTemperatureConditionsOnOverlappingSets) {
+  const std::string c =
+      "materials:\n"
+      "  - {name: copper, density: 8960, thermal: {conductivity: 401.0, specific_heat: 385.0}}\n"
+      "bodies:\n"
+      "  - name: slab\n"
+      "    material: copper\n"
+      "    geometry: {type: box, min: [0, 0, 0], max: [2.0e-3, 2.0e-3, 2.0e-3]}\n"
+      "    spacing: 0.5e-3\n"
+      "    sets:\n"
+      "      - {name: left, region: {type: box, min: [-1, -1, -1], max: [0.5e-3, 1, 1]}}\n"
+      "modules:\n"
+      "  thermal:\n"
+      "    boundary_conditions:\n"
+      "      - {type: temperature, set: left, value: 300.0}\n"
+      "      - {type: temperature, set: all, value: 400.0}\n"
+      "coupling: {window: 1.0e-3}\n"
+      "time: {end: 1.0e-3}\n";
+  expectError(runCase("thermal_bc_conflict", c),
+              {"thermal_bc_conflict.yaml:14:", "boundary_conditions[1].value",
+               "found 400 K at particle", "the temperature condition on set 'left' holds at 300 K",
+               "agree where their sets overlap"});
+}
+
+TEST(CaseErrors, RestartOfAFinishedRun) {
+  // The run is at time.end already: a restart would do nothing but rewrite summary.json.
+  const fs::path dir = scratch();
+  const fs::path out = dir / "finished_out";
+  fs::remove_all(out);
+  std::ofstream(dir / "finished.yaml") << mechanicsCase();
+  const std::string run = std::string(TLSPH_BINARY) + " run " + (dir / "finished.yaml").string();
+  ASSERT_EQ(WEXITSTATUS(std::system((run + " -o " + out.string() + " -q > /dev/null").c_str())), 0);
+  ASSERT_TRUE(fs::exists(out / "checkpoint.h5"));
+  const fs::path err = dir / "finished.err";
+  const std::string again = run + " --restart " + (out / "checkpoint.h5").string() + " -q 2> " +
+                            err.string() + " > /dev/null";
+  EXPECT_EQ(WEXITSTATUS(std::system(again.c_str())), 2);
+  std::stringstream ss;
+  ss << std::ifstream(err).rdbuf();
+  EXPECT_NE(ss.str().find("where the run is finished"), std::string::npos) << ss.str();
+}

@@ -1,5 +1,5 @@
 # Error against run time of the Taylor impact over resolution (about 1k to 70k particles).
-# Regenerate (about 15 min on one thread): OMP_NUM_THREADS=1 ./build/tlsph study cases/taylor_impact/studies/resolution.yaml
+# Regenerate (about 4 min on one thread): OMP_NUM_THREADS=1 ./build/tlsph study cases/taylor_impact/studies/resolution.yaml
 # H, D, W: the case's surface measure; taylor.section.*: the former section measure, same states.
 case: ../taylor_impact.yaml
 output: resolution

@@ -1,5 +1,5 @@
 # Two spacings between the resolution study's 0.51 and 0.25 mm, to see how D approaches its limit.
-# Regenerate (about 10 min on one thread):
+# Regenerate (about 3 min on one thread):
 #   OMP_NUM_THREADS=1 ./build/tlsph study cases/taylor_impact/studies/resolution_intermediate.yaml
 case: ../taylor_impact.yaml
 output: resolution_intermediate

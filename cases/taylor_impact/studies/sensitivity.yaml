@@ -5,7 +5,7 @@
 # every setting pins modules.mechanics.hourglass_coefficient=10 unless it sets it, so this file
 # reproduces study.csv. "default" is that baseline. H, D, W are the surface measure (the case's
 # metric); taylor.section.* is the former section measure of the same final state.
-# Regenerate (about 15 min on one thread):
+# Regenerate (about 5 min on one thread):
 #   OMP_NUM_THREADS=1 ./build/tlsph study cases/taylor_impact/studies/sensitivity.yaml
 # One family only: add --family NAME (see ./build/tlsph help study).
 case: ../taylor_impact.yaml
