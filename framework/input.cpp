@@ -215,6 +215,11 @@ void applyOverride(YAML::Node root, const std::string& assignment, InputSource& 
       canonical += "[" + p + "]";
       chain.push_back(parent[std::stoul(p)]);
     } else {
+      if (parent.IsSequence())
+        throw InputError("--set " + assignment + ": '" + canonical + "' is a list, found '" + p +
+                         "', expected " +
+                         (parent.size() ? "an index from 0 to " + std::to_string(parent.size() - 1)
+                                        : std::string("nothing (the list is empty)")));
       if (parent.IsDefined() && !parent.IsNull() && !parent.IsMap())
         throw InputError("--set " + assignment + ": '" + canonical + "' is not a section");
       const YAML::Node& existing = parent;  // const: looking a key up must not create it
@@ -246,7 +251,12 @@ Input Input::loadFile(const std::string& file, const std::vector<std::string>& o
   if (std::filesystem::is_directory(file, ec))
     throw InputError(file + ": found a directory, expected a case file (YAML)");
   try {
-    root = YAML::LoadFile(file);
+    // A second document ('---') would be ignored by LoadFile: refuse it.
+    const std::vector<YAML::Node> documents = YAML::LoadAllFromFile(file);
+    if (documents.size() > 1)
+      throw InputError(file + ":" + std::to_string(documents[1].Mark().line + 1) +
+                       ": found a second YAML document ('---'), expected one case per file");
+    if (!documents.empty()) root = documents[0];
   } catch (const YAML::BadFile&) {
     throw InputError(file + ": cannot open the case file");
   } catch (const YAML::ParserException& e) {

@@ -65,8 +65,21 @@ Simulation::Simulation(const Input& root) {
   for (auto& m : modules_) m->initialize(scene_);
   coupling_->initialize(scene_);
 
-  for (const auto& m : case_.sectionList("metrics"))
-    metrics_.push_back(MetricRegistry::instance().create(m, scene_));
+  const std::vector<Input> rawMetrics = case_.sectionList("metrics");
+  for (const auto& m : rawMetrics) metrics_.push_back(MetricRegistry::instance().create(m, scene_));
+  // A metric that reads other history columns (the forging metric reads the dies' reaction
+  // forces) would find one missing only at the first history row, after the first frame is
+  // written: record one row of the initial state now, and drop it.
+  HistoryRow probe;
+  for (const auto& m : modules_) m->recordHistory(scene_, probe);
+  coupling_->recordHistory(scene_, probe);
+  for (std::size_t i = 0; i < metrics_.size(); ++i) {
+    try {
+      metrics_[i]->recordHistory(scene_, probe);
+    } catch (const SetupError& e) {
+      throw InputError(rawMetrics[i].where() + ": " + rawMetrics[i].path() + ": " + e.what());
+    }
+  }
 
   const Input time = case_.section("time").validated(timeSchema());
   startTime_ = time.real("start");

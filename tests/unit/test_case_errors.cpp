@@ -362,3 +362,15 @@ TEST(CaseErrors, RestartOfAFinishedRun) {
   ss << std::ifstream(err).rdbuf();
   EXPECT_NE(ss.str().find("where the run is finished"), std::string::npos) << ss.str();
 }
+
+TEST(CaseErrors, SecondYamlDocumentIsRefused) {
+  // yaml-cpp's LoadFile reads the first document only: the rest would be ignored.
+  auto r = runCase("two_documents", validCase() + "---\nfoo: 1\n");
+  expectError(r, {"two_documents.yaml:", "a second YAML document", "one case per file"});
+}
+
+TEST(CaseErrors, OverrideIndexThatIsNotANumber) {
+  auto r = runCase("override_name_index", validCase(), "--set bodies[x].spacing=1");
+  expectError(r, {"--set bodies[x].spacing=1", "'bodies' is a list, found 'x'",
+                  "an index from 0 to 0"});
+}

@@ -52,6 +52,13 @@ void expectRejected(const std::string& name, const std::string& line, const std:
   for (const auto& p : parts) EXPECT_NE(ss.str().find(p), std::string::npos) << p << " in: " << ss.str();
 }
 
+// Requirement: a die condition that is not a velocity boundary condition is found at set-up,
+// before the first frame is written (it used to be found at the first history row).
+TEST(ForgingMetricInput, UnknownDieConditionIsFoundBeforeAnythingIsWritten) {
+  expectRejected("unknown_condition", "    top_condition: top_die", "    top_condition: nodie",
+                 {"unknown_condition.yaml:", "metrics[0]", "'nodie_reaction_force_x'"});
+}
+
 // Requirement: a particle set the body does not have is named with its key and position.
 TEST(ForgingMetricInput, UnknownSetIsNamed) {
   expectRejected("unknown_set", "    top_set: top", "    top_set: tpo",
