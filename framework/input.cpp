@@ -65,6 +65,17 @@ bool validUtf8(const std::string& s) {
   }
 }
 
+// Whether `path` is `prefix` or a key below it ("a.b" and "a.b[0]" are below "a").
+bool below(const std::string& path, const std::string& prefix) {
+  return path == prefix || path.rfind(prefix + ".", 0) == 0 || path.rfind(prefix + "[", 0) == 0;
+}
+
+// "file:line:col" of a mark, or the file alone for a node without one.
+std::string position(const std::string& file, const YAML::Mark& m) {
+  if (m.is_null()) return file;
+  return file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+}
+
 }  // namespace
 
 std::string yamlText(const YAML::Node& n) {
@@ -284,38 +295,26 @@ std::string Input::keyPath(const std::string& key) const {
 }
 
 std::string Input::where(const std::string& key) const {
-  std::string full = keyPath(key);
+  const std::string full = keyPath(key);
   if (source_) {
     for (const auto& o : source_->overridden)
-      if (full == o || full.rfind(o + ".", 0) == 0 || full.rfind(o + "[", 0) == 0)
-        return source_->file + ": --set " + o;
+      if (below(full, o)) return source_->file + ": --set " + o;
   }
   YAML::Node n = node_;
   if (!key.empty() && node_.IsMap() && node_[key]) n = node_[key];
-  YAML::Mark m = n.Mark();
-  std::string file = source_ ? source_->file : "<input>";
-  if (m.is_null()) return file;
-  return file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+  return position(source_ ? source_->file : "<input>", n.Mark());
 }
 
 std::string Input::whereKey(const YAML::Node& keyNode, const std::string& key) const {
   const std::string full = keyPath(key);
   if (source_) {
-    for (const auto& o : source_->overridden) {
-      // Inside a --set value (`--set 'output={framez: 1}'`): its marks are positions in the
-      // value's text, not in the file.
-      if (full == o || full.rfind(o + ".", 0) == 0 || full.rfind(o + "[", 0) == 0)
+    // Inside a --set value (`--set 'output={framez: 1}'`, whose marks are positions in the
+    // value's text), or a key only --set created (a typo in its path, `--set tim.end=1`).
+    for (const auto& o : source_->overridden)
+      if (below(full, o) || (source_->created.count(full) && below(o, full)))
         return source_->file + ": --set " + o;
-      // A key only --set created (a typo in the override's path, `--set tim.end=1`).
-      if (source_->created.count(full) &&
-          (o.rfind(full + ".", 0) == 0 || o.rfind(full + "[", 0) == 0))
-        return source_->file + ": --set " + o;
-    }
   }
-  const YAML::Mark m = keyNode.Mark();
-  if (m.is_null()) return where(key);
-  return (source_ ? source_->file : std::string("<input>")) + ":" + std::to_string(m.line + 1) +
-         ":" + std::to_string(m.column + 1);
+  return position(source_ ? source_->file : "<input>", keyNode.Mark());
 }
 
 void Input::fail(const std::string& key, const std::string& found,

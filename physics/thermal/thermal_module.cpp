@@ -144,8 +144,6 @@ void ThermalModule::initialize(Scene& scene) {
     tb.k.assign(n, 0.0);
   }
   // Resolve the particle sets; surface conditions keep the surface particles of their set.
-  std::vector<std::vector<int>> heldBy(bodies_.size());  // the temperature condition of a particle
-  for (std::size_t b = 0; b < bodies_.size(); ++b) heldBy[b].assign(bodies_[b].body->size(), -1);
   for (std::size_t c = 0; c < bcs_.size(); ++c) {
     ThermalBoundaryCondition& bc = bcs_[c];
     const Input& in = bcInputs_[c];
@@ -160,15 +158,19 @@ void ThermalModule::initialize(Scene& scene) {
       for (Index i : bc.particles) {
         // Overlapping sets may hold a particle only at one temperature: otherwise the later
         // entry would silently win.
-        const int before = heldBy[bc.body][i];
-        if (before >= 0 && bcs_[before].value != bc.value) {
+        if (tb.prescribed[i] && tb.prescribedValue[i] != bc.value) {
+          std::size_t before = 0;  // the earlier condition holding i (an error path: a scan)
+          while (bcs_[before].body != bc.body ||
+                 bcs_[before].kind != ThermalBoundaryCondition::Kind::Temperature ||
+                 std::find(bcs_[before].particles.begin(), bcs_[before].particles.end(), i) ==
+                     bcs_[before].particles.end())
+            ++before;
           std::ostringstream os;
           os << bc.value << " K at particle " << i << " of body '" << tb.body->name()
              << "', which the temperature condition on set '" << bcInputs_[before].string("set")
-             << "' holds at " << bcs_[before].value << " K";
+             << "' holds at " << tb.prescribedValue[i] << " K";
           in.fail("value", os.str(), "temperature conditions that agree where their sets overlap");
         }
-        heldBy[bc.body][i] = static_cast<int>(c);
         tb.prescribed[i] = 1;
         tb.prescribedValue[i] = bc.value;
         (*tb.temperature)[i] = bc.value;

@@ -207,7 +207,8 @@ TEST(CaseErrors, MissingCaseFile) {
 
 // ---- found by an audit of 190 bad inputs (session 21) ------------------------------------------
 
-// A mechanics case (the placeholder module replaced) for the checks that run at module set-up.
+// validCase() with a real mechanics module in place of its unknown one ('not-a-module-yet', which
+// stops the reading at the modules section), for the checks made after the modules are built.
 std::string mechanicsCase(const std::string& extraBody = "", const std::string& mechanics = "{}") {
   std::string c = validCase("7800\n    elastic: {youngs_modulus: 200.0e+9, poisson_ratio: 0.3}",
                             extraBody);
