@@ -31,7 +31,8 @@ using namespace tlsph;
 namespace {
 
 Input yaml(const std::string& text, const std::string& path = "bench") {
-  return Input(YAML::Load(text), std::make_shared<InputSource>(InputSource{"<bench>", {}}), path);
+  return Input(YAML::Load(text), std::make_shared<InputSource>(InputSource{"<bench>", {}, {}}),
+               path);
 }
 
 // Bodies are cached per spacing and order: building the 0.9M-particle rod takes seconds.

@@ -25,7 +25,8 @@ constexpr int kSide = 30;
 constexpr Real kDr = 1e-3;
 
 Input yaml(const std::string& text, const std::string& path = "bench") {
-  return Input(YAML::Load(text), std::make_shared<InputSource>(InputSource{"<bench>", {}}), path);
+  return Input(YAML::Load(text), std::make_shared<InputSource>(InputSource{"<bench>", {}, {}}),
+               path);
 }
 
 std::unique_ptr<Body> makeBox() {

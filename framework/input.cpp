@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -244,6 +245,47 @@ void applyOverride(YAML::Node root, const std::string& assignment, InputSource& 
   src.overridden.insert(canonical);
 }
 
+// The first tab in the indentation of lines 1..lastLine (1-based), as "line:column", or "".
+// YAML indents with spaces only; yaml-cpp reports a tab as some other error ("end of map not
+// found", "illegal map value") at a later position, so the syntax error names it.
+std::string tabInIndentation(const std::string& text, long lastLine) {
+  long line = 1, column = 1;
+  bool indent = true;
+  for (char c : text) {
+    if (line > lastLine) break;
+    if (c == '\n') {
+      ++line, column = 1, indent = true;
+      continue;
+    }
+    if (indent && c == '\t') return std::to_string(line) + ":" + std::to_string(column);
+    if (c != ' ') indent = false;
+    ++column;
+  }
+  return "";
+}
+
+// Parses `text` (named `name` in messages) as exactly one YAML document: a syntax error becomes
+// an InputError at yaml-cpp's position (and names a tab in the indentation up to there); a
+// second document ('---'), which yaml-cpp's Load would ignore, is refused.
+YAML::Node parseOneDocument(const std::string& text, const std::string& name) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::ParserException& e) {
+    std::string msg = name + ":" + std::to_string(e.mark.line + 1) + ":" +
+                      std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg;
+    const std::string tab = tabInIndentation(text, e.mark.line + 1);
+    if (!tab.empty())
+      msg += " (found a tab in the indentation at " + name + ":" + tab +
+             ", expected spaces: YAML does not allow tabs for indentation)";
+    throw InputError(msg);
+  }
+  if (documents.size() > 1)
+    throw InputError(name + ":" + std::to_string(documents[1].Mark().line + 1) +
+                     ": found a second YAML document ('---'), expected one case per file");
+  return documents.empty() ? YAML::Node() : documents[0];
+}
+
 Input load(YAML::Node root, const std::string& name, const std::vector<std::string>& overrides) {
   auto src = std::make_shared<InputSource>();
   src->file = name;
@@ -261,32 +303,19 @@ Input Input::loadFile(const std::string& file, const std::vector<std::string>& o
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec))
     throw InputError(file + ": found a directory, expected a case file (YAML)");
-  try {
-    // A second document ('---') would be ignored by LoadFile: refuse it.
-    const std::vector<YAML::Node> documents = YAML::LoadAllFromFile(file);
-    if (documents.size() > 1)
-      throw InputError(file + ":" + std::to_string(documents[1].Mark().line + 1) +
-                       ": found a second YAML document ('---'), expected one case per file");
-    if (!documents.empty()) root = documents[0];
-  } catch (const YAML::BadFile&) {
-    throw InputError(file + ": cannot open the case file");
-  } catch (const YAML::ParserException& e) {
-    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ":" +
-                     std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
-  }
-  return load(root, file, overrides);
+  if (!validUtf8(file))
+    throw InputError(file + ": found a case file path that is not UTF-8, expected a UTF-8 path "
+                            "(the case name is written to summary.json)");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file + ": cannot open the case file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return load(parseOneDocument(text.str(), file), file, overrides);
 }
 
 Input Input::loadString(const std::string& text, const std::string& name,
                         const std::vector<std::string>& overrides) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(name + ":" + std::to_string(e.mark.line + 1) + ":" +
-                     std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
-  }
-  return load(root, name, overrides);
+  return load(parseOneDocument(text, name), name, overrides);
 }
 
 std::string Input::keyPath(const std::string& key) const {
@@ -334,10 +363,16 @@ Real Input::number(const YAML::Node& v, const ParamSpec& s, const std::string& k
     std::string given = v["unit"].as<std::string>();
     if (given != s.unit) {
       auto it = unitTable().find(given);
-      if (it == unitTable().end() || s.unit != it->second.si)
-        fail(key, "unit '" + given + "'",
-             "a value in '" + s.unit + "' (inconsistent units: '" + given +
-                 "' is not a unit of this quantity)");
+      if (it == unitTable().end() || s.unit != it->second.si) {
+        std::string others;
+        for (const auto& [name, conversion] : unitTable())
+          if (s.unit == conversion.si) others += ", '" + name + "'";
+        fail(key, it == unitTable().end() ? "unit '" + given + "', which tlsph does not know"
+                                          : "unit '" + given + "', which is not a unit of '" +
+                                                s.unit + "' (it converts to '" + it->second.si +
+                                                "')",
+             "'" + s.unit + "'" + others);
+      }
       factor = it->second.factor;
       offset = it->second.offset;
     }

@@ -2,8 +2,11 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <functional>
+#include <sstream>
 #include <stdexcept>
 
 #include "framework/errors.hpp"
@@ -278,6 +281,29 @@ struct Reader {
   }
 };
 
+// The reference configuration (X, V, m) is built from the case, so a checkpoint's must equal
+// it: one written for another geometry, spacing or density would otherwise put its state onto
+// this case's neighbour graph and masses. A restart continues a run; it does not change it.
+// The tolerance allows a different build's round-off, not a changed input.
+bool isReferenceField(const std::string& name) {
+  return name == field::kReferencePosition || name == field::kVolume || name == field::kMass;
+}
+void checkSameReference(const Reader& r, const std::string& what, const std::vector<Real>& file,
+                        const Real* scene, int components) {
+  Real scale = 0.0;
+  for (std::size_t k = 0; k < file.size(); ++k) scale = std::max(scale, std::abs(scene[k]));
+  for (std::size_t k = 0; k < file.size(); ++k) {
+    if (std::abs(file[k] - scene[k]) <= 1e-9 * scale) continue;
+    std::ostringstream os;
+    os.precision(12);
+    os << what << " differs from the case's at particle " << k / components << ": " << file[k]
+       << " in the file, " << scene[k]
+       << " from the case (a restart continues the run that wrote the checkpoint: the "
+          "bodies' geometry, spacing and density must not change)";
+    r.fail(os.str());
+  }
+}
+
 // Reads one field into a staging buffer; returns the action that copies it into the scene
 // (run only once the whole file has been checked). Elements are copied into the existing
 // vector so that references modules hold to it stay valid.
@@ -296,9 +322,11 @@ std::function<void()> stageField(const Reader& r, hid_t bodyGroup, const std::st
           std::vector<Real> buf;
           if constexpr (std::is_same_v<T, Real>) {
             r.dataset(bodyGroup, name, {n}, what, buf);
+            if (isReferenceField(name)) checkSameReference(r, what, buf, v.data(), 1);
             return [&v, buf = std::move(buf)] { std::copy(buf.begin(), buf.end(), v.begin()); };
           } else if constexpr (std::is_same_v<T, Vec3>) {
             r.dataset(bodyGroup, name, {n, 3}, what, buf);
+            if (isReferenceField(name)) checkSameReference(r, what, buf, v.data()->data(), 3);
             return [&v, buf = std::move(buf)] {
               for (std::size_t i = 0; i < v.size(); ++i)
                 v[i] = Vec3(buf[3 * i], buf[3 * i + 1], buf[3 * i + 2]);

@@ -1,5 +1,6 @@
 // Axis-aligned box, as a body (lattice fill) or a region (particle selection).
 #include <cmath>
+#include <sstream>
 
 #include "framework/geometry.hpp"
 
@@ -16,9 +17,13 @@ class BoxGeometry : public Geometry {
   }
   explicit BoxGeometry(const Input& in) : lo_(in.vec3("min")), hi_(in.vec3("max")) {
     for (int d = 0; d < 3; ++d)
-      if (!(hi_[d] >= lo_[d]))
-        in.fail("max", "max[" + std::to_string(d) + "] < min[" + std::to_string(d) + "]",
-                "max >= min in every direction");
+      if (!(hi_[d] >= lo_[d])) {
+        std::ostringstream found;
+        found.precision(12);
+        found << "max[" << d << "] = " << hi_[d] << " m below min[" << d << "] = " << lo_[d]
+              << " m";
+        in.fail("max", found.str(), "max >= min in every direction");
+      }
   }
 
   // The box is split into round(L/dr) layers per direction so that the faces are exact and the

@@ -107,17 +107,26 @@ class FileGeometry : public Geometry {
     s.string("path", "particle file, relative to the case file's folder");
     return s;
   }
-  explicit FileGeometry(const Input& in) : path_(in.string("path")) {
+  explicit FileGeometry(const Input& in) : in_(in), path_(in.string("path")) {
     if (!path_.empty() && path_[0] != '/') {
       auto slash = in.file().find_last_of('/');
       if (slash != std::string::npos) path_ = in.file().substr(0, slash + 1) + path_;
     }
   }
-  ParticleCloud fill(Real dr) const override { return readParticleFile(path_, dr * dr * dr); }
+  // An error in the file is prefixed with the case key that named it, so that a case with
+  // several particle files says which body's file is wrong.
+  ParticleCloud fill(Real dr) const override {
+    try {
+      return readParticleFile(path_, dr * dr * dr);
+    } catch (const InputError& e) {
+      throw InputError(in_.where("path") + ": " + in_.keyPath("path") + ": " + e.what());
+    }
+  }
   Real volume() const override { return 0.0; }
   bool contains(const Vec3&) const override { return false; }
 
  private:
+  Input in_;
   std::string path_;
 };
 

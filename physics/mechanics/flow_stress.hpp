@@ -43,6 +43,10 @@ class FlowStress {
   }
 #endif
   Real stress(Real ep, Real epdot, Real T) const { return evaluate(ep, epdot, T).stress; }
+  // The temperature (K) from which the law has no strength left (sigma_y = 0), for a law that
+  // has one (its case key is then `melt_temperature`); infinity otherwise. A body must start
+  // below it (MechanicalMaterial::fromBody): a body that starts liquid is not a solid problem.
+  virtual Real meltTemperature() const { return std::numeric_limits<Real>::infinity(); }
   // True for the linear elastic "model" (no yield): the stress update skips the return.
   virtual bool elastic() const { return false; }
   // True if sigma_y(ep + d, epdot, T) >= sigma_y(ep, 0, T) for all d, epdot >= 0 (no strain or

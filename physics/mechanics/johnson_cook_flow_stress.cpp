@@ -41,6 +41,7 @@ class JohnsonCookFlowStress : public FlowStress {
   // B >= 0, n > 0 and C >= 0 (the schema's bounds): the strain term never falls with ep, and
   // the rate factor is 1 + C ln(max(1, .)) >= 1.
   bool neverSoftens() const override { return true; }
+  Real meltTemperature() const override { return Tmelt_; }
 
   Value evaluate(Real ep, Real epdot, Real T) const override {
     // Strain term; its derivative B n ep^(n-1) is infinite at ep = 0 for n < 1: capping it at a

@@ -1,5 +1,7 @@
 #include "physics/mechanics/mechanical_material.hpp"
 
+#include <sstream>
+
 namespace tlsph {
 
 MechanicalMaterial MechanicalMaterial::fromBody(const Body& body) {
@@ -17,6 +19,16 @@ MechanicalMaterial MechanicalMaterial::fromBody(const Body& body) {
   m.flowStress = mat.has("flow_stress")
                      ? FlowStressRegistry::instance().create(mat.section("flow_stress"))
                      : FlowStressRegistry::instance().create(empty, "none");
+  if (!(body.initialTemperature() < m.flowStress->meltTemperature())) {
+    std::ostringstream found;
+    found.precision(12);
+    found << m.flowStress->meltTemperature() << " K, not above the initial_temperature "
+          << body.initialTemperature() << " K of body '" << body.name() << "'";
+    mat.section("flow_stress")
+        .fail("melt_temperature", found.str(),
+              "a body that starts solid, below the melt temperature (the flow stress is zero "
+              "from there up): check the body's initial_temperature and its unit (K)");
+  }
   m.eos = mat.has("eos") && mat.section("eos").node()["type"]
               ? EquationOfStateRegistry::instance().create(mat.section("eos"), m.density,
                                                            m.elastic.bulkModulus)

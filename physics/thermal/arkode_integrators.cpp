@@ -47,6 +47,7 @@
 #include <cmath>
 #include <cstring>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "framework/errors.hpp"
@@ -175,6 +176,38 @@ class ArkodeIntegratorBase : public ThermalIntegrator {
 
 // ---- arkode-erk ------------------------------------------------------------------------------
 
+// The ERK tables of ARKODE 6.4 that have an embedded error estimate, by name, for the schema's
+// list of choices: an unknown name is then an input error listing them, before ARKODE (which
+// prints its own line to stderr for an unknown name) is asked, and so is a table without an
+// embedding (KNOTH_WOLKE_3_3), which the adaptive ERKStep refuses only at its first step.
+// Each entry must be an enumerator of ARKODE_ERKTableID (else this does not compile) and the
+// static_assert below fails when a SUNDIALS update adds tables.
+#define TLSPH_ARKODE_ERK_TABLES(X)                                                            \
+  X(ARKODE_HEUN_EULER_2_1_2) X(ARKODE_BOGACKI_SHAMPINE_4_2_3) X(ARKODE_ARK324L2SA_ERK_4_2_3)   \
+  X(ARKODE_ZONNEVELD_5_3_4) X(ARKODE_ARK436L2SA_ERK_6_3_4) X(ARKODE_SAYFY_ABURUB_6_3_4)       \
+  X(ARKODE_CASH_KARP_6_4_5) X(ARKODE_FEHLBERG_6_4_5) X(ARKODE_DORMAND_PRINCE_7_4_5)           \
+  X(ARKODE_ARK548L2SA_ERK_8_4_5) X(ARKODE_VERNER_8_5_6) X(ARKODE_FEHLBERG_13_7_8)             \
+  X(ARKODE_KNOTH_WOLKE_3_3) X(ARKODE_ARK437L2SA_ERK_7_3_4) X(ARKODE_ARK548L2SAb_ERK_8_4_5)
+
+std::vector<std::string> erkTableNames() {
+#define TLSPH_ERK_ENTRY(id) {id, #id},
+  const std::pair<ARKODE_ERKTableID, const char*> tables[] = {
+      TLSPH_ARKODE_ERK_TABLES(TLSPH_ERK_ENTRY)};
+#undef TLSPH_ERK_ENTRY
+  std::vector<std::string> names;
+  for (const auto& [id, name] : tables) {
+    ARKodeButcherTable b = ARKodeButcherTable_LoadERK(id);
+    if (b && b->d) names.push_back(name);
+    ARKodeButcherTable_Free(b);
+  }
+  return names;
+}
+#define TLSPH_ERK_COUNT(id) +1
+static_assert(0 TLSPH_ARKODE_ERK_TABLES(TLSPH_ERK_COUNT) ==
+                  ARKODE_MAX_ERK_NUM - ARKODE_MIN_ERK_NUM + 1,
+              "ARKODE has ERK tables this list does not name: add them");
+#undef TLSPH_ERK_COUNT
+
 class ArkodeErkIntegrator : public ArkodeIntegratorBase {
  public:
   static Schema schema() {
@@ -183,20 +216,14 @@ class ArkodeErkIntegrator : public ArkodeIntegratorBase {
              "estimate. Its step is bounded by stability (~ the explicit limit) on stiff "
              "conduction problems: use it for non-stiff or source-dominated cases.");
     addToleranceKeys(s);
-    s.string("table", "Butcher table name (ARKODE ERK names, e.g. ARKODE_HEUN_EULER_2_1_2, "
-                      "ARKODE_BOGACKI_SHAMPINE_4_2_3, ARKODE_DORMAND_PRINCE_7_4_5)")
-        .defaultValue("ARKODE_BOGACKI_SHAMPINE_4_2_3");
+    s.string("table", "ARKODE explicit Butcher table with an embedding (named "
+                      "ARKODE_<name>_<stages>_<embedding order>_<order>)")
+        .defaultValue("ARKODE_BOGACKI_SHAMPINE_4_2_3")
+        .oneOf(erkTableNames());
     return s;
   }
   explicit ArkodeErkIntegrator(const Input& in)
-      : ArkodeIntegratorBase(in), table_(in.string("table")) {
-    ARKodeButcherTable b = ARKodeButcherTable_LoadERKByName(table_.c_str());
-    if (!b)
-      in.fail("table", "'" + table_ + "'",
-              "the name of an ARKODE explicit Butcher table, e.g. "
-              "ARKODE_BOGACKI_SHAMPINE_4_2_3 or ARKODE_DORMAND_PRINCE_7_4_5");
-    ARKodeButcherTable_Free(b);
-  }
+      : ArkodeIntegratorBase(in), table_(in.string("table")) {}
   ~ArkodeErkIntegrator() override {
     if (mem_) ERKStepFree(&mem_);
   }

@@ -134,7 +134,7 @@ class AutoThermalIntegrator : public ThermalIntegrator {
     node["atol"] = atol_;
     node["max_steps"] = maxSteps_;
     node["reset_every_window"] = resetEveryWindow_;
-    const Input sub(node, std::make_shared<InputSource>(InputSource{file_, {}}), path_);
+    const Input sub(node, std::make_shared<InputSource>(InputSource{file_, {}, {}}), path_);
     picked_ = ThermalIntegratorRegistry::instance().create(sub);
   }
 

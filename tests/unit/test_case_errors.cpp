@@ -322,46 +322,58 @@ TEST(CaseErrors, UnknownKeyInsideASetValueNamesTheSet) {
   expectError(r, {"--set output", "output.framez", "unknown key 'framez'"});
 }
 
+// A copper slab with a thermal module whose section's lines are `thermal` (a set 'left' too).
+std::string thermalCase(const std::string& thermal) {
+  return "materials:\n"
+         "  - {name: copper, density: 8960, thermal: {conductivity: 401.0, specific_heat: 385.0}}\n"
+         "bodies:\n"
+         "  - name: slab\n"
+         "    material: copper\n"
+         "    geometry: {type: box, min: [0, 0, 0], max: [2.0e-3, 2.0e-3, 2.0e-3]}\n"
+         "    spacing: 0.5e-3\n"
+         "    sets:\n"
+         "      - {name: left, region: {type: box, min: [-1, -1, -1], max: [0.5e-3, 1, 1]}}\n"
+         "modules:\n"
+         "  thermal:\n" + thermal +
+         "coupling: {window: 1.0e-3}\n"
+         "time: {end: 1.0e-3}\n";
+}
+
 TEST(CaseErrors, ConflictingTemperatureConditionsOnOverlappingSets) {
-  const std::string c =
-      "materials:\n"
-      "  - {name: copper, density: 8960, thermal: {conductivity: 401.0, specific_heat: 385.0}}\n"
-      "bodies:\n"
-      "  - name: slab\n"
-      "    material: copper\n"
-      "    geometry: {type: box, min: [0, 0, 0], max: [2.0e-3, 2.0e-3, 2.0e-3]}\n"
-      "    spacing: 0.5e-3\n"
-      "    sets:\n"
-      "      - {name: left, region: {type: box, min: [-1, -1, -1], max: [0.5e-3, 1, 1]}}\n"
-      "modules:\n"
-      "  thermal:\n"
+  const std::string c = thermalCase(
       "    boundary_conditions:\n"
       "      - {type: temperature, set: left, value: 300.0}\n"
-      "      - {type: temperature, set: all, value: 400.0}\n"
-      "coupling: {window: 1.0e-3}\n"
-      "time: {end: 1.0e-3}\n";
+      "      - {type: temperature, set: all, value: 400.0}\n");
   expectError(runCase("thermal_bc_conflict", c),
               {"thermal_bc_conflict.yaml:14:", "boundary_conditions[1].value",
                "found 400 K at particle", "the temperature condition on set 'left' holds at 300 K",
                "agree where their sets overlap"});
 }
 
-TEST(CaseErrors, RestartOfAFinishedRun) {
-  // The run is at time.end already: a restart would do nothing but rewrite summary.json.
+// Runs `yaml` to its end with a checkpoint, then `tlsph run --restart` of that checkpoint with
+// `restartArgs`; the restart's exit code and stderr, and whether it rewrote summary.json.
+CliResult runThenRestart(const std::string& name, const std::string& yaml,
+                         const std::string& restartArgs = "") {
   const fs::path dir = scratch();
-  const fs::path out = dir / "finished_out";
+  const fs::path out = dir / (name + "_out");
   fs::remove_all(out);
-  std::ofstream(dir / "finished.yaml") << mechanicsCase();
-  const std::string run = std::string(TLSPH_BINARY) + " run " + (dir / "finished.yaml").string();
-  ASSERT_EQ(WEXITSTATUS(std::system((run + " -o " + out.string() + " -q > /dev/null").c_str())), 0);
-  ASSERT_TRUE(fs::exists(out / "checkpoint.h5"));
-  const fs::path err = dir / "finished.err";
-  const std::string again = run + " --restart " + (out / "checkpoint.h5").string() + " -q 2> " +
-                            err.string() + " > /dev/null";
-  EXPECT_EQ(WEXITSTATUS(std::system(again.c_str())), 2);
+  std::ofstream(dir / (name + ".yaml")) << yaml;
+  const std::string run = std::string(TLSPH_BINARY) + " run " + (dir / (name + ".yaml")).string();
+  EXPECT_EQ(WEXITSTATUS(std::system((run + " -o " + out.string() + " -q > /dev/null").c_str())), 0);
+  EXPECT_TRUE(fs::exists(out / "checkpoint.h5"));
+  const auto written = fs::last_write_time(out / "summary.json");
+  const fs::path err = dir / (name + ".err");
+  const std::string again = run + " --restart " + (out / "checkpoint.h5").string() + " " +
+                            restartArgs + " -q 2> " + err.string() + " > /dev/null";
+  const int status = std::system(again.c_str());
   std::stringstream ss;
   ss << std::ifstream(err).rdbuf();
-  EXPECT_NE(ss.str().find("where the run is finished"), std::string::npos) << ss.str();
+  return {WEXITSTATUS(status), ss.str(), fs::last_write_time(out / "summary.json") != written};
+}
+
+TEST(CaseErrors, RestartOfAFinishedRun) {
+  // The run is at time.end already: a restart would do nothing but rewrite summary.json.
+  expectError(runThenRestart("finished", mechanicsCase()), {"where the run is finished"});
 }
 
 TEST(CaseErrors, SecondYamlDocumentIsRefused) {
@@ -374,4 +386,87 @@ TEST(CaseErrors, OverrideIndexThatIsNotANumber) {
   auto r = runCase("override_name_index", validCase(), "--set bodies[x].spacing=1");
   expectError(r, {"--set bodies[x].spacing=1", "'bodies' is a list, found 'x'",
                   "an index from 0 to 0"});
+}
+
+// ---- the audit's leftovers (session 22) --------------------------------------------------------
+
+TEST(CaseErrors, TabInTheIndentationIsNamed) {
+  // yaml-cpp reports a tab as some other error at a later position.
+  std::string c = validCase();
+  c.replace(c.find("    spacing"), 4, "\t");
+  expectError(runCase("tab_indent", c),
+              {"tab_indent.yaml:", "YAML syntax error", "found a tab in the indentation at ",
+               "tab_indent.yaml:8:1,", "expected spaces"});
+}
+
+TEST(CaseErrors, UnknownUnitIsCalledUnknownAndTheQuantitysUnitsAreListed) {
+  expectError(runCase("unknown_unit", validCase("{value: 7.8, unit: lb/ft^3}")),
+              {"unknown_unit.yaml:3:", "materials[0].density",
+               "unit 'lb/ft^3', which tlsph does not know", "expected 'kg/m^3', 'g/cm^3'"});
+  std::string c = validCase();
+  c.replace(c.find("spacing: 0.5e-3"), 15, "spacing: {value: 0.5, unit: MPa}");
+  expectError(runCase("wrong_quantity_unit", c),
+              {"wrong_quantity_unit.yaml:8:", "bodies[0].spacing",
+               "unit 'MPa', which is not a unit of 'm' (it converts to 'Pa')",
+               "expected 'm', 'cm', 'mm', 'um'"});
+}
+
+TEST(CaseErrors, BoxCornersInTheWrongOrderAreQuoted) {
+  std::string c = validCase();
+  c.replace(c.find("max: [2.0e-3, 2.0e-3"), 20, "max: [2.0e-3, -1.0e-3");
+  expectError(runCase("box_corners", c),
+              {"box_corners.yaml:7:", "bodies[0].geometry.max",
+               "found max[1] = -0.001 m below min[1] = 0 m", "max >= min in every direction"});
+}
+
+TEST(CaseErrors, ParticleFileErrorNamesTheCaseKeyThatReadIt) {
+  // With several bodies read from files, the file's own line alone does not say which body.
+  std::ofstream(scratch() / "bad_column.csv") << "x,y,z\n0,0,0\n0.001,0,zero\n";
+  std::string c = validCase();
+  c.replace(c.find("{type: box, min: [0, 0, 0], max: [2.0e-3, 2.0e-3, 2.0e-3]}"), 58,
+            "{type: file, path: bad_column.csv}");
+  expectError(runCase("bad_column", c),
+              {"bad_column.yaml:7:", "bodies[0].geometry.path: ", "bad_column.csv:3: column z",
+               "found 'zero'", "expected a finite number"});
+}
+
+TEST(CaseErrors, BodyThatStartsAboveItsMeltTemperature) {
+  // Johnson-Cook's flow stress is zero from the melt temperature up: the body would start
+  // liquid (a temperature written in degrees Celsius as if it were kelvin, for example).
+  std::string c = mechanicsCase("    initial_temperature: 1900.0\n");
+  c.replace(c.find("poisson_ratio: 0.3}"), 19,
+            "poisson_ratio: 0.3}\n    flow_stress: {type: johnson-cook, A: 175.0e+6, B: 380.0e+6, "
+            "n: 0.32, melt_temperature: 1811.0}");
+  expectError(runCase("above_melt", c),
+              {"above_melt.yaml:5:", "materials[0].flow_stress.melt_temperature",
+               "found 1811 K, not above the initial_temperature 1900 K of body 'block'",
+               "a body that starts solid"});
+}
+
+TEST(CaseErrors, UnknownButcherTableIsAnInputErrorListingTheTables) {
+  // ARKODE printed its own error line for an unknown name before tlsph's message.
+  const CliResult r =
+      runCase("erk_table", thermalCase("    integrator: {type: arkode-erk, table: ARKODE_RK4}\n"));
+  expectError(r, {"erk_table.yaml:12:", "modules.thermal.integrator.table", "found 'ARKODE_RK4'",
+                  "ARKODE_BOGACKI_SHAMPINE_4_2_3", "ARKODE_DORMAND_PRINCE_7_4_5"});
+  EXPECT_EQ(r.err.find("[ARKODE"), std::string::npos) << r.err;
+  // A table without an embedded error estimate failed at the first step, after set-up and the
+  // first frame (exit 4, "ARK_ILL_INPUT"): the adaptive integrator cannot use it.
+  expectError(runCase("erk_no_embedding", thermalCase("    integrator: {type: arkode-erk, "
+                                                      "table: ARKODE_KNOTH_WOLKE_3_3}\n")),
+              {"erk_no_embedding.yaml:12:", "found 'ARKODE_KNOTH_WOLKE_3_3'", "expected one of"});
+}
+
+TEST(CaseErrors, CaseFilePathThatIsNotUtf8) {
+  // The case name goes into summary.json, whose writer refuses it only after the whole run.
+  expectError(runCase("rod_\xff", validCase()), {"rod_", "not UTF-8"});
+}
+
+TEST(CaseErrors, RestartOntoAChangedBodyIsRefused) {
+  // The checkpoint's masses were those of density 7800: restored onto a case of density 7000
+  // they would disagree with the material the modules read.
+  const CliResult r = runThenRestart("changed", mechanicsCase(),
+                                     "--set materials[0].density=7000 --set time.end=2.0e-6");
+  expectError(r, {"checkpoint.h5", "field 'mass' of body 'block' differs from the case's at "
+                  "particle 0", "in the file", "density must not change"});
 }

@@ -15,7 +15,7 @@ namespace tlsph {
 namespace {
 
 Input yaml(const std::string& text) {
-  return Input(YAML::Load(text), std::make_shared<InputSource>(InputSource{"<test>", {}}),
+  return Input(YAML::Load(text), std::make_shared<InputSource>(InputSource{"<test>", {}, {}}),
                "integrator");
 }
 

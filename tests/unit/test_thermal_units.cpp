@@ -19,7 +19,8 @@ namespace tlsph {
 namespace {
 
 Input yaml(const std::string& text, const std::string& path = "test") {
-  return Input(YAML::Load(text), std::make_shared<InputSource>(InputSource{"<test>", {}}), path);
+  return Input(YAML::Load(text), std::make_shared<InputSource>(InputSource{"<test>", {}, {}}),
+               path);
 }
 
 // A box of nx x ny x nz particles of spacing dr (steel-like thermal data).

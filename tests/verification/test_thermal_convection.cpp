@@ -14,7 +14,8 @@ namespace tlsph {
 namespace {
 
 Input yaml(const std::string& text, const std::string& path = "test") {
-  return Input(YAML::Load(text), std::make_shared<InputSource>(InputSource{"<test>", {}}), path);
+  return Input(YAML::Load(text), std::make_shared<InputSource>(InputSource{"<test>", {}, {}}),
+               path);
 }
 
 // Requirement: a block cooling by convection matches the lumped solution within 2 %.

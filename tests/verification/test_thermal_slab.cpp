@@ -27,7 +27,8 @@ std::string num(Real v) {
 }
 
 Input yaml(const std::string& text, const std::string& path) {
-  return Input(YAML::Load(text), std::make_shared<InputSource>(InputSource{"<test>", {}}), path);
+  return Input(YAML::Load(text), std::make_shared<InputSource>(InputSource{"<test>", {}, {}}),
+               path);
 }
 
 // A slab of thickness L along x whose first and last layers of particles lie ON the faces
