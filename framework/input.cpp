@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -264,6 +265,45 @@ std::string tabInIndentation(const std::string& text, long lastLine) {
   return "";
 }
 
+// Where the innermost '{' or '[' still open before line:column (1-based) was opened, as
+// "line:column", or "". yaml-cpp reports an unclosed flow collection where it gave up (often
+// the next section's line), not where it began. Outside brackets a bracket or quote counts
+// only where YAML starts a node (after a space, an indicator or at the line's start): "a[1]"
+// and "Ba's" are plain scalars there; inside brackets every bracket is one.
+std::string unclosedFlow(const std::string& text, long lastLine, long lastColumn) {
+  struct Open {
+    long line, column;
+  };
+  std::vector<Open> open;
+  long line = 1, column = 0;
+  char quote = 0, prev = '\n';
+  bool comment = false, escaped = false;
+  for (char c : text) {
+    ++column;
+    if (line > lastLine || (line == lastLine && column >= lastColumn)) break;
+    const bool nodeStart = std::strchr(" \t\n[{,:-", prev) != nullptr;
+    if (c == '\n') {
+      ++line, column = 0, comment = false;
+    } else if (comment) {
+    } else if (quote) {  // a quoted scalar, which may span lines
+      if (escaped) escaped = false;
+      else if (quote == '"' && c == '\\') escaped = true;
+      else if (c == quote) quote = 0;
+    } else if (c == '#' && (prev == ' ' || prev == '\t' || prev == '\n')) {
+      comment = true;
+    } else if ((c == '"' || c == '\'') && nodeStart) {
+      quote = c;
+    } else if ((c == '{' || c == '[') && (nodeStart || !open.empty())) {
+      open.push_back({line, column});
+    } else if ((c == '}' || c == ']') && !open.empty()) {
+      open.pop_back();
+    }
+    prev = c;
+  }
+  if (open.empty()) return "";
+  return std::to_string(open.back().line) + ":" + std::to_string(open.back().column);
+}
+
 // Parses `text` (named `name` in messages) as exactly one YAML document: a syntax error becomes
 // an InputError at yaml-cpp's position (and names a tab in the indentation up to there); a
 // second document ('---'), which yaml-cpp's Load would ignore, is refused.
@@ -278,6 +318,11 @@ YAML::Node parseOneDocument(const std::string& text, const std::string& name) {
     if (!tab.empty())
       msg += " (found a tab in the indentation at " + name + ":" + tab +
              ", expected spaces: YAML does not allow tabs for indentation)";
+    const std::string flow = e.msg.find("flow not found") != std::string::npos
+                                 ? unclosedFlow(text, e.mark.line + 1, e.mark.column + 1)
+                                 : "";
+    if (!flow.empty())
+      msg += " (the bracket opened at " + name + ":" + flow + " is not closed)";
     throw InputError(msg);
   }
   if (documents.size() > 1)

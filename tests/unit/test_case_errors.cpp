@@ -399,6 +399,15 @@ TEST(CaseErrors, TabInTheIndentationIsNamed) {
                "tab_indent.yaml:8:1,", "expected spaces"});
 }
 
+TEST(CaseErrors, UnclosedBracketIsNamedWhereItOpens) {
+  // yaml-cpp reports it where it gave up, the next section's line. A '}' in a quoted string or
+  // a comment does not close it.
+  expectError(runCase("unclosed_brace", "materials:\n  - {name: \"st}eel\", density: 7800 # }\n"
+                                        "bodies: []\n"),
+              {"unclosed_brace.yaml:3:", "end of map flow not found", "the bracket opened at ",
+               "unclosed_brace.yaml:2:5 is not closed"});
+}
+
 TEST(CaseErrors, UnknownUnitIsCalledUnknownAndTheQuantitysUnitsAreListed) {
   expectError(runCase("unknown_unit", validCase("{value: 7.8, unit: lb/ft^3}")),
               {"unknown_unit.yaml:3:", "materials[0].density",
