@@ -66,16 +66,26 @@ int main(int argc, char** argv) {
   std::vector<std::string> overrides;
   bool overwrite = false, quiet = false;
 
+  // A value that is empty or looks like an option is a forgotten value: `-o --overwrite` wrote
+  // a folder named "--overwrite", `--restart ""` ran afresh.
+  const CLI::Validator aValue(
+      [](std::string& v) -> std::string {
+        if (v.empty()) return "found an empty value, expected a path";
+        if (v[0] == '-') return "found the option '" + v + "', expected a path before it";
+        return "";
+      },
+      "PATH");
   auto* run = app.add_subcommand("run", "run a case");
   run->add_option("case", caseFile, "case file (YAML)")->required();
-  run->add_option("-o,--output", outDir, "output folder")->capture_default_str();
+  run->add_option("-o,--output", outDir, "output folder")->capture_default_str()->check(aValue);
   run->add_option("--set", overrides, "override a case-file key: key.path=value (repeatable)");
   run->add_flag("--overwrite", overwrite, "replace an existing output folder");
   run->add_flag("-q,--quiet", quiet, "no progress lines");
   auto* restartOpt = run->add_option(
       "--restart", restartFrom,
       "continue the run from this checkpoint (OUT/checkpoint.h5 of an earlier run of the same "
-      "case), in its folder OUT: history.csv, frames and summary.json are continued");
+      "case), in its folder OUT: history.csv, frames and summary.json are continued")
+      ->check(aValue);
   restartOpt->excludes("--overwrite");
 
   auto* check = app.add_subcommand("check", "validate a case and print its plan; runs nothing");
@@ -127,6 +137,9 @@ int main(int argc, char** argv) {
     std::cout << "completed: " << summary["steps"] << " steps, " << summary["particles"]
               << " particles, wall time " << summary["wall_time_s"].get<double>() << " s; outputs in "
               << outDir << "/\n";
+    if (summary["stopped_by"] == "time.max_steps")
+      std::cout << "note: stopped by time.max_steps at t = " << summary["simulated_time_s"]
+                << " s, before time.end; the metrics are of that state\n";
     return kExitOk;
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";

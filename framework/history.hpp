@@ -10,6 +10,7 @@ namespace tlsph {
 
 class HistoryRow {
  public:
+  // Adds a column; SetupError if the row has one of that name already.
   void set(const std::string& name, const std::string& unit, Real value);
   struct Column {
     std::string name, unit;

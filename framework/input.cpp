@@ -463,11 +463,14 @@ Input Input::validated(const Schema& schema) const {
   // Missing keys and value checks (types, ranges, choices).
   for (const auto& p : schema.params()) {
     if (!has(p.key)) {
+      // Written with an empty value (`density:`, `cfl: ~`, `--set time.end=`): say so, at that
+      // value, rather than call the key missing, or take the default for a key the user wrote.
+      if (node_.IsMap() && node_[p.key]) {
+        const bool list = p.type == ParamType::SectionList || p.type == ParamType::RealList;
+        fail(p.key, "an empty value",
+             p.expected() + " (" + p.doc + ")" + (list ? "; [] for none" : ""));
+      }
       if (!p.required) continue;
-      // Written with an empty value (`density:`, `density: ~`, `--set time.end=`): say so, at
-      // that value, rather than call the key missing.
-      if (node_.IsMap() && node_[p.key])
-        fail(p.key, "an empty value", p.expected() + " (" + p.doc + ")");
       throw InputError(where() + ": " + (path_.empty() ? std::string("case") : path_) +
                        ": missing required key '" + p.key + "' (" + p.doc + "), expected " +
                        p.expected());

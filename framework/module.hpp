@@ -43,6 +43,9 @@ class Module {
   virtual Real stableStep(const Scene& scene) const {
     return std::numeric_limits<Real>::infinity();
   }
+  // What limits stableStep now, for a diagnosis (off the hot path): the body, particle and
+  // quantities of the smallest step, or "" if the module has no step limit.
+  virtual std::string describeStableStep(const Scene& scene) const { return ""; }
   // Advances this module's state from t to t + dt.
   virtual void advance(Scene& scene, Real t, Real dt) = 0;
   // Checks the state after a step; throws InstabilityError naming step, particle and quantity.

@@ -70,9 +70,15 @@ Simulation::Simulation(const Input& root) {
   // A metric that reads other history columns (the forging metric reads the dies' reaction
   // forces) would find one missing only at the first history row, after the first frame is
   // written: record one row of the initial state now, and drop it.
+  // The same row finds two columns of one name (a tool named "tool" and the total tool_work).
   HistoryRow probe;
-  for (const auto& m : modules_) m->recordHistory(scene_, probe);
-  coupling_->recordHistory(scene_, probe);
+  try {
+    for (const auto& m : modules_) m->recordHistory(scene_, probe);
+    OutputManager::recordTools(scene_, probe);
+    coupling_->recordHistory(scene_, probe);
+  } catch (const SetupError& e) {
+    throw InputError(case_.file() + ": " + e.what());
+  }
   for (std::size_t i = 0; i < metrics_.size(); ++i) {
     try {
       metrics_[i]->recordHistory(scene_, probe);
@@ -238,9 +244,12 @@ nlohmann::json Simulation::baseSummary() const {
   return s;
 }
 
+bool Simulation::reachedEnd() const {
+  return !(scene_.time < endTime_ - 1e-12 * (endTime_ - startTime_));
+}
+
 bool Simulation::finished() const {
-  return !(scene_.time < endTime_ - 1e-12 * (endTime_ - startTime_)) ||
-         (maxSteps_ != 0 && scene_.step >= maxSteps_);
+  return reachedEnd() || (maxSteps_ != 0 && scene_.step >= maxSteps_);
 }
 
 void Simulation::step(Real dt, bool last) {
@@ -374,17 +383,25 @@ nlohmann::json Simulation::run(const RunOptions& options) {
   const bool progress = options.showProgress && isatty(STDERR_FILENO);
   double lastProgress = 0.0;
   const Real duration = endTime_ - startTime_;
-  // A step this small relative to the run means the explicit step has collapsed.
-  const Real minStep = 1e-12 * duration;
+  // The explicit step has collapsed when it is a millionth of this process's first step, or
+  // (without time.max_steps, which bounds the run) when time.end is over 1e12 steps away.
+  Real firstStep = 0.0;
   try {
     if (!restart) output(true);  // a restart's step is on disk already
     while (!finished()) {
       Real dt = coupling_->proposeStep(scene_);
-      if (!(dt > minStep) || !std::isfinite(dt)) {
+      if (firstStep == 0.0) firstStep = dt;
+      const bool tooSmall = dt < 1e-6 * firstStep || (maxSteps_ == 0 && dt < 1e-12 * duration);
+      if (!(dt > 0.0) || !std::isfinite(dt) || tooSmall) {
         std::ostringstream os;
         os << "step " << scene_.step << ", t = " << scene_.time << " s: the time step collapsed to "
-           << dt << " s (hint: a particle is strongly compressed or moving very fast; check "
-              "contact stiffness and mass scaling)";
+           << dt << " s (first step " << firstStep << " s, time.end " << endTime_ << " s)";
+        for (const auto& m : modules_) {
+          const std::string why = m->describeStableStep(scene_);
+          if (!why.empty()) os << "; " << why;
+        }
+        os << " (hint: a particle is strongly compressed or moving very fast; check the "
+              "material data, contact stiffness and mass scaling)";
         throw InstabilityError(os.str());
       }
       const bool last = scene_.time + dt >= endTime_ - 1e-12 * duration;
@@ -411,8 +428,11 @@ nlohmann::json Simulation::run(const RunOptions& options) {
         summary["signal"] = interruptSignal.load();
         out.writeSummary(summary);
         throw InterruptedError("interrupted by signal " + std::to_string(interruptSignal.load()) +
-                               " at step " + std::to_string(scene_.step) +
-                               ": checkpoint and summary written");
+                               " at step " + std::to_string(scene_.step) + ": " +
+                               (out.writesCheckpoints()
+                                    ? "checkpoint and summary written"
+                                    : "summary written (no checkpoint: output.checkpoint is "
+                                      "false, so the run cannot be restarted)"));
       }
     }
   } catch (const InstabilityError& e) {
@@ -426,8 +446,17 @@ nlohmann::json Simulation::run(const RunOptions& options) {
   if (progress) std::fprintf(stderr, "\n");
   output(true);
   finish("completed");
-  for (const auto& m : metrics_)
-    m->evaluate(scene_, RunInfo{previousWall + wall(), options.outDir}, summary["metrics"]);
+  // time.max_steps can end a run before time.end: the metrics are then of that earlier state.
+  summary["stopped_by"] = reachedEnd() ? "time.end" : "time.max_steps";
+  try {
+    for (const auto& m : metrics_)
+      m->evaluate(scene_, RunInfo{previousWall + wall(), options.outDir}, summary["metrics"]);
+  } catch (const std::exception& e) {
+    // The run itself is complete and on disk: say so, and what the measurement found wrong.
+    summary["metrics_error"] = e.what();
+    out.writeSummary(summary);
+    throw;
+  }
   summary["wall_time_s"] = previousWall + wall();
   if (restart) summary["wall_time_since_restart_s"] = wall();
   out.writeSummary(summary);

@@ -54,6 +54,7 @@ class Simulation {
   void step(Real dt, bool last);
   // The run has reached time.end (to 1e-12 of its duration) or time.max_steps.
   bool finished() const;
+  bool reachedEnd() const;  // time.end, to 1e-12 of the run
 
   Scene& scene() { return scene_; }
   const std::vector<std::unique_ptr<Module>>& modules() const { return modules_; }

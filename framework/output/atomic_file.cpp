@@ -67,6 +67,17 @@ std::string temporaryPath(const std::string& path) {
   return path + ".tmp-" + std::to_string(::getpid());
 }
 
+void removeStaleTemporaries(const std::string& dir) {
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    const auto at = name.rfind(".tmp-");
+    if (at == std::string::npos || at + 5 == name.size()) continue;
+    if (name.find_first_not_of("0123456789", at + 5) != std::string::npos) continue;
+    std::filesystem::remove(entry.path(), ec);
+  }
+}
+
 void writeAtomically(const std::string& path,
                      const std::function<void(const std::string& tmp)>& write) {
   const std::string tmp = temporaryPath(path);

@@ -12,6 +12,11 @@ namespace tlsph {
 // keeps two runs writing into the same directory from clobbering each other's temporaries).
 std::string temporaryPath(const std::string& path);
 
+// Removes the temporaries (<name>.tmp-<digits>) in `dir` that a process killed while writing
+// left behind; for a run resuming in `dir`, before it writes anything. Errors are ignored (a
+// leftover is only wasted space).
+void removeStaleTemporaries(const std::string& dir);
+
 // Calls `write(tmp)`, which must create and close the file `tmp` (writers such as VTK and HDF5
 // only take file names), then fsyncs it and renames it onto `path`. If `write` throws, the
 // temporary is removed, `path` is left untouched and the exception propagates. Failures of the

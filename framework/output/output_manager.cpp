@@ -143,6 +143,13 @@ void OutputManager::writeHistory(const Scene& scene,
                                  const std::vector<std::unique_ptr<Module>>& modules) {
   HistoryRow row;
   for (const auto& m : modules) m->recordHistory(scene, row);
+  recordTools(scene, row);
+  for (const auto& provider : impl_->historyProviders) provider(scene, row);
+  impl_->history.write(scene.time, scene.step, row);
+  impl_->lastHistoryStep = scene.step;
+}
+
+void OutputManager::recordTools(const Scene& scene, HistoryRow& row) {
   for (const auto& tool : scene.tools) {
     const std::string& t = tool->name();
     const char* axis[3] = {"x", "y", "z"};
@@ -151,9 +158,6 @@ void OutputManager::writeHistory(const Scene& scene,
       row.set(t + "_displacement_" + axis[c], "m", tool->displacement()(c));
     row.set(t + "_work", "J", tool->work);
   }
-  for (const auto& provider : impl_->historyProviders) provider(scene, row);
-  impl_->history.write(scene.time, scene.step, row);
-  impl_->lastHistoryStep = scene.step;
 }
 
 void OutputManager::saveState(ModuleArrays& state) const {
@@ -172,6 +176,7 @@ void OutputManager::resume(const ModuleArrays& state, const Scene& scene) {
   o.lastFrameStep = r.integer("last_frame_step");
   o.lastHistoryStep = r.integer("last_history_step");
   o.lastCheckpointStep = scene.step;
+  for (const std::string& dir : {dir_, o.framesDir}) removeStaleTemporaries(dir);
   o.history.resume(scene.step);
   // Frames are numbered <body>_<frame>.vtu: keep those before the checkpoint's frame index.
   const std::string pvd = (fs::path(o.framesDir) / "series.pvd").string();
@@ -207,6 +212,8 @@ void OutputManager::writeCheckpoint(const Scene& scene) {
 void OutputManager::writeSummary(const nlohmann::json& summary) {
   writeTextAtomically((fs::path(dir_) / "summary.json").string(), summary.dump(2) + "\n");
 }
+
+bool OutputManager::writesCheckpoints() const { return impl_->checkpoint; }
 
 std::string OutputManager::checkpointPath() const {
   return (fs::path(dir_) / "checkpoint.h5").string();

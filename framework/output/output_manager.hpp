@@ -54,18 +54,22 @@ class OutputManager {
   // Registers extra state a module saves in every checkpoint under /modules/<module>/<name>
   // (read back by readCheckpoint). `provider` is called at each checkpoint.
   void addModuleState(std::string module, std::function<ModuleArrays()> provider);
+  // Each tool's force, displacement and work columns of a history row (after the modules').
+  static void recordTools(const Scene& scene, HistoryRow& row);
   // Registers extra history.csv columns (e.g. a metric's probes), filled after the modules'.
   void addHistoryColumns(std::function<void(const Scene&, HistoryRow&)> provider);
 
   // Restart: the output counters (frame index, next frame time, last output steps), saved by
   // every checkpoint as the module state "output". resume() continues the outputs of the run
   // that wrote the checkpoint at scene.step: history.csv loses its rows after that step,
-  // series.pvd (and frames/) its frames after it; later outputs append.
+  // series.pvd (and frames/) its frames after it; later outputs append. Temporaries a killed
+  // process left (<file>.tmp-<pid>, atomic_file.hpp) are removed.
   void saveState(ModuleArrays& state) const;
   void resume(const ModuleArrays& state, const Scene& scene);
 
   const std::string& directory() const { return dir_; }
   std::string checkpointPath() const;
+  bool writesCheckpoints() const;  // output.checkpoint
   long framesWritten() const;
 
  private:

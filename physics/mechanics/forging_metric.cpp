@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <numbers>
 #include <sstream>
 
@@ -110,6 +111,32 @@ class ForgingMetric : public Metric {
       in.fail("centre", "a point with no particle within the kernel support",
               "a point inside the body");
     for (auto& [i, w] : probe_) w /= sum;
+    // The reference curves are read now, so that a missing column or an empty file stops the
+    // run before it starts rather than after it (and an empty curve cannot reach evaluate).
+    auto curve = [&](const char* key, const std::string& file, const char* x, const char* y) {
+      Curve c;
+      try {
+        c = readCurve(file, x, y);
+      } catch (const InputError& e) {
+        in.fail(key, e.what(), "a reference CSV with the columns the key's help lists");
+      }
+      if (c.x.size() < 2)
+        in.fail(key, "'" + file + "' with " + std::to_string(c.x.size()) + " rows of (" + x +
+                         ", " + y + ")",
+                "a reference curve of at least two rows");
+      return c;
+    };
+    if (!referenceForce_.empty()) {
+      refStress_ = curve("reference_force", referenceForce_, "true_strain", "sigma_avg_MPa");
+      for (Real& y : refStress_.y) y *= 1e6;
+      refForce_ = curve("reference_force", referenceForce_, "true_strain", "F_N");
+    }
+    if (!referenceCentre_.empty()) {
+      refStrainOfTime_ = curve("reference_force", referenceForce_, "t_s", "true_strain");
+      for (const char* col : {"svm_centre_MPa", "PEEQ_centre", "T_centre_K"})
+        if (compareTemperature_ || std::string(col) != "T_centre_K")
+          refCentre_[col] = curve("reference_centre", referenceCentre_, "t_s", col);
+    }
   }
 
   void recordHistory(const Scene& scene, HistoryRow& row) const override {
@@ -199,23 +226,19 @@ class ForgingMetric : public Metric {
       j[name + "_reference_points"] = {{"covered", d.covered}, {"total", d.points}};
     };
     if (!referenceForce_.empty()) {
-      const std::string strain = "true_strain";
-      Curve ref = readCurve(referenceForce_, strain, "sigma_avg_MPa");
-      for (Real& y : ref.y) y *= 1e6;
-      put("stress_strain", discrepancy(stress, ref));
-      const Curve refF = readCurve(referenceForce_, strain, "F_N");
-      j["reference_final_die_force_kN"] = 1e-3 * refF.y.back();
-      j["reference_peak_mean_true_stress_MPa"] = 1e-6 * *std::max_element(ref.y.begin(), ref.y.end());
+      put("stress_strain", discrepancy(stress, refStress_));
+      j["reference_final_die_force_kN"] = 1e-3 * refForce_.y.back();
+      j["reference_peak_mean_true_stress_MPa"] =
+          1e-6 * *std::max_element(refStress_.y.begin(), refStress_.y.end());
     }
     if (!referenceCentre_.empty()) {
       // The centre histories are against time in the reference; its time and true strain are
       // tied by the prescribed closing speed, taken from the force file's rows (same times).
-      const Curve refStrain = readCurve(referenceForce_, "t_s", "true_strain");
       auto againstStrain = [&](const std::string& col, Real scale, Real offset) {
-        const Curve c = readCurve(referenceCentre_, "t_s", col);
+        const Curve& c = refCentre_.at(col);
         Curve out;
         for (std::size_t k = 0; k < c.x.size(); ++k) {
-          const Real eps = refStrain.at(c.x[k]);
+          const Real eps = refStrainOfTime_.at(c.x[k]);
           if (!std::isfinite(eps) || (!out.x.empty() && eps <= out.x.back())) continue;
           out.x.push_back(eps);
           out.y.push_back(scale * c.y[k] + offset);
@@ -227,7 +250,7 @@ class ForgingMetric : public Metric {
       if (compareTemperature_) {
         const Curve refT = againstStrain("T_centre_K", 1.0, -T0);
         put("temperature_rise", discrepancy(rise, refT));
-        j["reference_final_centre_temperature_rise_K"] = refT.y.back();
+        if (!refT.y.empty()) j["reference_final_centre_temperature_rise_K"] = refT.y.back();
       }
     }
     // Quasi-staticity: the largest kinetic/internal energy ratio, over the whole run and past a
@@ -280,6 +303,10 @@ class ForgingMetric : public Metric {
   Real H0_, V0_;
   std::string referenceForce_, referenceCentre_;
   bool compareTemperature_;
+  // Reference curves (SI): mean true stress and die force against true strain, true strain
+  // against time, and the centre histories against time by column name.
+  Curve refStress_, refForce_, refStrainOfTime_;
+  std::map<std::string, Curve> refCentre_;
   std::vector<Index> top_, bottom_;
   std::vector<std::pair<Index, Real>> probe_;
 };

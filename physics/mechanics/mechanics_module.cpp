@@ -716,14 +716,34 @@ void MechanicsModule::checkState(const Scene& scene) const {
   throw InstabilityError(os.str());
 }
 
+std::string MechanicsModule::describeStableStep(const Scene&) const {
+  // The exact per-particle step of stableStep's formula, for every particle: the error path.
+  const BodyState* best = nullptr;
+  Index arg = 0;
+  Real dtMin = std::numeric_limits<Real>::infinity(), c = 0.0, lambda = 0.0;
+  for (const auto& bp : bodies_) {
+    const BodyState& b = *bp;
+    const Real c0 = std::sqrt(b.material.elastic.dilatationalModulus() /
+                              (massScaling_ * b.body->density()));
+    for (Index i = 0; i < static_cast<Index>(b.v->size()); ++i) {
+      const Real ci = initialized_ ? b.c[i] : c0, li = smallestStretch((*b.F)[i]);
+      const Real dt = b.body->h() * std::sqrt(std::max(li, 0.0)) / (ci + (*b.v)[i].norm());
+      if (!(dt >= dtMin)) best = &b, arg = i, dtMin = dt, c = ci, lambda = li;
+    }
+  }
+  if (!best) return "";
+  std::ostringstream os;
+  os << "the mechanics step " << cfl_ * dtMin << " s is set by body '" << best->body->name()
+     << "' particle " << arg << " at X = (" << best->body->X()[arg].transpose()
+     << ") m: sound speed " << c << " m/s, speed " << (*best->v)[arg].norm()
+     << " m/s, smallest stretch " << lambda << ", h " << best->body->h() << " m";
+  return os.str();
+}
+
 void MechanicsModule::recordHistory(const Scene& scene, HistoryRow& row) const {
   energy_.record(row);
   row.set("mechanics_time_step", "s", lastDt_);
-  for (const auto& tool : scene.tools) {
-    row.set(tool->name() + "_force_x", "N", tool->force.x());
-    row.set(tool->name() + "_force_y", "N", tool->force.y());
-    row.set(tool->name() + "_force_z", "N", tool->force.z());
-  }
+  // The tools' forces are written with their displacements and work by OutputManager.
   // Reaction of each velocity boundary condition (velocity_bc.hpp), from the forces of the step.
   for (const auto& bp : bodies_) {
     const VelocityConstraints& bc = bp->constraints;

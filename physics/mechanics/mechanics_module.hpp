@@ -67,6 +67,7 @@ class MechanicsModule : public Module {
   std::string name() const override { return "mechanics"; }
   void initialize(Scene& scene) override;
   Real stableStep(const Scene& scene) const override;
+  std::string describeStableStep(const Scene& scene) const override;
   void advance(Scene& scene, Real t, Real dt) override;
   void checkState(const Scene& scene) const override;
   void recordHistory(const Scene& scene, HistoryRow& row) const override;

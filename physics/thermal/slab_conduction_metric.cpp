@@ -39,6 +39,14 @@ class SlabConductionMetric : public Metric {
         T1_(in.real("initial_temperature")),
         start_(in.real("start_time")) {
     const Body& body = const_cast<Scene&>(scene).body(body_, in, "body");
+    // Checked now, not at the end of the run, where evaluate reads the field.
+    if (!body.fields.has("temperature"))
+      in.fail("body", "'" + body_ + "', which has no temperature field",
+              "a body the thermal module acts on");
+    if (!(T1_ != T0_))
+      in.fail("face_temperature", "the initial_temperature (" + std::to_string(T1_) + " K)",
+              "a face temperature different from it (the error is a fraction of their "
+              "difference)");
     const ThermalMaterial m = ThermalMaterial::of(body, "conduction-slab");
     if (!m.constantProperties())
       in.fail("body", "'" + body_ + "' with temperature-dependent properties",

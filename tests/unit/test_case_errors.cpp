@@ -479,3 +479,113 @@ TEST(CaseErrors, RestartOntoAChangedBodyIsRefused) {
   expectError(r, {"checkpoint.h5", "field 'mass' of body 'block' differs from the case's at "
                   "particle 0", "in the file", "density must not change"});
 }
+
+// ---- from the second audit (session 22) -------------------------------------------------------
+
+// `c` with the lines `text` inserted before the first line that starts with `key`.
+std::string insertBefore(std::string c, const std::string& key, const std::string& text) {
+  return c.insert(c.find("\n" + key) + 1, text);
+}
+
+TEST(CaseErrors, EmptyValueOfAKeyWithADefaultIsRefused) {
+  // It silently meant the default: `--set modules.mechanics.cfl=` ran at cfl 0.3.
+  expectError(runCase("empty_default", mechanicsCase(), "--set modules.mechanics.cfl="),
+              {"modules.mechanics.cfl", "found an empty value", "expected a number > 0"});
+  expectError(runCase("empty_list", mechanicsCase(), "--set tools="),
+              {"tools", "found an empty value", "[] for none"});
+}
+
+TEST(CaseErrors, OptionWhereAPathBelongs) {
+  // `-o --overwrite` wrote a folder named "--overwrite"; `--restart ""` ran afresh.
+  const fs::path dir = scratch();
+  std::ofstream(dir / "flags.yaml") << mechanicsCase();
+  const std::string run = "cd " + dir.string() + " && " + TLSPH_BINARY + " run flags.yaml ";
+  EXPECT_EQ(WEXITSTATUS(std::system((run + "-o --overwrite -q 2> /dev/null").c_str())), 2);
+  EXPECT_FALSE(fs::exists(dir / "--overwrite"));
+  EXPECT_EQ(WEXITSTATUS(std::system((run + "--restart '' -q 2> /dev/null").c_str())), 2);
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(CaseErrors, ToolNameThatMakesAnotherHistoryColumn) {
+  // A tool named "tool" wrote its work over the mechanics module's total tool_work.
+  const std::string c = insertBefore(
+      mechanicsCase(), "modules:",
+      "tools: [{type: plane, name: tool, point: [0, 0, -1.0e-3], normal: [0, 0, 1]}]\n");
+  expectError(runCase("tool_column", c),
+              {"tool_column.yaml", "history column 'tool_work' is written twice", "rename one"});
+}
+
+TEST(CaseErrors, ConductionSlabMetricIsCheckedAtSetUp) {
+  // Both were found only at the end of the run (exit 3), or never (an error of range 'null').
+  const std::string c = insertBefore(mechanicsCase(), "time:",
+                                     "metrics: [{type: conduction-slab, body: block, thickness: "
+                                     "2.0e-3, face_temperature: 300.0, initial_temperature: "
+                                     "293.0}]\n");
+  expectError(runCase("slab_without_temperature", c),
+              {"slab_without_temperature.yaml:", "metrics[0].body",
+               "'block', which has no temperature field", "a body the thermal module acts on"});
+  const std::string t = insertBefore(thermalCase("    {}\n"), "time:",
+                                     "metrics: [{type: conduction-slab, body: slab, thickness: "
+                                     "2.0e-3, face_temperature: 293.0, initial_temperature: "
+                                     "293.0}]\n");
+  expectError(runCase("slab_without_range", t),
+              {"slab_without_range.yaml:", "metrics[0].face_temperature",
+               "found the initial_temperature (293", "a face temperature different from it"});
+}
+
+TEST(CaseErrors, TimeStepCollapseIsRelativeToTheRunAndNamesTheParticle) {
+  // A run bounded by time.max_steps far from time.end is not a collapse (it was: the floor was
+  // 1e-12 of time.end); it ends with stopped_by time.max_steps.
+  const CliResult bounded =
+      runCase("bounded", mechanicsCase(), "--set time.end=1.0e+5 --set time.max_steps=10");
+  EXPECT_EQ(bounded.exitCode, 0) << bounded.err;
+  std::stringstream summary;
+  summary << std::ifstream(scratch() / "bounded_out" / "summary.json").rdbuf();
+  EXPECT_NE(summary.str().find("\"stopped_by\": \"time.max_steps\""), std::string::npos);
+  // A real collapse (sound speed 5e15 m/s) names the particle and the quantities.
+  const CliResult collapsed = runCase("collapsed", mechanicsCase(), "--set materials[0].density=1e-20");
+  EXPECT_EQ(collapsed.exitCode, 4) << collapsed.err;
+  for (const char* part : {"step 0", "the time step collapsed", "set by body 'block' particle",
+                           "sound speed 5.", "smallest stretch 1"})
+    EXPECT_NE(collapsed.err.find(part), std::string::npos) << part << " in " << collapsed.err;
+}
+
+TEST(CaseErrors, InterruptWithoutCheckpointsSaysSo) {
+  // "checkpoint and summary written" was printed with output.checkpoint false.
+  const fs::path dir = scratch();
+  std::ofstream(dir / "endless.yaml") << mechanicsCase();
+  const fs::path out = dir / "endless_out", err = dir / "endless.err";
+  fs::remove_all(out);
+  const std::string cmd = std::string(TLSPH_BINARY) + " run " + (dir / "endless.yaml").string() +
+                          " -o " + out.string() +
+                          " --set time.end=1.0 --set output.checkpoint=false -q 2> " +
+                          err.string() + " > /dev/null & pid=$!; sleep 1; kill -INT $pid; "
+                          "wait $pid; exit $?";
+  EXPECT_EQ(WEXITSTATUS(std::system(("bash -c '" + cmd + "'").c_str())), 5);
+  std::stringstream ss;
+  ss << std::ifstream(err).rdbuf();
+  EXPECT_NE(ss.str().find("summary written (no checkpoint: output.checkpoint is false"),
+            std::string::npos) << ss.str();
+  EXPECT_FALSE(fs::exists(out / "checkpoint.h5"));
+  EXPECT_TRUE(fs::exists(out / "summary.json"));
+}
+
+TEST(CaseErrors, RestartRemovesTheTemporariesOfAKilledProcess) {
+  // A process killed while writing leaves <file>.tmp-<pid> (5 MB for a checkpoint), which a
+  // restart left in place.
+  const fs::path dir = scratch();
+  const fs::path out = dir / "leftover_out";
+  fs::remove_all(out);
+  std::ofstream(dir / "leftover.yaml") << mechanicsCase();
+  const std::string run = std::string(TLSPH_BINARY) + " run " + (dir / "leftover.yaml").string();
+  ASSERT_EQ(WEXITSTATUS(std::system((run + " -o " + out.string() + " -q > /dev/null").c_str())), 0);
+  std::ofstream(out / "checkpoint.h5.tmp-4242") << "partial";
+  std::ofstream(out / "frames" / "block_0001.vtu.tmp-4242") << "partial";
+  std::ofstream(out / "notes.tmp-x") << "not a temporary of tlsph";
+  const std::string again = run + " --restart " + (out / "checkpoint.h5").string() +
+                            " --set time.end=2.0e-6 -q > /dev/null";
+  ASSERT_EQ(WEXITSTATUS(std::system(again.c_str())), 0);
+  EXPECT_FALSE(fs::exists(out / "checkpoint.h5.tmp-4242"));
+  EXPECT_FALSE(fs::exists(out / "frames" / "block_0001.vtu.tmp-4242"));
+  EXPECT_TRUE(fs::exists(out / "notes.tmp-x"));
+}

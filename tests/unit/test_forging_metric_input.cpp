@@ -79,4 +79,21 @@ TEST(ForgingMetricInput, TemperatureComparisonNeedsACentreReference) {
                  {"no_centre.yaml:", "compare_temperature", "reference_centre"});
 }
 
+// Requirement: a reference file without a column the metric reads, or without data rows, is
+// refused at set-up: it was found after the whole run, and an empty file crashed the program.
+TEST(ForgingMetricInput, ReferenceCurvesAreReadAtSetUp) {
+  const fs::path dir = tlsph::testing::scratchPath("forging_metric_input");
+  fs::create_directories(dir);
+  std::ofstream(dir / "no_column.csv") << "true_strain,sigma_MPa,F_N\n0,1,2\n0.1,2,3\n";
+  std::ofstream(dir / "no_rows.csv") << "true_strain,sigma_avg_MPa,F_N,reduction_mm,t_s\n";
+  expectRejected("reference_without_column", "    reference_force:",
+                 "    reference_force: " + (dir / "no_column.csv").string(),
+                 {"reference_without_column.yaml:", "metrics[0].reference_force",
+                  "no column 'sigma_avg_MPa' (columns: true_strain, sigma_MPa, F_N)"});
+  expectRejected("reference_without_rows", "    reference_force:",
+                 "    reference_force: " + (dir / "no_rows.csv").string(),
+                 {"reference_without_rows.yaml:", "metrics[0].reference_force",
+                  "with 0 rows of (true_strain, sigma_avg_MPa)", "at least two rows"});
+}
+
 }  // namespace

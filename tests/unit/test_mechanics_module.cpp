@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "framework/output/output_manager.hpp"
 #include "unit/test_mechanics_fixtures.hpp"
 
 namespace tlsph {
@@ -107,6 +108,7 @@ TEST(MechanicsModule, ToolContactStopsTheBodyAndRecordsTheReaction) {
   run(*m, scene, 3e-6);
   HistoryRow row;
   m->recordHistory(scene, row);
+  OutputManager::recordTools(scene, row);  // the tools' columns of every history row
   ASSERT_NE(row.find("anvil_force_z"), nullptr);
   ASSERT_NE(row.find("energy_balance_error"), nullptr);
   Vec3 p = Vec3::Zero();

@@ -62,20 +62,21 @@ TEST(RestartState, PacksAndRestoresBitForBit) {
 TEST(RestartHistory, ResumeDropsRowsAfterTheCheckpointAndAppends) {
   testing::ScratchDir dir;
   const std::string path = dir.file("history.csv");
-  HistoryRow row;
+  // One row of the two columns (a row takes each column once).
+  auto row = [](Real energy) {
+    HistoryRow r;
+    r.set("energy", "J", energy);
+    r.set("force", "N", -1.0 / 3.0);
+    return r;
+  };
   {
     HistoryWriter h(path);
-    for (long step : {0, 10, 20, 30}) {
-      row.set("energy", "J", 0.1 * step);
-      row.set("force", "N", -1.0 / 3.0);
-      h.write(1e-3 * step, step, row);
-    }
+    for (long step : {0, 10, 20, 30}) h.write(1e-3 * step, step, row(0.1 * step));
   }
   const std::string upTo20 = [&] {
     HistoryWriter h(dir.file("ref.csv"));
     for (long step : {0, 10, 20, 30}) {
-      row.set("energy", "J", 0.1 * step);
-      h.write(1e-3 * step, step, row);
+      h.write(1e-3 * step, step, row(0.1 * step));
       if (step == 20) return slurp(dir.file("ref.csv"));
     }
     return std::string();
@@ -86,8 +87,7 @@ TEST(RestartHistory, ResumeDropsRowsAfterTheCheckpointAndAppends) {
   EXPECT_EQ(h.rows(), 3u);
   ASSERT_EQ(h.header().size(), 4u);
   EXPECT_EQ(h.header()[3], "force [N]");
-  row.set("energy", "J", 3.0);
-  h.write(0.03, 30, row);  // appends with the same columns
+  h.write(0.03, 30, row(3.0));  // appends with the same columns
   EXPECT_EQ(slurp(path).substr(0, upTo20.size()), upTo20);
   EXPECT_EQ(h.rows(), 4u);
   HistoryRow other;
