@@ -99,7 +99,9 @@ int main(int argc, char** argv) {
   try {
     if (*help) return printHelp(helpName);
     if (*study) {
-      std::cout << "study written: " << runStudy(studyFile, onlyFamily) << "\n";
+      // Not streamed beside the call: a study that fails would print the prefix alone.
+      const std::string written = runStudy(studyFile, onlyFamily);
+      std::cout << "study written: " << written << "\n";
       return kExitOk;
     }
     const Input root = Input::loadFile(caseFile, overrides);
