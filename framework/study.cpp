@@ -13,6 +13,7 @@
 
 #include "framework/output/atomic_file.hpp"
 #include "framework/output/number_format.hpp"
+#include "framework/output/output_folder.hpp"
 #include "framework/registry.hpp"
 #include "framework/simulation.hpp"
 
@@ -169,6 +170,8 @@ std::string runStudy(const std::string& studyFile, const std::string& only) {
   };
   std::vector<Setting> settings;
   std::map<std::string, std::string> runFolderOwners;  // runs/ folder name -> setting's position
+  // The case on its own first, so that its own errors are not put down to a setting's `set`.
+  Simulation plain(Input::loadFile(casePath.string()));
   for (const auto& rawFamily : study.sectionList("families")) {
     const Input f = rawFamily.validated(familySchema());
     if (!only.empty() && f.string("name") != only) continue;
@@ -196,6 +199,13 @@ std::string runStudy(const std::string& studyFile, const std::string& only) {
         Simulation check(Input::loadFile(casePath.string(), st.overrides));
       } catch (const InputError& e) {
         throw InputError(s.where("set") + ": " + s.keyPath("set") + ": " + e.what());
+      }
+      // A folder of runs/ that the run would refuse to replace stops the study now, not when
+      // its turn comes after hours of the others.
+      try {
+        checkOutputFolder((outDir / "runs" / runFolder).string(), true, casePath.string());
+      } catch (const InputError& e) {
+        throw InputError(s.where("label") + ": " + s.keyPath("label") + ": " + e.what());
       }
       settings.push_back(std::move(st));
     }

@@ -11,6 +11,10 @@ namespace tlsph {
 // The marker's name inside an output folder.
 inline constexpr const char* kOutputFolderMarker = ".tlsph-output";
 
+// The checks of prepareOutputFolder, without touching anything: true if `dir` is a non-empty
+// folder it would replace (a study checks all its run folders before the first run).
+bool checkOutputFolder(const std::string& dir, bool overwrite, const std::string& caseFile);
+
 // Makes `dir` an empty output folder marked as tlsph's. Refuses a non-empty folder unless
 // `overwrite` and the folder is tlsph's (above); refuses a path that is a file. `caseFile`
 // (may be empty) is the case being run.

@@ -268,3 +268,40 @@ TEST(StudyInput, OutputFolderMustBeOneOfItsOwn) {
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_TRUE(fs::exists(r.dir / "out_t" / "study.csv"));
 }
+
+TEST(StudyInput, CaseErrorIsNotPutDownToASetting) {
+  // The case is checked on its own before the settings' overrides.
+  const fs::path dir = tlsph::testing::scratchPath("case_error");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string broken = kCase;
+  broken.replace(broken.find("density: 7800"), 13, "density: -7800");
+  std::ofstream(dir / "case.yaml") << broken;
+  std::ofstream(dir / "study.yaml") << kHead + families(family("a", setting("1")));
+  const std::string cmd = std::string(TLSPH_BINARY) + " study " + (dir / "study.yaml").string() +
+                          " > /dev/null 2> " + (dir / "stderr").string();
+  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2);
+  const std::string err = readText(dir / "stderr");
+  expectParts(err, {"case.yaml:3:", "materials[0].density", "found -7800"});
+  EXPECT_EQ(err.find("settings[0].set"), std::string::npos) << err;
+}
+
+TEST(StudyInput, ForeignRunFolderIsFoundBeforeTheFirstRun) {
+  // out_t/runs/a_3 holds a file tlsph did not write: the third run would refuse to replace it,
+  // after the first two had run.
+  const fs::path dir = tlsph::testing::scratchPath("foreign_run_folder");
+  fs::remove_all(dir);
+  fs::create_directories(dir / "out_t" / "runs" / "a_3");
+  std::ofstream(dir / "out_t" / "runs" / "a_3" / "notes.txt") << "mine";
+  std::ofstream(dir / "case.yaml") << kCase;
+  std::ofstream(dir / "study.yaml")
+      << kHead + families(family("a", setting("1") + setting("2") + setting("3")));
+  const std::string cmd = std::string(TLSPH_BINARY) + " study " + (dir / "study.yaml").string() +
+                          " > /dev/null 2> " + (dir / "stderr").string();
+  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2);
+  expectParts(readText(dir / "stderr"),
+              {"study.yaml:9:", "families[0].settings[2].label", "runs/a_3",
+               "replaces only a folder tlsph wrote"});
+  EXPECT_FALSE(fs::exists(dir / "out_t" / "runs" / "a_1")) << "a run started";
+  EXPECT_TRUE(fs::exists(dir / "out_t" / "runs" / "a_3" / "notes.txt"));
+}
