@@ -53,6 +53,7 @@ struct MechanicsModule::BodyState {
   std::vector<Vec3> total;                // all forces
   std::vector<Real> toolSum;              // 3 per tool, this body's contact force sums
   Real forceNorm = 0.0;                   // sum |f|^2 / m over the free components, at f^n
+  Real deepestInTool = 0.0;               // smallest centre-to-tool signed distance (m)
 };
 
 namespace {
@@ -322,7 +323,7 @@ void MechanicsModule::pairAndContactForces(BodyState& b, const Scene& scene, Rea
                                 b.hourglassModulus, b.uniformMass},
                      b.forces, busy);
   b.contact.compute(scene.tools, body.x(), *b.v, b.mass, dt, b.contactForce, b.toolSum.data(),
-                    *b.frictionPower);
+                    *b.frictionPower, &b.deepestInTool);
 }
 
 namespace {
@@ -353,7 +354,7 @@ void MechanicsModule::computeForces(BodyState& b, const Scene& scene, Real dt) {
 // The relative slack of the stable step's two-pass minimum (see stableStep).
 constexpr Real kBoundMargin = 1e-6;
 
-Real MechanicsModule::stableStep(const Scene&) const {
+Real MechanicsModule::stableStep(const Scene& scene) const {
   // A compressed neighbourhood is a shorter one. The linearised bound scales h with the
   // smallest principal stretch lambda; in the Taylor impact (lambda ~ 0.2 at the face) that is
   // ~2x conservative: without any stretch factor cfl 0.6 inverts particles, with sqrt(lambda)
@@ -415,6 +416,14 @@ Real MechanicsModule::stableStep(const Scene&) const {
     for (Index i = 0; i < n; ++i)
       if (lbs[i] * (1.0 - kBoundMargin) < first) local = std::min(local, exact(i));
     dt = std::min(dt, cfl_ * local);
+  }
+  // A moving tool may not cross more than cfl smoothing lengths of a body in a step, or its
+  // contact sees particles only once they are deep inside it (a die at 1e5 m/s moved 6 mm in
+  // one step). Zero cost for the usual slow dies and the fixed walls.
+  for (const auto& tool : scene.tools) {
+    const Real speed = tool->velocity().norm();
+    if (speed > 0.0)
+      for (const auto& bp : bodies_) dt = std::min(dt, cfl_ * bp->body->h() / speed);
   }
   return dt;
 }
@@ -695,6 +704,28 @@ void MechanicsModule::checkState(const Scene& scene) const {
        << "; a very distorted region may need a finer resolution or more artificial "
           "viscosity.";
     throw InstabilityError(os.str());
+  }
+  // A centre a spacing inside a tool: the contact did not stop the body within a step (under
+  // a contact pressure p the penetration is p / (penalty E) spacings, below 1 % for metals).
+  for (const auto& bp : bodies_) {
+    const Body& body = *bp->body;
+    if (!(bp->deepestInTool < -body.spacing())) continue;
+    for (const auto& tool : scene.tools)
+      for (Index i = 0; i < static_cast<Index>(body.size()); ++i) {
+        Vec3 normal;
+        const Real d = tool->signedDistance(body.x()[i], normal);
+        if (!(d < -body.spacing())) continue;
+        std::ostringstream os;
+        os << "step " << scene.step << " (t = " << scene.time << " s): body '" << body.name()
+           << "', particle " << i << " at X = (" << body.X()[i].transpose()
+           << ") m: quantity penetration, its centre is " << -d << " m inside tool '"
+           << tool->name() << "' (more than the spacing " << body.spacing()
+           << " m: the contact did not stop it; speed " << (*bp->v)[i].norm()
+           << " m/s). Hint: raise contact_penalty (now " << contact_.penalty
+           << ") or reduce cfl (now " << cfl_ << "), so that the contact spring stops a "
+           << "particle before its centre crosses the surface";
+        throw InstabilityError(os.str());
+      }
   }
   if (!energyGuard_.violated(energy_, steps_)) return;
   // Energy created from nothing shows first where the particles move fastest: name that one.

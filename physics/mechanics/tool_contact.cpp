@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace tlsph {
 
@@ -37,10 +38,12 @@ bool ToolContact::forceOn(const Tool& tool, const Vec3& x, const Vec3& v, Real m
 long ToolContact::compute(const std::vector<std::unique_ptr<Tool>>& tools,
                           const std::vector<Vec3>& x, const std::vector<Vec3>& v,
                           const std::vector<Real>& mass, Real dt, std::vector<Vec3>& fContact,
-                          Real* toolSum, std::vector<Real>& frictionPower) const {
+                          Real* toolSum, std::vector<Real>& frictionPower, Real* deepest) const {
   const Index n = static_cast<Index>(x.size());
   const int nt = static_cast<int>(tools.size());
   for (int t = 0; t < 3 * nt; ++t) toolSum[t] = 0.0;
+  Real lowest = std::numeric_limits<Real>::infinity();
+  if (deepest) *deepest = lowest;
   if (nt == 0) {
 #pragma omp parallel for schedule(static)
     for (Index i = 0; i < n; ++i) {
@@ -54,7 +57,7 @@ long ToolContact::compute(const std::vector<std::unique_ptr<Tool>>& tools,
   // are summed in tool order, as one loop over the tools per particle would.
   const Index blocks = (n + kScreenBlock - 1) / kScreenBlock;
   long touching = 0;
-#pragma omp parallel reduction(+ : toolSum[:3 * nt], touching)
+#pragma omp parallel reduction(+ : toolSum[:3 * nt], touching) reduction(min : lowest)
   {
     Real d[kScreenBlock];
 #pragma omp for schedule(static)
@@ -68,6 +71,7 @@ long ToolContact::compute(const std::vector<std::unique_ptr<Tool>>& tools,
         const Tool& tool = *tools[t];
         tool.signedDistances(&x[i0], static_cast<std::size_t>(i1 - i0), d);
         for (Index i = i0; i < i1; ++i) {
+          lowest = std::min(lowest, d[i - i0]);
           Vec3 fc;
           Real power;
           if (!(d[i - i0] < screen_) || !forceOn(tool, x[i], v[i], mass[i], dt, fc, power))
@@ -82,6 +86,7 @@ long ToolContact::compute(const std::vector<std::unique_ptr<Tool>>& tools,
       }
     }
   }
+  if (deepest) *deepest = lowest;
   return touching;
 }
 

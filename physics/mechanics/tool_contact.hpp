@@ -11,6 +11,7 @@
 // Tangential: Coulomb friction on the tangential velocity relative to the tool, capped by the
 // force that stops the sliding within one step; sticking (friction -1) applies that force
 // always, holding the tangential velocity at the tool's.
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -35,10 +36,13 @@ class ToolContact {
   // (3 per tool) receives the sum of the forces each tool exerts on the particles. Returns the
   // number of contacts (a particle touching two tools counts twice). frictionPower receives,
   // per particle, the power dissipated by friction, |f_t| |v_t| (W), the source of the
-  // friction-heating exchange.
+  // friction-heating exchange. `deepest`, if given, receives the smallest signed distance of
+  // a particle centre to a tool (m; negative inside; +infinity without tools), for the state
+  // check that catches a body the contact failed to stop (MechanicsModule::checkState).
   long compute(const std::vector<std::unique_ptr<Tool>>& tools, const std::vector<Vec3>& x,
                const std::vector<Vec3>& v, const std::vector<Real>& mass, Real dt,
-               std::vector<Vec3>& fContact, Real* toolSum, std::vector<Real>& frictionPower) const;
+               std::vector<Vec3>& fContact, Real* toolSum, std::vector<Real>& frictionPower,
+               Real* deepest = nullptr) const;
 
   Real stiffness() const { return k_; }
   Real radius() const { return radius_; }

@@ -589,3 +589,17 @@ TEST(CaseErrors, RestartRemovesTheTemporariesOfAKilledProcess) {
   EXPECT_FALSE(fs::exists(out / "frames" / "block_0001.vtu.tmp-4242"));
   EXPECT_TRUE(fs::exists(out / "notes.tmp-x"));
 }
+
+TEST(CaseErrors, BodyThatTheContactDoesNotStopIsAnInstability) {
+  // At 100 km/s the particles passed 7 mm through the wall and the run ended "completed".
+  const std::string c = insertBefore(
+      mechanicsCase(), "modules:",
+      "tools: [{type: plane, name: wall, point: [0, 0, -0.25e-3], normal: [0, 0, 1]}]\n");
+  const CliResult r = runCase("through_wall", c,
+                              "--set 'bodies[0].initial_velocity=[0, 0, -1.0e+5]' "
+                              "--set time.end=1.0e-7");
+  EXPECT_EQ(r.exitCode, 4) << r.err;
+  for (const char* part : {"body 'block', particle", "quantity penetration", "inside tool 'wall'",
+                           "raise contact_penalty"})
+    EXPECT_NE(r.err.find(part), std::string::npos) << part << " in " << r.err;
+}

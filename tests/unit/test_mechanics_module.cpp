@@ -148,6 +148,24 @@ TEST(MechanicsModule, CheckStateNamesTheBadParticle) {
   EXPECT_THROW(m->checkState(scene), InstabilityError);
 }
 
+// Requirement: a moving tool crosses at most cfl smoothing lengths of the body per step (a die
+// at 1e5 m/s moved 6 mm in one step and its contact saw the particles only deep inside it);
+// a fixed tool does not change the step.
+TEST(MechanicsModule, StableStepLetsAToolCrossAtMostCflSmoothingLengths) {
+  Scene scene = blockScene();
+  auto m = makeMechanics(scene, "{cfl: 0.3}");
+  const Real particles = m->stableStep(scene);
+  scene.tools.push_back(ToolRegistry::instance().create(
+      yaml("{type: plane, name: wall, point: [0, 0, -1.0e-3], normal: [0, 0, 1]}")));
+  EXPECT_EQ(m->stableStep(scene), particles);
+  scene.tools.push_back(ToolRegistry::instance().create(
+      yaml("{type: plane, name: die, point: [0, 0, 1.0], normal: [0, 0, -1], "
+           "velocity: [0, 0, -1.0e+5]}")));
+  const Real h = scene.bodies[0]->h();
+  EXPECT_DOUBLE_EQ(m->stableStep(scene), std::min(particles, 0.3 * h / 1.0e+5));
+  EXPECT_LT(m->stableStep(scene), particles);  // the die's speed sets it here
+}
+
 // Requirement: the stable step is the exact minimum of h sqrt(lambda_i) / (c + |v_i|) over the
 // particles (lambda the smallest principal stretch), although the module solves for lambda only
 // where a cheap bound could undercut the best step so far. Particle 3 has the smallest bound
