@@ -17,8 +17,10 @@
 // The energy guard (EnergyGuard): a stable run keeps the balance error at the level of the
 // O(dt^2) integration defect (the Taylor impact: 0.3 %); an unstable one creates energy from
 // nothing and the error grows without bound. The guard stops the run once the error exceeds
-// `bound` (default 5 %, mechanics.energy_error_bound) after `warmupSteps` steps, when the scale
-// (the largest input so far) may still be round-off (a body at rest that a tool starts to press).
+// `bound` (default 5 %, mechanics.energy_error_bound) after `warmupSteps` steps counted from
+// the first step that put energy in: before, the scale (the largest input so far) is zero or
+// round-off (a body at rest that a tool reaches at step 80 showed 8 % at the contact step,
+// falling to 0.3 % as the input grew).
 // Kinetic energy uses the inertial (mass-scaled) masses: with mass scaling the run conserves
 // that energy, and kinetic_internal_ratio shows whether it stays small in quasi-static runs.
 #include <string>

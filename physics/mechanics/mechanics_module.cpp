@@ -658,6 +658,7 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
   // 6. kinetic energy (summed in the kick's loop).
   energy_.kinetic = ke;
   energy_.updateMaxInput();
+  if (firstInputStep_ < 0 && energy_.maxInput > 0.0) firstInputStep_ = steps_;
   lastDt_ = dt;
   ++steps_;
   byproductsFresh_ = true;
@@ -727,7 +728,7 @@ void MechanicsModule::checkState(const Scene& scene) const {
         throw InstabilityError(os.str());
       }
   }
-  if (!energyGuard_.violated(energy_, steps_)) return;
+  if (firstInputStep_ < 0 || !energyGuard_.violated(energy_, steps_ - firstInputStep_)) return;
   // Energy created from nothing shows first where the particles move fastest: name that one.
   const BodyState* fastest = nullptr;
   Index at = 0;
@@ -833,6 +834,7 @@ void MechanicsModule::saveState(ModuleArrays& state) const {
   w.put("energy", terms);
   w.put("tool_sum_previous", toolSumPrev_);
   w.put("steps", steps_);
+  w.put("first_input_step", firstInputStep_);
   w.put("last_time_step", lastDt_);
   w.put("initialized", initialized_);
 }
@@ -850,6 +852,7 @@ void MechanicsModule::restoreState(const ModuleArrays& state) {
   for (std::size_t i = 0; i < terms.size(); ++i) *terms[i] = saved[i];
   r.get("tool_sum_previous", toolSumPrev_);
   steps_ = r.integer("steps");
+  firstInputStep_ = r.integer("first_input_step");
   lastDt_ = r.real("last_time_step");
   initialized_ = r.boolean("initialized");
   byproductsFresh_ = false;  // the restored state has none of advance's byproducts

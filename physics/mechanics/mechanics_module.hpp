@@ -98,6 +98,9 @@ class MechanicsModule : public Module {
   std::vector<Vec3> toolSumPrev_;  // per tool: contact force on the bodies at the last step
   std::vector<Vec3> toolSumNow_;   // per tool: the same at this step
   long steps_ = 0;
+  // The step at which energy was first put in (-1: not yet); the energy guard's warm-up counts
+  // from it, as its scale is round-off until then (a body at rest that a tool reaches later).
+  long firstInputStep_ = -1;
   Real lastDt_ = 0.0;
   // Wall time of advance() and of its two big parts, for the summary's breakdown (this
   // process only: not restart state). Slots registered here, at construction.

@@ -543,7 +543,8 @@ TEST(CaseErrors, TimeStepCollapseIsRelativeToTheRunAndNamesTheParticle) {
   summary << std::ifstream(scratch() / "bounded_out" / "summary.json").rdbuf();
   EXPECT_NE(summary.str().find("\"stopped_by\": \"time.max_steps\""), std::string::npos);
   // A real collapse (sound speed 5e15 m/s) names the particle and the quantities.
-  const CliResult collapsed = runCase("collapsed", mechanicsCase(), "--set materials[0].density=1e-20");
+  const CliResult collapsed =
+      runCase("collapsed", mechanicsCase(), "--set materials[0].density=1e-20");
   EXPECT_EQ(collapsed.exitCode, 4) << collapsed.err;
   for (const char* part : {"step 0", "the time step collapsed", "set by body 'block' particle",
                            "sound speed 5.", "smallest stretch 1"})
@@ -602,4 +603,31 @@ TEST(CaseErrors, BodyThatTheContactDoesNotStopIsAnInstability) {
   for (const char* part : {"body 'block', particle", "quantity penetration", "inside tool 'wall'",
                            "raise contact_penalty"})
     EXPECT_NE(r.err.find(part), std::string::npos) << part << " in " << r.err;
+}
+
+TEST(CaseErrors, EnergyGuardWarmsUpFromTheFirstInputNotFromStepZero) {
+  // A bar (its base 3.45 mm up) reaches the block at rest near step 80: at the contact step
+  // the balance error is 5 % of a still tiny input, and falls as the input grows. The guard's 50-step warm-up counted
+  // from step 0 and stopped this healthy run (exit 4, 0.0535 > 0.05); its end must close the
+  // balance (conservation of energy) to well under the bound.
+  const std::string c = insertBefore(
+      mechanicsCase(), "modules:",
+      "tools:\n"
+      "  - {type: cylinder, name: bar, base: [-1.0e-3, 1.0e-3, 3.45e-3], axis: [1, 0, 0],\n"
+      "     radius: 1.0e-3, length: 4.0e-3, velocity: [0, 0, -100.0]}\n"
+      "  - {type: plane, name: wall, point: [0, 0, -0.25e-3], normal: [0, 0, 1]}\n");
+  const CliResult r =
+      runCase("bar_reaches_block", c, "--set time.end=5.0e-6 --set modules.mechanics.cfl=0.4");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::ifstream history(scratch() / "bar_reaches_block_out" / "history.csv");
+  std::string header, line, last;
+  std::getline(history, header);
+  while (std::getline(history, line)) last = line;
+  std::size_t column = 0;
+  for (std::size_t at = 0; at < header.find("energy_balance_error"); ++at)
+    column += header[at] == ',';
+  std::stringstream cells(last);
+  std::string cell;
+  for (std::size_t k = 0; k <= column; ++k) std::getline(cells, cell, ',');
+  EXPECT_LT(std::stod(cell), 0.01) << header << "\n" << last;
 }
