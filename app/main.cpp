@@ -34,18 +34,20 @@ int printHelp(const std::string& name) {
     return kExitOk;
   }
   int found = 0;
+  // An entry of that name is described with its keys; "case" and "study" are also categories,
+  // and the messages that say "see tlsph help case" mean the entry.
+  for (const auto& e : entries) {
+    const Schema s = e.schema();
+    if (e.name != name && s.name() != name) continue;
+    std::cout << (found++ ? "\n" : "") << "[" << e.category << "] " << s.describe();
+  }
+  if (found) return kExitOk;
   // A category name lists its entries with their one-line documentation.
   for (const auto& e : entries)
     if (e.category == name) {
       if (!found++) std::cout << name << ":\n";
       std::cout << "  " << e.name << ": " << e.schema().doc() << "\n";
     }
-  if (found) return kExitOk;
-  for (const auto& e : entries) {
-    const Schema s = e.schema();
-    if (e.name != name && s.name() != name) continue;
-    std::cout << (found++ ? "\n" : "") << "[" << e.category << "] " << s.describe();
-  }
   if (!found) {
     std::cerr << "tlsph help: no entry named '" << name << "' (run `tlsph help` for the list)\n";
     return kExitInput;

@@ -191,12 +191,40 @@ Input::Input(YAML::Node node, std::shared_ptr<const InputSource> source, std::st
 namespace {
 
 // Applies one `a.b[0].c=value` override to the tree; creates missing map keys.
+// name(.name)* where each name may be followed by [index] parts: no empty name, no '.' or
+// '[' inside brackets, every '[' closed.
+bool wellFormedKeyPath(const std::string& path) {
+  bool inBrackets = false, afterName = false, afterClose = false;
+  for (char c : path) {
+    if (inBrackets) {
+      if (c == ']') inBrackets = false, afterClose = true;
+      else if (c == '[' || c == '.') return false;
+    } else if (c == '.') {
+      if (!afterName && !afterClose) return false;
+      afterName = afterClose = false;
+    } else if (c == '[') {
+      if (!afterName && !afterClose) return false;
+      inBrackets = true;
+    } else if (c == ']' || afterClose) {
+      return false;  // a ']' without '[', or a name right after "]"
+    } else {
+      afterName = true;
+    }
+  }
+  return !inBrackets && (afterName || afterClose);
+}
+
 void applyOverride(YAML::Node root, const std::string& assignment, InputSource& src) {
   auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw InputError("--set " + assignment + ": expected key.path=value");
   std::string path = assignment.substr(0, eq);
   std::string value = assignment.substr(eq + 1);
+  // Names joined by '.', each with optional [index] parts ('time..end' would read as
+  // time.end, a trailing '.' as the path without it).
+  if (!wellFormedKeyPath(path))
+    throw InputError("--set " + assignment + ": found the key path '" + path +
+                     "', expected names joined by '.' (e.g. time.end, bodies[0].spacing)");
   // Split on '.' and '[i]'.
   std::vector<std::string> parts;
   std::string cur;
@@ -243,7 +271,10 @@ void applyOverride(YAML::Node root, const std::string& assignment, InputSource& 
     }
   }
   chain.back() = parsed;
-  src.overridden.insert(canonical);
+  // As a key written twice in the file: one of the two values would be ignored silently.
+  if (!src.overridden.insert(canonical).second)
+    throw InputError("--set " + assignment + ": found '" + canonical +
+                     "' set by an earlier --set too, expected each key once");
 }
 
 // The first tab in the indentation of lines 1..lastLine (1-based), as "line:column", or "".

@@ -11,6 +11,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "coupling/coupling_manager.hpp"
@@ -66,12 +67,19 @@ Simulation::Simulation(const Input& root) {
   coupling_->initialize(scene_);
 
   const std::vector<Input> rawMetrics = case_.sectionList("metrics");
-  for (const auto& m : rawMetrics) metrics_.push_back(MetricRegistry::instance().create(m, scene_));
+  std::set<std::string> metricTypes;
+  for (const auto& m : rawMetrics) {
+    // Two of a type write the same summary.json entry: the second replaced the first.
+    if (!metricTypes.insert(m.typeName()).second)
+      m.fail("type", "'" + m.typeName() + "' a second time",
+             "each metric type once (both would write the same summary.json metrics entry)");
+    metrics_.push_back(MetricRegistry::instance().create(m, scene_));
+  }
   // A metric that reads other history columns (the forging metric reads the dies' reaction
   // forces) would find one missing only at the first history row, after the first frame is
   // written: record one row of the initial state now, and drop it.
   // The same row finds two columns of one name (a tool named "tool" and the total tool_work).
-  HistoryRow probe;
+  HistoryRow& probe = historyColumns_;
   try {
     for (const auto& m : modules_) m->recordHistory(scene_, probe);
     OutputManager::recordTools(scene_, probe);
@@ -293,7 +301,7 @@ nlohmann::json Simulation::run(const RunOptions& options) {
     previousWall = r.real("wall_time_s");
     if (r.has("restarts")) restarts = r.array("restarts");
     restarts.push_back(static_cast<Real>(scene_.step));
-    out.resume(of("output"), scene_);
+    out.resume(of("output"), scene_, historyColumns_);
   }
   const auto wallStart = std::chrono::steady_clock::now();
   // The run's wall time includes this process's set-up (particles, neighbour graph, correction

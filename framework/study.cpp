@@ -46,7 +46,7 @@ namespace {
 Schema familySchema() {
   Schema s("study-family", "A family of settings: one line of the error-against-time plot.");
   s.string("name", "name of the family");
-  s.sectionList("settings", "settings, each {label, set: [key=value, ...]}")
+  s.sectionList("settings", "settings, each {label, set: \"key=value key=value ...\"}")
       .documentedBy("study-setting");
   return s;
 }

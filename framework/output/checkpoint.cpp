@@ -374,7 +374,9 @@ ModuleState readCheckpoint(const std::string& path, Scene& scene) {
   if (!std::filesystem::exists(path)) r.fail("no such file");
   if (H5Fis_hdf5(path.c_str()) <= 0) r.fail("not an HDF5 file");
   Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-  if (!file.valid()) r.fail("cannot open");
+  // The signature was read (H5Fis_hdf5) but the file is not: cut short or damaged (a copy that
+  // stopped part-way; tlsph itself writes it to a temporary and renames it whole).
+  if (!file.valid()) r.fail("cannot open it: an HDF5 file that is truncated or damaged");
 
   const auto version = r.attribute<std::int32_t>(file.get(), "format_version", H5T_NATIVE_INT32);
   if (version != kCheckpointFormatVersion)

@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "framework/errors.hpp"
@@ -69,7 +70,7 @@ void HistoryWriter::write(Real time, long step, const HistoryRow& row) {
   ++rows_;
 }
 
-void HistoryWriter::resume(long step) {
+void HistoryWriter::resume(long step, const HistoryRow* expected) {
   std::ifstream in(path_);
   if (!in) return;
   std::string head, line;
@@ -90,6 +91,22 @@ void HistoryWriter::resume(long step) {
   }
   if (header.size() < 2 || header[0] != cell("time", "s") || header[1] != cell("step", "1"))
     throw SetupError(path_ + ": cannot continue it: the header does not start with time, step");
+  if (expected) {
+    std::set<std::string> had(header.begin() + 2, header.end()), now;
+    for (const auto& col : expected->columns()) now.insert(cell(col.name, col.unit));
+    std::string missing, added;
+    for (const auto& h : had)
+      if (!now.count(h)) missing += (missing.empty() ? "" : ", ") + h;
+    for (const auto& h : now)
+      if (!had.count(h)) added += (added.empty() ? "" : ", ") + h;
+    if (!missing.empty() || !added.empty())
+      throw InputError(path_ + ": found history columns that the restarted case " +
+                       (missing.empty() ? "" : "no longer writes (" + missing + ")") +
+                       (missing.empty() || added.empty() ? "" : " and ") +
+                       (added.empty() ? "" : "writes anew (" + added + ")") +
+                       ", expected the same columns: a restart continues the run's outputs "
+                       "(drop the --set that changes the metrics, tools, conditions or modules)");
+  }
   std::string kept = head + "\n";
   std::size_t rows = 0;
   while (std::getline(in, line)) {

@@ -22,7 +22,10 @@ class HistoryWriter {
   // set from its header, drops the rows after `step` (written after the checkpoint by the run
   // that stopped) and rewrites the file atomically; later write()s append. A missing file is
   // not an error (the next write creates it). SetupError if the header cannot be read.
-  void resume(long step);
+  // `expected` (if given) is a row of the columns the resumed run will write: if the header's
+  // differ (a --set that adds or drops a metric or a tool), an InputError naming them, before
+  // the file is touched.
+  void resume(long step, const HistoryRow* expected = nullptr);
 
   const std::string& path() const { return path_; }
   // Header cells, e.g. {"time [s]", "step [1]", "kinetic_energy [J]"}; empty before the first row.

@@ -168,7 +168,8 @@ void OutputManager::saveState(ModuleArrays& state) const {
   w.put("last_history_step", impl_->lastHistoryStep);
 }
 
-void OutputManager::resume(const ModuleArrays& state, const Scene& scene) {
+void OutputManager::resume(const ModuleArrays& state, const Scene& scene,
+                           const HistoryRow& columns) {
   Impl& o = *impl_;
   const StateReader r(state, "the outputs");
   o.frameIndex = r.integer("frame_index");
@@ -176,8 +177,8 @@ void OutputManager::resume(const ModuleArrays& state, const Scene& scene) {
   o.lastFrameStep = r.integer("last_frame_step");
   o.lastHistoryStep = r.integer("last_history_step");
   o.lastCheckpointStep = scene.step;
+  o.history.resume(scene.step, &columns);  // first: it may refuse, and changes nothing then
   for (const std::string& dir : {dir_, o.framesDir}) removeStaleTemporaries(dir);
-  o.history.resume(scene.step);
   // Frames are numbered <body>_<frame>.vtu: keep those before the checkpoint's frame index.
   const std::string pvd = (fs::path(o.framesDir) / "series.pvd").string();
   const PvdSeries old = PvdSeries::read(pvd);

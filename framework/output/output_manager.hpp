@@ -65,7 +65,8 @@ class OutputManager {
   // series.pvd (and frames/) its frames after it; later outputs append. Temporaries a killed
   // process left (<file>.tmp-<pid>, atomic_file.hpp) are removed.
   void saveState(ModuleArrays& state) const;
-  void resume(const ModuleArrays& state, const Scene& scene);
+  // `columns`: a history row of the columns the resumed run writes (HistoryWriter::resume).
+  void resume(const ModuleArrays& state, const Scene& scene, const HistoryRow& columns);
 
   const std::string& directory() const { return dir_; }
   std::string checkpointPath() const;

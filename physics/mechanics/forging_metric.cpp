@@ -280,14 +280,20 @@ class ForgingMetric : public Metric {
                   num("reference_peak_mean_true_stress_MPa"));
     os << line;
     std::snprintf(line, sizeof line,
-                  "discrepancy (RMS / FEM peak): stress-strain %.2f %% (paper 1.31 %%), centre "
-                  "temperature rise %.2f %% (paper 5.17 %%); centre temperature rise %.1f K "
-                  "(FEM %.1f)\n",
-                  num("stress_strain_discrepancy_percent"),
-                  num("temperature_rise_discrepancy_percent"),
-                  num("final_centre_temperature_rise_K"),
-                  num("reference_final_centre_temperature_rise_K"));
+                  "discrepancy (RMS / FEM peak): stress-strain %.2f %% (paper 1.31 %%)",
+                  num("stress_strain_discrepancy_percent"));
     os << line;
+    // Without compare_temperature (the isothermal case) there is no temperature comparison.
+    if (j.contains("temperature_rise_discrepancy_percent")) {
+      std::snprintf(line, sizeof line,
+                    ", centre temperature rise %.2f %% (paper 5.17 %%); centre temperature rise "
+                    "%.1f K (FEM %.1f)",
+                    num("temperature_rise_discrepancy_percent"),
+                    num("final_centre_temperature_rise_K"),
+                    num("reference_final_centre_temperature_rise_K"));
+      os << line;
+    }
+    os << "\n";
     return os.str();
   }
 

@@ -59,7 +59,8 @@ namespace {
 
 void addToleranceKeys(Schema& s) {
   s.real("rtol", "1", "relative tolerance of the local error test").defaultValue(1e-6)
-      .positive();
+      .positive()
+      .atMost(1.0);
   s.real("atol", "K", "absolute tolerance of the local error test").defaultValue(1e-8)
       .positive();
   s.integer("max_steps", "maximum internal steps per window").defaultValue(500000).atLeast(1);

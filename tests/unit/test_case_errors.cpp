@@ -631,3 +631,48 @@ TEST(CaseErrors, EnergyGuardWarmsUpFromTheFirstInputNotFromStepZero) {
   for (std::size_t k = 0; k <= column; ++k) std::getline(cells, cell, ',');
   EXPECT_LT(std::stod(cell), 0.01) << header << "\n" << last;
 }
+
+TEST(CaseErrors, OverridePathsAreWellFormedAndSetOnce) {
+  // 'time..end' read as time.end; a second --set of a key silently won.
+  expectError(runCase("override_form", validCase(), "--set time..end=2.0e-6"),
+              {"--set time..end=2.0e-6", "found the key path 'time..end'", "joined by '.'"});
+  expectError(runCase("override_twice", validCase(),
+                      "--set time.end=2.0e-6 --set time.end=3.0e-6"),
+              {"--set time.end=3.0e-6", "'time.end' set by an earlier --set too",
+               "each key once"});
+}
+
+TEST(CaseErrors, MetricTypeListedTwice) {
+  // The second taylor-impact metric replaced the first in summary.json.
+  const std::string metric =
+      "  - {type: taylor-impact, body: block, axis: [0, 0, 1], initial_length: 2.0e-3}\n";
+  expectError(runCase("metric_twice",
+                      insertBefore(mechanicsCase(), "time:", "metrics:\n" + metric + metric)),
+              {"metric_twice.yaml:", "metrics[1].type", "'taylor-impact' a second time",
+               "each metric type once"});
+}
+
+TEST(CaseErrors, RelativeToleranceAboveOne) {
+  expectError(runCase("rtol", thermalCase("    integrator: {type: arkode-dirk, rtol: 10}\n")),
+              {"rtol.yaml:12:", "modules.thermal.integrator.rtol", "found 10", "<= 1"});
+}
+
+TEST(CaseErrors, TruncatedCheckpointIsCalledTruncated) {
+  const fs::path dir = scratch();
+  const fs::path out = dir / "truncated_out";
+  fs::remove_all(out);
+  std::ofstream(dir / "truncated.yaml") << mechanicsCase();
+  const std::string run = std::string(TLSPH_BINARY) + " run " + (dir / "truncated.yaml").string();
+  ASSERT_EQ(WEXITSTATUS(std::system((run + " -o " + out.string() + " -q > /dev/null").c_str())), 0);
+  const std::string cut = (out / "cut.h5").string();
+  ASSERT_EQ(std::system(("head -c 1000 " + (out / "checkpoint.h5").string() + " > " + cut).c_str()),
+            0);
+  const fs::path err = dir / "truncated.err";
+  const int status = std::system((run + " --restart " + cut + " --set time.end=2.0e-6 -q 2> " +
+                                  err.string() + " > /dev/null").c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  std::stringstream ss;
+  ss << std::ifstream(err).rdbuf();
+  EXPECT_NE(ss.str().find("cut.h5': cannot open it: an HDF5 file that is truncated or damaged"),
+            std::string::npos) << ss.str();
+}

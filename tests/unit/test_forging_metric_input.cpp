@@ -96,4 +96,33 @@ TEST(ForgingMetricInput, ReferenceCurvesAreReadAtSetUp) {
                   "with 0 rows of (true_strain, sigma_avg_MPa)", "at least two rows"});
 }
 
+// Requirement: a restart whose --set drops the metric (and so its history columns) is refused
+// before it continues: it ran 5 steps, then failed at the first history row (exit 3), leaving
+// summary.json at the checkpoint's state.
+TEST(ForgingMetricInput, RestartThatDropsItsHistoryColumnsIsRefused) {
+  const fs::path dir = tlsph::testing::scratchPath("forging_metric_input");
+  fs::create_directories(dir);
+  const fs::path file = dir / "restart_columns.yaml", out = dir / "restart_columns_out",
+                 err = dir / "restart_columns.err";
+  fs::remove_all(out);
+  std::ofstream(file) << shippedCase();
+  const std::string coarse = " -q --set bodies[0].spacing=1.5e-3 --set "
+                             "bodies[0].geometry.base=[0,0,-0.75e-3] --set "
+                             "bodies[0].geometry.length=16.5e-3";
+  const std::string run = std::string(TLSPH_BINARY) + " run " + file.string() + coarse;
+  const std::string first = run + " -o " + out.string() + " --set time.end=0.025 > /dev/null";
+  ASSERT_EQ(std::system(first.c_str()), 0);
+  const auto written = fs::last_write_time(out / "summary.json");
+  const int status = std::system((run + " --restart " + (out / "checkpoint.h5").string() +
+                                  " --set time.end=0.05 --set metrics=[] 2> " + err.string() +
+                                  " > /dev/null").c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  std::stringstream ss;
+  ss << std::ifstream(err).rdbuf();
+  for (const char* part : {"history.csv: found history columns that the restarted case no longer "
+                           "writes", "forging_height [m]", "a restart continues the run's outputs"})
+    EXPECT_NE(ss.str().find(part), std::string::npos) << part << " in: " << ss.str();
+  EXPECT_EQ(fs::last_write_time(out / "summary.json"), written);
+}
+
 }  // namespace

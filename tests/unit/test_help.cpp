@@ -2,6 +2,11 @@
 // schema points to resolves to an entry or a category, so the reference has no dead links.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <string>
+
 #include "framework/registry.hpp"
 
 using namespace tlsph;
@@ -49,4 +54,16 @@ TEST(Help, EveryKeyIsDocumented) {
     for (const auto& p : schema.params())
       EXPECT_FALSE(p.doc.empty()) << e.name << "." << p.key << " has no documentation";
   }
+}
+
+// "case" names both a category and the case-file entry; the input errors say "see tlsph help
+// case" for the case's keys, so the entry wins (the category printed one line per entry).
+TEST(Help, HelpCaseDescribesTheCaseFilesKeys) {
+  const std::string out = ::testing::TempDir() + "tlsph_help_case.txt";
+  ASSERT_EQ(std::system((std::string(TLSPH_BINARY) + " help case > " + out).c_str()), 0);
+  std::ifstream in(out);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const char* key : {"materials (list of sections", "bodies (list of sections",
+                          "time (section"})
+    EXPECT_NE(text.find(key), std::string::npos) << key << " in:\n" << text;
 }
