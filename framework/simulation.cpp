@@ -79,7 +79,7 @@ Simulation::Simulation(const Input& root) {
   // forces) would find one missing only at the first history row, after the first frame is
   // written: record one row of the initial state now, and drop it.
   // The same row finds two columns of one name (a tool named "tool" and the total tool_work).
-  HistoryRow& probe = historyColumns_;
+  HistoryRow probe;
   try {
     for (const auto& m : modules_) m->recordHistory(scene_, probe);
     OutputManager::recordTools(scene_, probe);
@@ -277,6 +277,12 @@ nlohmann::json Simulation::run(const RunOptions& options) {
   }
   OutputManager out(output_, options.outDir);
 
+  // The exchanges' columns (plastic_heat, friction_heat), then the metrics'.
+  out.addHistoryColumns(
+      [this](const Scene& scene, HistoryRow& row) { coupling_->recordHistory(scene, row); });
+  for (const auto& m : metrics_)
+    out.addHistoryColumns([&m](const Scene& scene, HistoryRow& row) { m->recordHistory(scene, row); });
+
   // Restart: the scene, then every module's state, then the outputs, from the checkpoint.
   double previousWall = 0.0;     // wall time of the earlier parts of the run (s)
   std::vector<Real> restarts;    // the steps the run was restarted from
@@ -301,7 +307,7 @@ nlohmann::json Simulation::run(const RunOptions& options) {
     previousWall = r.real("wall_time_s");
     if (r.has("restarts")) restarts = r.array("restarts");
     restarts.push_back(static_cast<Real>(scene_.step));
-    out.resume(of("output"), scene_, historyColumns_);
+    out.resume(of("output"), scene_, modules_);
   }
   const auto wallStart = std::chrono::steady_clock::now();
   // The run's wall time includes this process's set-up (particles, neighbour graph, correction
@@ -316,11 +322,6 @@ nlohmann::json Simulation::run(const RunOptions& options) {
       m->saveState(a);
       return a;
     });
-  // The exchanges' columns (plastic_heat, friction_heat), then the metrics'.
-  out.addHistoryColumns(
-      [this](const Scene& scene, HistoryRow& row) { coupling_->recordHistory(scene, row); });
-  for (const auto& m : metrics_)
-    out.addHistoryColumns([&m](const Scene& scene, HistoryRow& row) { m->recordHistory(scene, row); });
   out.addModuleState("coupling", [this] {
     ModuleArrays a;
     coupling_->saveState(a);

@@ -71,7 +71,6 @@ class Simulation {
   std::vector<std::unique_ptr<Module>> modules_;
   std::unique_ptr<CouplingManager> coupling_;
   std::vector<std::unique_ptr<Metric>> metrics_;
-  HistoryRow historyColumns_;  // a row of the initial state: the columns history.csv will have
   Input output_;
   Real startTime_, endTime_;
   double setupSeconds_ = 0.0;  // wall time of the constructor: bodies, graphs, modules (s)

@@ -141,12 +141,17 @@ void OutputManager::writeFrame(const Scene& scene) {
 
 void OutputManager::writeHistory(const Scene& scene,
                                  const std::vector<std::unique_ptr<Module>>& modules) {
+  impl_->history.write(scene.time, scene.step, historyRow(scene, modules));
+  impl_->lastHistoryStep = scene.step;
+}
+
+HistoryRow OutputManager::historyRow(const Scene& scene,
+                                     const std::vector<std::unique_ptr<Module>>& modules) const {
   HistoryRow row;
   for (const auto& m : modules) m->recordHistory(scene, row);
   recordTools(scene, row);
   for (const auto& provider : impl_->historyProviders) provider(scene, row);
-  impl_->history.write(scene.time, scene.step, row);
-  impl_->lastHistoryStep = scene.step;
+  return row;
 }
 
 void OutputManager::recordTools(const Scene& scene, HistoryRow& row) {
@@ -169,7 +174,7 @@ void OutputManager::saveState(ModuleArrays& state) const {
 }
 
 void OutputManager::resume(const ModuleArrays& state, const Scene& scene,
-                           const HistoryRow& columns) {
+                           const std::vector<std::unique_ptr<Module>>& modules) {
   Impl& o = *impl_;
   const StateReader r(state, "the outputs");
   o.frameIndex = r.integer("frame_index");
@@ -177,7 +182,9 @@ void OutputManager::resume(const ModuleArrays& state, const Scene& scene,
   o.lastFrameStep = r.integer("last_frame_step");
   o.lastHistoryStep = r.integer("last_history_step");
   o.lastCheckpointStep = scene.step;
-  o.history.resume(scene.step, &columns);  // first: it may refuse, and changes nothing then
+  // First: it may refuse (the columns this run writes are not the file's), changing nothing.
+  const HistoryRow columns = historyRow(scene, modules);
+  o.history.resume(scene.step, &columns);
   for (const std::string& dir : {dir_, o.framesDir}) removeStaleTemporaries(dir);
   // Frames are numbered <body>_<frame>.vtu: keep those before the checkpoint's frame index.
   const std::string pvd = (fs::path(o.framesDir) / "series.pvd").string();

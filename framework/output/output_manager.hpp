@@ -65,8 +65,10 @@ class OutputManager {
   // series.pvd (and frames/) its frames after it; later outputs append. Temporaries a killed
   // process left (<file>.tmp-<pid>, atomic_file.hpp) are removed.
   void saveState(ModuleArrays& state) const;
-  // `columns`: a history row of the columns the resumed run writes (HistoryWriter::resume).
-  void resume(const ModuleArrays& state, const Scene& scene, const HistoryRow& columns);
+  // The history columns registered so far must be those of the run's history.csv
+  // (HistoryWriter::resume): register them (addHistoryColumns) before resuming.
+  void resume(const ModuleArrays& state, const Scene& scene,
+              const std::vector<std::unique_ptr<Module>>& modules);
 
   const std::string& directory() const { return dir_; }
   std::string checkpointPath() const;
@@ -74,6 +76,9 @@ class OutputManager {
   long framesWritten() const;
 
  private:
+  // One history row: the modules' columns, the tools', then the registered providers'.
+  HistoryRow historyRow(const Scene& scene,
+                        const std::vector<std::unique_ptr<Module>>& modules) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::string dir_;

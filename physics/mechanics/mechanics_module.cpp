@@ -354,6 +354,10 @@ void MechanicsModule::computeForces(BodyState& b, const Scene& scene, Real dt) {
 // The relative slack of the stable step's two-pass minimum (see stableStep).
 constexpr Real kBoundMargin = 1e-6;
 
+Real MechanicsModule::startSoundSpeed(const BodyState& b) const {
+  return std::sqrt(b.material.elastic.dilatationalModulus() / (massScaling_ * b.body->density()));
+}
+
 Real MechanicsModule::stableStep(const Scene& scene) const {
   // A compressed neighbourhood is a shorter one. The linearised bound scales h with the
   // smallest principal stretch lambda; in the Taylor impact (lambda ~ 0.2 at the face) that is
@@ -379,8 +383,7 @@ Real MechanicsModule::stableStep(const Scene& scene) const {
     const Real h = b.body->h();
     const Index n = static_cast<Index>(v.size());
     if (n == 0) continue;
-    const Real c0 = std::sqrt(b.material.elastic.dilatationalModulus() /
-                              (massScaling_ * b.body->density()));
+    const Real c0 = startSoundSpeed(b);
     auto scale = [&](Index i) { return h / ((initialized_ ? b.c[i] : c0) + v[i].norm()); };
     auto bound = [&](Index i) {
       return stepBoundOf(h, initialized_ ? b.c[i] : c0, v[i].norm(),
@@ -755,11 +758,10 @@ std::string MechanicsModule::describeStableStep(const Scene&) const {
   Real dtMin = std::numeric_limits<Real>::infinity(), c = 0.0, lambda = 0.0;
   for (const auto& bp : bodies_) {
     const BodyState& b = *bp;
-    const Real c0 = std::sqrt(b.material.elastic.dilatationalModulus() /
-                              (massScaling_ * b.body->density()));
+    const Real c0 = startSoundSpeed(b);
     for (Index i = 0; i < static_cast<Index>(b.v->size()); ++i) {
       const Real ci = initialized_ ? b.c[i] : c0, li = smallestStretch((*b.F)[i]);
-      const Real dt = b.body->h() * std::sqrt(std::max(li, 0.0)) / (ci + (*b.v)[i].norm());
+      const Real dt = stepBoundOf(b.body->h(), ci, (*b.v)[i].norm(), std::sqrt(std::max(li, 0.0)));
       if (!(dt >= dtMin)) best = &b, arg = i, dtMin = dt, c = ci, lambda = li;
     }
   }

@@ -85,6 +85,8 @@ class MechanicsModule : public Module {
   struct BodyState;
   // The internal and contact forces of a body; computeForces adds its total and force norm.
   // `busy` gets the threads' time in the pair loop (the time loop's calls, not set-up's).
+  // The sound speed stableStep uses before initialize() has computed each particle's (m/s).
+  Real startSoundSpeed(const BodyState& b) const;
   void pairAndContactForces(BodyState& b, const Scene& scene, Real dt, ThreadBusy* busy);
   void computeForces(BodyState& b, const Scene& scene, Real dt);
 

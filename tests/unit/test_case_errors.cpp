@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 
@@ -350,10 +351,12 @@ TEST(CaseErrors, ConflictingTemperatureConditionsOnOverlappingSets) {
                "agree where their sets overlap"});
 }
 
-// Runs `yaml` to its end with a checkpoint, then `tlsph run --restart` of that checkpoint with
+// Runs `yaml` to its end with a checkpoint, then `tlsph run --restart` of the checkpoint that
+// `prepare` returns (by default the run's own; it may first change the output folder) with
 // `restartArgs`; the restart's exit code and stderr, and whether it rewrote summary.json.
 CliResult runThenRestart(const std::string& name, const std::string& yaml,
-                         const std::string& restartArgs = "") {
+                         const std::string& restartArgs = "",
+                         const std::function<fs::path(const fs::path& out)>& prepare = {}) {
   const fs::path dir = scratch();
   const fs::path out = dir / (name + "_out");
   fs::remove_all(out);
@@ -362,9 +365,10 @@ CliResult runThenRestart(const std::string& name, const std::string& yaml,
   EXPECT_EQ(WEXITSTATUS(std::system((run + " -o " + out.string() + " -q > /dev/null").c_str())), 0);
   EXPECT_TRUE(fs::exists(out / "checkpoint.h5"));
   const auto written = fs::last_write_time(out / "summary.json");
+  const fs::path checkpoint = prepare ? prepare(out) : out / "checkpoint.h5";
   const fs::path err = dir / (name + ".err");
-  const std::string again = run + " --restart " + (out / "checkpoint.h5").string() + " " +
-                            restartArgs + " -q 2> " + err.string() + " > /dev/null";
+  const std::string again = run + " --restart " + checkpoint.string() + " " + restartArgs +
+                            " -q 2> " + err.string() + " > /dev/null";
   const int status = std::system(again.c_str());
   std::stringstream ss;
   ss << std::ifstream(err).rdbuf();
@@ -574,18 +578,15 @@ TEST(CaseErrors, InterruptWithoutCheckpointsSaysSo) {
 TEST(CaseErrors, RestartRemovesTheTemporariesOfAKilledProcess) {
   // A process killed while writing leaves <file>.tmp-<pid> (5 MB for a checkpoint), which a
   // restart left in place.
-  const fs::path dir = scratch();
-  const fs::path out = dir / "leftover_out";
-  fs::remove_all(out);
-  std::ofstream(dir / "leftover.yaml") << mechanicsCase();
-  const std::string run = std::string(TLSPH_BINARY) + " run " + (dir / "leftover.yaml").string();
-  ASSERT_EQ(WEXITSTATUS(std::system((run + " -o " + out.string() + " -q > /dev/null").c_str())), 0);
-  std::ofstream(out / "checkpoint.h5.tmp-4242") << "partial";
-  std::ofstream(out / "frames" / "block_0001.vtu.tmp-4242") << "partial";
-  std::ofstream(out / "notes.tmp-x") << "not a temporary of tlsph";
-  const std::string again = run + " --restart " + (out / "checkpoint.h5").string() +
-                            " --set time.end=2.0e-6 -q > /dev/null";
-  ASSERT_EQ(WEXITSTATUS(std::system(again.c_str())), 0);
+  const fs::path out = scratch() / "leftover_out";
+  const CliResult r =
+      runThenRestart("leftover", mechanicsCase(), "--set time.end=2.0e-6", [](const fs::path& o) {
+        std::ofstream(o / "checkpoint.h5.tmp-4242") << "partial";
+        std::ofstream(o / "frames" / "block_0001.vtu.tmp-4242") << "partial";
+        std::ofstream(o / "notes.tmp-x") << "not a temporary of tlsph";
+        return o / "checkpoint.h5";
+      });
+  ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_FALSE(fs::exists(out / "checkpoint.h5.tmp-4242"));
   EXPECT_FALSE(fs::exists(out / "frames" / "block_0001.vtu.tmp-4242"));
   EXPECT_TRUE(fs::exists(out / "notes.tmp-x"));
@@ -658,21 +659,15 @@ TEST(CaseErrors, RelativeToleranceAboveOne) {
 }
 
 TEST(CaseErrors, TruncatedCheckpointIsCalledTruncated) {
-  const fs::path dir = scratch();
-  const fs::path out = dir / "truncated_out";
-  fs::remove_all(out);
-  std::ofstream(dir / "truncated.yaml") << mechanicsCase();
-  const std::string run = std::string(TLSPH_BINARY) + " run " + (dir / "truncated.yaml").string();
-  ASSERT_EQ(WEXITSTATUS(std::system((run + " -o " + out.string() + " -q > /dev/null").c_str())), 0);
-  const std::string cut = (out / "cut.h5").string();
-  ASSERT_EQ(std::system(("head -c 1000 " + (out / "checkpoint.h5").string() + " > " + cut).c_str()),
-            0);
-  const fs::path err = dir / "truncated.err";
-  const int status = std::system((run + " --restart " + cut + " --set time.end=2.0e-6 -q 2> " +
-                                  err.string() + " > /dev/null").c_str());
-  EXPECT_EQ(WEXITSTATUS(status), 2);
-  std::stringstream ss;
-  ss << std::ifstream(err).rdbuf();
-  EXPECT_NE(ss.str().find("cut.h5': cannot open it: an HDF5 file that is truncated or damaged"),
-            std::string::npos) << ss.str();
+  const CliResult r =
+      runThenRestart("truncated", mechanicsCase(), "--set time.end=2.0e-6", [](const fs::path& o) {
+        const fs::path cut = o / "cut.h5";
+        EXPECT_EQ(std::system(("head -c 1000 " + (o / "checkpoint.h5").string() + " > " +
+                               cut.string()).c_str()),
+                  0);
+        return cut;
+      });
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("cut.h5': cannot open it: an HDF5 file that is truncated or damaged"),
+            std::string::npos) << r.err;
 }
