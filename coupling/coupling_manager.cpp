@@ -46,6 +46,18 @@ CouplingManager::CouplingManager(const Input& raw, Scene& scene,
     in.fail("window", "nothing",
             "a window length > 0 (s): no stepped module (mechanics) runs, so the coupling "
             "window sets the thermal module's step");
+  // Each of the two keys has effect only with or only without a stepped module: given for
+  // the other kind of scene it would be ignored while the user expects it to act.
+  if (!stepped_.empty() && fixedWindow_ > 0.0)
+    in.fail("window", yamlText(in.node()["window"]) + " s with the stepped module '" +
+                          stepped_.front()->name() + "'",
+            "no window: with a stepped module the windows are thermal_every_steps of its steps "
+            "(0: automatic); window sets the step only when no stepped module runs");
+  if (stepped_.empty() && in.has("thermal_every_steps"))
+    in.fail("thermal_every_steps",
+            yamlText(in.node()["thermal_every_steps"]) + " with no stepped module",
+            "no thermal_every_steps: without a stepped module (mechanics) the windows are "
+            "coupling.window long");
   std::set<std::string> types;
   for (const auto& e : in.sectionList("exchanges")) {
     // An exchange acts on every body it finds fields on: listed twice, it would apply twice

@@ -1,6 +1,7 @@
 #include "framework/body.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace tlsph {
 
@@ -71,6 +72,12 @@ Real commonValue(const std::vector<Real>& a) {
   const bool common =
       !a.empty() && std::all_of(a.begin(), a.end(), [&](Real v) { return v == a.front(); });
   return common ? a.front() : 0.0;
+}
+
+std::pair<Real, Real> Body::referenceExtent(const Vec3& axis) const {
+  Real lo = std::numeric_limits<Real>::infinity(), hi = -lo;
+  for (const Vec3& p : X()) lo = std::min(lo, p.dot(axis)), hi = std::max(hi, p.dot(axis));
+  return {lo, hi};
 }
 
 }  // namespace tlsph

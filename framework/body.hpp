@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "framework/corrected_gradient.hpp"
@@ -55,6 +56,9 @@ class Body {
   // gives), else 0; set by buildReference. The pair loops then take V out of their sums.
   Real uniformVolume() const { return uniformVolume_; }
   const std::vector<Real>& m() const { return *m_; }
+  // The smallest and largest X . axis over the particle centres (m), for a unit axis: the
+  // metrics check their specimen's dimensions against it at set-up.
+  std::pair<Real, Real> referenceExtent(const Vec3& axis) const;
 
   // Named particle sets (boundary conditions, probes). "all" always exists.
   void addSet(const std::string& name, std::vector<Index> particles);

@@ -86,6 +86,17 @@ class ForgingMetric : public Metric {
         referenceCentre_(besideCase(in, in.string("reference_centre"))),
         compareTemperature_(in.boolean("compare_temperature")) {
     const Body& body = const_cast<Scene&>(scene).body(bodyName_, in, "body");
+    // The dies' faces are on the first and last particle layers: the centres span H0 (the
+    // height column and the true strain are measured from it).
+    const auto [lo, hi] = body.referenceExtent(axis_);
+    if (!(std::abs(hi - lo - H0_) <= body.spacing())) {
+      std::ostringstream found;
+      found << H0_ << " m, but the particle layers of body '" << bodyName_ << "' along axis ("
+            << axis_.transpose() << ") span " << hi - lo << " m";
+      in.fail("initial_height", found.str(),
+              "the specimen's height along axis, to within a spacing: its first and last "
+              "particle layers are on the die faces");
+    }
     top_ = body.set(in.string("top_set"), in, "top_set");
     bottom_ = body.set(in.string("bottom_set"), in, "bottom_set");
     for (const auto& [key, file] : {std::pair{"reference_force", referenceForce_},

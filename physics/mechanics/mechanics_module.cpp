@@ -420,15 +420,22 @@ Real MechanicsModule::stableStep(const Scene& scene) const {
       if (lbs[i] * (1.0 - kBoundMargin) < first) local = std::min(local, exact(i));
     dt = std::min(dt, cfl_ * local);
   }
-  // A moving tool may not cross more than cfl smoothing lengths of a body in a step, or its
-  // contact sees particles only once they are deep inside it (a die at 1e5 m/s moved 6 mm in
-  // one step). Zero cost for the usual slow dies and the fixed walls.
+  return std::min(dt, toolStepLimit(scene).dt);
+}
+
+// A moving tool may not cross more than cfl smoothing lengths of a body in a step, or its
+// contact sees particles only once they are deep inside it (a die at 1e5 m/s moved 6 mm in
+// one step). Zero cost for the usual slow dies and the fixed walls.
+MechanicsModule::ToolLimit MechanicsModule::toolStepLimit(const Scene& scene) const {
+  ToolLimit limit;
   for (const auto& tool : scene.tools) {
     const Real speed = tool->velocity().norm();
     if (speed > 0.0)
-      for (const auto& bp : bodies_) dt = std::min(dt, cfl_ * bp->body->h() / speed);
+      for (const auto& bp : bodies_)
+        if (cfl_ * bp->body->h() / speed < limit.dt)
+          limit = {cfl_ * bp->body->h() / speed, tool.get(), bp.get()};
   }
-  return dt;
+  return limit;
 }
 
 void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
@@ -751,7 +758,7 @@ void MechanicsModule::checkState(const Scene& scene) const {
   throw InstabilityError(os.str());
 }
 
-std::string MechanicsModule::describeStableStep(const Scene&) const {
+std::string MechanicsModule::describeStableStep(const Scene& scene) const {
   // The exact per-particle step of stableStep's formula, for every particle: the error path.
   const BodyState* best = nullptr;
   Index arg = 0;
@@ -765,8 +772,16 @@ std::string MechanicsModule::describeStableStep(const Scene&) const {
       if (!(dt >= dtMin)) best = &b, arg = i, dtMin = dt, c = ci, lambda = li;
     }
   }
-  if (!best) return "";
   std::ostringstream os;
+  const ToolLimit tool = toolStepLimit(scene);
+  if (tool.tool && !(cfl_ * dtMin <= tool.dt)) {
+    os << "the mechanics step " << tool.dt << " s is set by tool '" << tool.tool->name()
+       << "' moving at " << tool.tool->velocity().norm() << " m/s: it may cross at most cfl "
+       << cfl_ << " smoothing lengths (h " << tool.body->body->h() << " m of body '"
+       << tool.body->body->name() << "') in a step";
+    return os.str();
+  }
+  if (!best) return "";
   os << "the mechanics step " << cfl_ * dtMin << " s is set by body '" << best->body->name()
      << "' particle " << arg << " at X = (" << best->body->X()[arg].transpose()
      << ") m: sound speed " << c << " m/s, speed " << (*best->v)[arg].norm()

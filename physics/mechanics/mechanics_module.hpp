@@ -27,6 +27,7 @@
 //   dissipated by tool friction in the last step).
 // Initial velocity: the module's `initial_velocity` list, or write the velocity field after
 // construction and before initialize() (the cauchy_stress field likewise for a pre-stress).
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -83,10 +84,18 @@ class MechanicsModule : public Module {
 
  private:
   struct BodyState;
-  // The internal and contact forces of a body; computeForces adds its total and force norm.
-  // `busy` gets the threads' time in the pair loop (the time loop's calls, not set-up's).
   // The sound speed stableStep uses before initialize() has computed each particle's (m/s).
   Real startSoundSpeed(const BodyState& b) const;
+  // The step limit of the moving tools (cfl h / |v_tool|), and the tool and body that set it
+  // (null and infinity without moving tools).
+  struct ToolLimit {
+    Real dt = std::numeric_limits<Real>::infinity();
+    const Tool* tool = nullptr;
+    const BodyState* body = nullptr;
+  };
+  ToolLimit toolStepLimit(const Scene& scene) const;
+  // The internal and contact forces of a body; computeForces adds its total and force norm.
+  // `busy` gets the threads' time in the pair loop (the time loop's calls, not set-up's).
   void pairAndContactForces(BodyState& b, const Scene& scene, Real dt, ThreadBusy* busy);
   void computeForces(BodyState& b, const Scene& scene, Real dt);
 

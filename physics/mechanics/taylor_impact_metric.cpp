@@ -6,6 +6,8 @@
 // cross-section as a uniformly filled disc; the schema default, kept so that the stability
 // suite's bounds keep their meaning, but it reads the mushroomed impact face too wide) and the
 // "centres plus half a spacing" envelope (reads the undeformed 7.6 mm rod as 8.0 mm, 5 %).
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <utility>
@@ -62,7 +64,20 @@ class TaylorImpactMetric : public Metric {
         experiment_{in.real("experiment_length"), in.real("experiment_face_diameter"),
                     in.real("experiment_diameter")},
         extent_(extentOf(in.string("extent"))) {
-    const_cast<Scene&>(scene).body(body_, in, "body");  // validates the name now
+    const Body& rod = const_cast<Scene&>(scene).body(body_, in, "body");  // the name, now
+    // The rod's reference length along the axis: its particles' centres span it less one
+    // spacing. An initial_length or axis that does not match the body would only show after
+    // the run, as a wrong error (H against a wrong L0, D across the wrong direction).
+    const auto [lo, hi] = rod.referenceExtent(axis_);
+    const Real span = rod.size() == 0 ? 0.0 : hi - lo + rod.spacing();
+    if (!(std::abs(span - length_) <= rod.spacing())) {
+      std::ostringstream found;
+      found << length_ << " m, but body '" << body_ << "' is " << span << " m long along axis ("
+            << axis_.transpose() << ") (its centres span " << span - rod.spacing()
+            << " m, plus one spacing " << rod.spacing() << " m)";
+      in.fail("initial_length", found.str(),
+              "the rod's length along axis, within one spacing: check initial_length and axis");
+    }
   }
 
   void evaluate(const Scene& scene, const RunInfo& run, nlohmann::json& m) const override {

@@ -44,6 +44,7 @@
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -151,15 +152,49 @@ class ArkodeIntegratorBase : public ThermalIntegrator {
     lastTime_ = t;
     lastT_ = T;
   }
-  [[noreturn]] void fail(const char* what, int flag, Real t, Real dt) const {
+  // Throws the failure of an Evolve call with what this integrator knows: the window, the time
+  // ARKODE reached and, at the state T (K) it reached there, the particle whose temperature
+  // changes fastest (or the first one that is not finite), by one right-hand side on this
+  // error path. ARKODE's own local error estimates do not serve: after ARK_TOO_MUCH_WORK they
+  // hold the reciprocal error weights (measured), not the last step's error. The thermal
+  // module adds the run's step (ThermalModule::advance).
+  [[noreturn]] void fail(const char* what, int flag, Real t, Real dt, Real reached,
+                         const std::vector<Real>& T, ThermalRhs& rhs) const {
     std::ostringstream os;
     char* flagName = ARKStepGetReturnFlagName(flag);
     os << name() << ": " << what << " failed with " << (flagName ? flagName : "?") << " ("
-       << flag << ") in the window [" << t << ", " << t + dt << "] s";
+       << flag << ") in the window [" << t << ", " << t + dt << "] s, at t = " << reached
+       << " s";
     if (flagName) free(flagName);
-    if (!message_.empty()) os << ": " << message_;
-    os << ". Loosen rtol/atol, raise max_steps, or check the boundary conditions and "
-          "material data for unphysical values.";
+    if (!message_.empty()) {
+      std::string m = message_;
+      while (!m.empty() && (m.back() == '.' || m.back() == ' ')) m.pop_back();
+      os << " (" << m << ")";
+    }
+    const auto bad = std::find_if(T.begin(), T.end(), [](Real v) { return !std::isfinite(v); });
+    if (bad != T.end()) {
+      os << "; " << rhs.describe(static_cast<std::size_t>(bad - T.begin())) << " = " << *bad
+         << " K there";
+    } else if (!T.empty()) {
+      std::vector<Real> rate(T.size());
+      rhs.rhs(reached, T.data(), rate.data());
+      std::size_t fastest = 0;
+      for (std::size_t i = 1; i < T.size(); ++i)
+        if (!(std::abs(rate[i]) <= std::abs(rate[fastest]))) fastest = i;  // NaN wins
+      os << "; the fastest-changing temperature there is " << rhs.describe(fastest) << " = "
+         << T[fastest] << " K, dT/dt = " << rate[fastest] << " K/s";
+      if (flag == ARK_TOO_MUCH_WORK) {
+        // Why so many steps: an explicit method held to the stability limit, or a stiff
+        // (implicit) one forced small by the error test.
+        const Real limit = rhs.explicitStableStep(T.data());
+        os << ". The " << maxSteps_ << " steps (max_steps) averaged " << (reached - t) / maxSteps_
+           << " s; the explicit stability limit is " << limit << " s, so the window spans "
+           << dt / limit << " limits";
+      }
+    }
+    os << ". Loosen rtol/atol, raise max_steps"
+       << (unconditionallyStable() ? "" : ", use an implicit integrator (arkode-dirk)")
+       << ", or check the boundary conditions and material data for unphysical values.";
     throw InstabilityError(os.str());
   }
 
@@ -258,7 +293,10 @@ class ArkodeErkIntegrator : public ArkodeIntegratorBase {
     ERKStepSetStopTime(mem_, t + dt);
     Real tret = t;
     const int flag = ERKStepEvolve(mem_, t + dt, sun_.y, &tret, ARK_NORMAL);
-    if (flag < 0) fail("ERKStepEvolve", flag, t, dt);
+    if (flag < 0)
+      fail("ERKStepEvolve", flag, t, dt, tret,
+           std::vector<Real>(N_VGetArrayPointer(sun_.y), N_VGetArrayPointer(sun_.y) + T.size()),
+           rhs);
     const Real* y = N_VGetArrayPointer(sun_.y);
     std::copy(y, y + T.size(), T.begin());
     long st1, nf1, ef1;
@@ -384,7 +422,11 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
     ARKStepSetStopTime(mem_, t + dt);
     Real tret = t;
     const int flag = ARKStepEvolve(mem_, t + dt, sun_.y, &tret, ARK_NORMAL);
-    if (flag < 0) fail("ARKStepEvolve", flag, t, dt);
+    if (flag < 0) {
+      std::vector<Real> reached(n);
+      fromScaled(N_VGetArrayPointer(sun_.y), reached);
+      fail("ARKStepEvolve", flag, t, dt, tret, reached, rhs);
+    }
     fromScaled(N_VGetArrayPointer(sun_.y), T);
     long st1, nfe1, nfi1, li1, ni1, ef1, cf1;
     counters(st1, nfe1, nfi1, li1, ni1, ef1, cf1);

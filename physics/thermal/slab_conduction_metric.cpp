@@ -7,6 +7,7 @@
 // stricter measure once the solution has decayed), and the largest pointwise error.
 #include <cmath>
 #include <numbers>
+#include <sstream>
 
 #include "framework/metric.hpp"
 #include "physics/thermal/thermal_material.hpp"
@@ -47,6 +48,21 @@ class SlabConductionMetric : public Metric {
       in.fail("face_temperature", "the initial_temperature (" + std::to_string(T1_) + " K)",
               "a face temperature different from it (the error is a fraction of their "
               "difference)");
+    // The faces are particle layers (the series is compared at the centres): the first layer
+    // at `face`, the last at face + thickness, each to within half a spacing.
+    const auto [lo, hi] = body.referenceExtent(axis_);
+    const Real tol = 0.5 * body.spacing();
+    auto dimension = [&](const char* key, Real given, Real actual, const char* what) {
+      if (std::abs(given - actual) <= tol) return;
+      std::ostringstream found, expected;
+      found << given << " m, but the particle layers of body '" << body_ << "' along axis ("
+            << axis_.transpose() << ") " << what << " " << actual << " m";
+      expected << "the slab's " << key << ", to within half a spacing (" << tol
+               << " m): the faces are its first and last particle layers";
+      in.fail(key, found.str(), expected.str());
+    };
+    dimension("face", face_, lo, "start at");
+    dimension("thickness", L_, hi - lo, "span");
     const ThermalMaterial m = ThermalMaterial::of(body, "conduction-slab");
     if (!m.constantProperties())
       in.fail("body", "'" + body_ + "' with temperature-dependent properties",

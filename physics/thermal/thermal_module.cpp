@@ -281,7 +281,14 @@ void ThermalModule::advance(Scene& scene, Real t, Real dt) {
   if (sample && lastStableStep_ > 0.0) maxRatio_ = std::max(maxRatio_, dt / lastStableStep_);
   updatePhysicalRange(dt);
   const auto start = std::chrono::steady_clock::now();
-  integrator_->advance(*this, t, dt, state_);
+  try {
+    integrator_->advance(*this, t, dt, state_);
+  } catch (const InstabilityError& e) {
+    // The integrator knows its window, not the run's step: the diagnosis names both.
+    std::ostringstream os;
+    os << "thermal: at step " << scene.step << " (t = " << scene.time << " s) " << e.what();
+    throw InstabilityError(os.str());
+  }
   integrationTime_ +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   scatter(state_);

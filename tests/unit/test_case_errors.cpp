@@ -351,6 +351,26 @@ TEST(CaseErrors, ConflictingTemperatureConditionsOnOverlappingSets) {
                "agree where their sets overlap"});
 }
 
+// An ARKODE failure is an instability like the others: it names the run's step, the particle
+// (the fastest-changing temperature at the time ARKODE reached) and, for too much work, the
+// steps against the explicit limit that explain it. A 100-limit window with max_steps 2.
+TEST(CaseErrors, ArkodeFailureNamesTheStepTheParticleAndTheStepsItTook) {
+  std::string c = thermalCase(
+      "    integrator: {type: arkode-erk, max_steps: 2}\n"
+      "    boundary_conditions:\n"
+      "      - {type: temperature, set: left, value: 400.0}\n");
+  c = c.substr(0, c.find("coupling:")) + "coupling: {window: 0.1}\ntime: {end: 0.1}\n";
+  const CliResult r = runCase("arkode_failure", c);
+  EXPECT_EQ(r.exitCode, 4) << r.err;
+  for (const std::string part :
+       {"thermal: at step 0 (t = 0 s) arkode-erk: ERKStepEvolve failed with ARK_TOO_MUCH_WORK",
+        "in the window [0, 0.1] s", "the fastest-changing temperature there is particle ",
+        "of body 'slab'", "K, dT/dt = ", "The 2 steps (max_steps) averaged",
+        "the explicit stability limit is", "use an implicit integrator (arkode-dirk)"})
+    EXPECT_NE(r.err.find(part), std::string::npos) << "missing '" << part << "' in: " << r.err;
+  EXPECT_EQ(r.err.find(".."), std::string::npos) << r.err;
+}
+
 // Runs `yaml` to its end with a checkpoint, then `tlsph run --restart` of the checkpoint that
 // `prepare` returns (by default the run's own; it may first change the output folder) with
 // `restartArgs`; the restart's exit code and stderr, and whether it rewrote summary.json.
@@ -535,6 +555,15 @@ TEST(CaseErrors, ConductionSlabMetricIsCheckedAtSetUp) {
   expectError(runCase("slab_without_range", t),
               {"slab_without_range.yaml:", "metrics[0].face_temperature",
                "found the initial_temperature (293", "a face temperature different from it"});
+  // The slab's centres lie at 0.25 to 1.75 mm: a thickness of 2 mm would compare the series
+  // with particles that are not on its faces.
+  const std::string d = insertBefore(thermalCase("    {}\n"), "time:",
+                                     "metrics: [{type: conduction-slab, body: slab, thickness: "
+                                     "2.0e-3, face_temperature: 300.0, initial_temperature: "
+                                     "293.0}]\n");
+  expectError(runCase("slab_dimensions", d),
+              {"slab_dimensions.yaml:", "metrics[0].thickness", "found 0.002 m, but the particle "
+               "layers of body 'slab' along axis (1 0 0) span 0.0015 m", "within half a spacing"});
 }
 
 TEST(CaseErrors, TimeStepCollapseIsRelativeToTheRunAndNamesTheParticle) {
@@ -641,6 +670,17 @@ TEST(CaseErrors, OverridePathsAreWellFormedAndSetOnce) {
                       "--set time.end=2.0e-6 --set time.end=3.0e-6"),
               {"--set time.end=3.0e-6", "'time.end' set by an earlier --set too",
                "each key once"});
+}
+
+// An initial length (or axis) that does not fit the body gave a wrong error only after the run.
+TEST(CaseErrors, TaylorMetricLengthMustBeTheBodysAlongItsAxis) {
+  const std::string metric =
+      "  - {type: taylor-impact, body: block, axis: [1, 0, 0], initial_length: 5.0e-3}\n";
+  expectError(runCase("taylor_length",
+                      insertBefore(mechanicsCase(), "time:", "metrics:\n" + metric)),
+              {"taylor_length.yaml:", "metrics[0].initial_length", "found 0.005 m",
+               "body 'block' is 0.002 m long along axis (1 0 0)",
+               "the rod's length along axis, within one spacing"});
 }
 
 TEST(CaseErrors, MetricTypeListedTwice) {

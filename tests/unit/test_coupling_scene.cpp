@@ -127,6 +127,31 @@ TEST(CouplingScene, ThermalOnlySceneNeedsAWindow) {
   }
 }
 
+// Each coupling key that would be ignored in the scene it is given for is refused, at its line:
+// a window with mechanics (whose steps make the windows), thermal_every_steps without it.
+TEST(CouplingScene, CouplingKeyTheSceneWouldIgnoreIsRefused) {
+  auto expectRefused = [](const std::string& modulesAndCoupling, const std::string& name,
+                          const std::vector<std::string>& parts) {
+    try {
+      Simulation sim(Input::loadString(std::string(kMaterials) + modulesAndCoupling +
+                                           "time: {end: 1.0e-7}\n",
+                                       name));
+      FAIL() << "expected an InputError for " << name;
+    } catch (const InputError& e) {
+      for (const auto& p : parts)
+        EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << p << " in " << e.what();
+    }
+  };
+  expectRefused("modules: {mechanics: {}, thermal: {}}\ncoupling: {window: 1.0e-5}\n",
+                "window_with_mechanics.yaml",
+                {"window_with_mechanics.yaml:12:", "coupling.window: found 1.0e-5 s",
+                 "with the stepped module 'mechanics'", "thermal_every_steps"});
+  expectRefused("modules: {thermal: {}}\ncoupling: {window: 1.0e-3, thermal_every_steps: 5}\n",
+                "every_steps_without_mechanics.yaml",
+                {"every_steps_without_mechanics.yaml:12:", "coupling.thermal_every_steps",
+                 "5 with no stepped module", "coupling.window long"});
+}
+
 // The plug-in heats the body with exactly its power: the heat content after time t is P t
 // (adiabatic surfaces), an energy balance independent of how the source is distributed.
 TEST(CouplingScene, PluggedInHeatSourceDeliversItsPower) {

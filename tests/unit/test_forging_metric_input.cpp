@@ -65,6 +65,15 @@ TEST(ForgingMetricInput, UnknownSetIsNamed) {
                  {"unknown_set.yaml:", "top_set", "tpo"});
 }
 
+// Requirement: an initial height that is not the specimen's (centres 0 to 15 mm along z) is
+// refused: every height and true strain of the run would have been measured from it.
+TEST(ForgingMetricInput, InitialHeightMustBeTheSpecimensAlongTheAxis) {
+  expectRejected("wrong_height", "    initial_height:", "    initial_height: 10.0e-3",
+                 {"wrong_height.yaml:", "metrics[0].initial_height",
+                  "found 0.01 m, but the particle layers of body 'billet' along axis (0 0 1) "
+                  "span 0.015 m", "to within a spacing"});
+}
+
 // Requirement: a reference file that does not exist (relative to the case file) is named.
 TEST(ForgingMetricInput, MissingReferenceFileIsNamed) {
   expectRejected("missing_reference",

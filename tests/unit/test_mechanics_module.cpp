@@ -1,6 +1,8 @@
 // The mechanics module's contract: schema, fields, boundary conditions, tools and guards.
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include <cmath>
 
 #include "framework/output/output_manager.hpp"
@@ -164,6 +166,23 @@ TEST(MechanicsModule, StableStepLetsAToolCrossAtMostCflSmoothingLengths) {
   const Real h = scene.bodies[0]->h();
   EXPECT_DOUBLE_EQ(m->stableStep(scene), std::min(particles, 0.3 * h / 1.0e+5));
   EXPECT_LT(m->stableStep(scene), particles);  // the die's speed sets it here
+}
+
+// The step-collapse diagnosis names what set the step: the fast die, not a particle.
+TEST(MechanicsModule, StepDiagnosisNamesTheToolWhoseSpeedSetsTheStep) {
+  Scene scene = blockScene();
+  auto m = makeMechanics(scene, "{cfl: 0.3}");
+  EXPECT_NE(m->describeStableStep(scene).find("is set by body 'blk' particle"),
+            std::string::npos)
+      << m->describeStableStep(scene);
+  scene.tools.push_back(ToolRegistry::instance().create(
+      yaml("{type: plane, name: die, point: [0, 0, 1.0], normal: [0, 0, -1], "
+           "velocity: [0, 0, -1.0e+5]}")));
+  const std::string why = m->describeStableStep(scene);
+  std::ostringstream step;
+  step << "the mechanics step " << m->stableStep(scene) << " s is set by tool 'die' moving at "
+       << 1.0e+5 << " m/s";
+  EXPECT_NE(why.find(step.str()), std::string::npos) << why;
 }
 
 // Requirement: the stable step is the exact minimum of h sqrt(lambda_i) / (c + |v_i|) over the
