@@ -102,6 +102,20 @@ int main(int argc, char** argv) {
   auto* help = app.add_subcommand("help", "case-file reference");
   help->add_option("name", helpName, "entry to describe (a module, material model, ...)");
 
+  // CLI11 reads an unknown first word as a stray argument and says "A subcommand is required".
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+      known = known || sub->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::cerr << "error: unknown command '" << argv[1] << "': expected one of " << names
+                << " (see tlsph --help)\n";
+      return kExitInput;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -67,3 +67,16 @@ TEST(Help, HelpCaseDescribesTheCaseFilesKeys) {
                           "time (section"})
     EXPECT_NE(text.find(key), std::string::npos) << key << " in:\n" << text;
 }
+
+// An unknown command is named as such, with the commands there are (CLI11 alone said "A
+// subcommand is required").
+TEST(Help, UnknownCommandIsNamedWithTheCommandsThereAre) {
+  const std::string err = ::testing::TempDir() + "tlsph_unknown_command.txt";
+  const int status = std::system((std::string(TLSPH_BINARY) + " rnu case.yaml 2> " + err).c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  std::ifstream in(err);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("unknown command 'rnu': expected one of run, check, study, help"),
+            std::string::npos)
+      << text;
+}
