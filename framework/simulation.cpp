@@ -102,6 +102,24 @@ Simulation::Simulation(const Input& root) {
     time.fail("end", std::to_string(endTime_) + " s",
               "an end time after the start time (" + std::to_string(startTime_) + " s)");
   maxSteps_ = time.integer("max_steps");
+  // The run loop calls a step that would need over 1e12 steps to time.end a collapse; at the
+  // first step that is the input's doing (a time.end of a million seconds on a microsecond
+  // step), so it is refused here, before anything runs.
+  if (maxSteps_ == 0) {
+    const Real dt = coupling_->proposeStep(scene_);
+    if (std::isfinite(dt) && dt > 0.0 && (endTime_ - startTime_) / dt > 1e12) {
+      std::ostringstream found, expected;
+      found << endTime_ << " s, about " << (endTime_ - startTime_) / dt << " steps of the first "
+            << "step " << dt << " s";
+      for (const auto& m : modules_) {
+        const std::string why = m->describeStableStep(scene_);
+        if (!why.empty()) found << " (" << why << ")";
+      }
+      expected << "a time.end within 1e12 steps (before " << startTime_ + 1e12 * dt
+               << " s), or time.max_steps to bound the run";
+      time.fail("end", found.str(), expected.str());
+    }
+  }
   progressInterval_ = time.real("progress_every_seconds");
   scene_.time = startTime_;
   // Validate the output section now, so that a bad key stops the run before anything is written.
@@ -206,16 +224,21 @@ Module* Simulation::module(const std::string& name) const {
 }
 
 void Simulation::printPlan(std::ostream& os) const {
+  // Numbers as given (the stream's precision is not changed: a fixed precision once leaked
+  // into every later number, printing time.end 7.5e-5 as 7e-05).
+  auto fixed1 = [](double v) {
+    std::ostringstream f;
+    f << std::fixed << std::setprecision(1) << v;
+    return f.str();
+  };
   os << "case: " << caseName_ << "\n";
   if (!case_.string("title").empty()) os << "title: " << case_.string("title") << "\n";
   os << "bodies:\n";
   for (const auto& b : scene_.bodies)
     os << "  " << b->name() << ": " << b->size() << " particles, spacing " << b->spacing()
        << " m, h " << b->h() << " m, " << b->graph().numPairs() << " neighbour pairs ("
-       << std::fixed << std::setprecision(1)
-       << static_cast<double>(b->graph().numPairs()) / std::max<std::size_t>(1, b->size())
-       << " per particle)\n"
-       << std::defaultfloat;
+       << fixed1(static_cast<double>(b->graph().numPairs()) / std::max<std::size_t>(1, b->size()))
+       << " per particle)\n";
   if (!scene_.tools.empty()) {
     os << "tools:";
     for (const auto& t : scene_.tools) os << " " << t->name();
@@ -224,13 +247,16 @@ void Simulation::printPlan(std::ostream& os) const {
   coupling_->printPlan(os);
   const Real dt = coupling_->proposeStep(scene_);
   const Real duration = endTime_ - startTime_;
-  os << "time: " << startTime_ << " s to " << endTime_ << " s\n";
+  os << "time: " << startTime_ << " s to " << endTime_ << " s";
+  if (maxSteps_ != 0) os << ", at most " << maxSteps_ << " steps (time.max_steps)";
+  os << "\n";
   if (std::isfinite(dt) && dt > 0) {
-    const double steps = std::ceil(duration / dt);
-    os << "estimated step: " << dt << " s, about " << static_cast<long>(steps) << " steps, "
-       << std::setprecision(3) << steps * static_cast<double>(scene_.particleCount())
-       << " particle-steps\n"
-       << std::defaultfloat;
+    double steps = std::ceil(duration / dt);
+    if (maxSteps_ != 0) steps = std::min(steps, static_cast<double>(maxSteps_));
+    std::ostringstream n;
+    n << std::setprecision(3) << steps * static_cast<double>(scene_.particleCount());
+    os << "estimated step: " << dt << " s, about " << static_cast<long long>(steps)
+       << " steps, " << n.str() << " particle-steps\n";
   }
 }
 

@@ -575,13 +575,40 @@ TEST(CaseErrors, TimeStepCollapseIsRelativeToTheRunAndNamesTheParticle) {
   std::stringstream summary;
   summary << std::ifstream(scratch() / "bounded_out" / "summary.json").rdbuf();
   EXPECT_NE(summary.str().find("\"stopped_by\": \"time.max_steps\""), std::string::npos);
-  // A real collapse (sound speed 5e15 m/s) names the particle and the quantities.
-  const CliResult collapsed =
-      runCase("collapsed", mechanicsCase(), "--set materials[0].density=1e-20");
-  EXPECT_EQ(collapsed.exitCode, 4) << collapsed.err;
-  for (const char* part : {"step 0", "the time step collapsed", "set by body 'block' particle",
-                           "sound speed 5.", "smallest stretch 1"})
-    EXPECT_NE(collapsed.err.find(part), std::string::npos) << part << " in " << collapsed.err;
+  // A first step that would need over 1e12 steps to time.end (sound speed 5e15 m/s) is the
+  // input's doing: refused at set-up, naming the particle and the quantities that set the step
+  // (it ran, created the output folder and was called a collapse, exit 4).
+  expectError(runCase("collapsed", mechanicsCase(), "--set materials[0].density=1e-20"),
+              {"collapsed.yaml:", "time.end: found 1e-06 s, about", "steps of the first step",
+               "set by body 'block' particle", "sound speed 5.", "smallest stretch 1",
+               "a time.end within 1e12 steps", "or time.max_steps to bound the run"});
+  // And so is a time.end a million seconds away from a 1e-7 s step, which passed `check`.
+  expectError(runCase("far_end", mechanicsCase(), "--set time.end=1.0e+6"),
+              {"far_end.yaml:", "time.end: found 1e+06 s"});
+}
+
+// The plan prints the numbers as given: a fixed one-digit precision leaked from the neighbour
+// count into every later number (time.end 7.5e-5 printed as 7e-05) and the step count
+// overflowed for a far time.end bounded by time.max_steps.
+TEST(CaseErrors, CheckPrintsThePlansNumbersAsGiven) {
+  const fs::path dir = scratch();
+  std::ofstream(dir / "plan.yaml") << mechanicsCase();
+  const fs::path out = dir / "plan.txt";
+  const std::string cmd = std::string(TLSPH_BINARY) + " check " + (dir / "plan.yaml").string() +
+                          " --set time.end=7.5e-5 --set time.start=1.25e-5 > " + out.string();
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  std::stringstream plan;
+  plan << std::ifstream(out).rdbuf();
+  EXPECT_NE(plan.str().find("time: 1.25e-05 s to 7.5e-05 s"), std::string::npos) << plan.str();
+  const std::string bounded = std::string(TLSPH_BINARY) + " check " +
+                              (dir / "plan.yaml").string() +
+                              " --set time.end=1e300 --set time.max_steps=50 > " + out.string();
+  ASSERT_EQ(std::system(bounded.c_str()), 0);
+  std::stringstream capped;
+  capped << std::ifstream(out).rdbuf();
+  EXPECT_NE(capped.str().find("at most 50 steps (time.max_steps)"), std::string::npos)
+      << capped.str();
+  EXPECT_NE(capped.str().find("about 50 steps"), std::string::npos) << capped.str();
 }
 
 TEST(CaseErrors, InterruptWithoutCheckpointsSaysSo) {

@@ -170,9 +170,10 @@ TEST(StudyInput, UnknownMetricStopsAfterTheFirstRunListingTheSummarysKeys) {
 }
 
 TEST(StudyInput, UnstableSettingIsRecordedAndTheStudyGoesOn) {
-  // A Courant number of 1e-30 makes the step collapse at step 0.
+  // An infinite speed makes the step collapse to 0 at step 0 (a Courant number of 1e-30, used
+  // before, is now refused at set-up: over 1e12 steps to time.end).
   const std::string settings =
-      setting("1") + setting("2", "modules.mechanics.cfl=1e-30") + setting("3");
+      setting("1") + setting("2", "bodies[0].initial_velocity=[0,0,-1e200]") + setting("3");
   auto r = runStudy("unstable", kHead + families(family("a", settings)));
   EXPECT_EQ(r.exitCode, 4) << r.err;
   expectParts(r.err, {"study: a / 2: step 0", "time step collapsed", "a / 2"});
