@@ -1,8 +1,11 @@
 // Particles read from a file: CSV (x,y,z[,volume] in metres) or VTU (points, optional point
 // array "volume"). Also the `file` geometry that uses it.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
+#include <vector>
 
 #include <vtkDataArray.h>
 #include <vtkNew.h>
@@ -11,6 +14,7 @@
 #include <vtkXMLUnstructuredGridReader.h>
 
 #include "framework/geometry.hpp"
+#include "framework/neighbour_graph.hpp"
 
 namespace tlsph {
 namespace {
@@ -103,7 +107,10 @@ class FileGeometry : public Geometry {
     Schema s("file",
              "Particles read from a file: CSV with header x,y,z[,volume] (m, m^3) or VTU "
              "(points, optional point array 'volume'). Without volumes each particle gets "
-             "spacing^3. As a region, selects nothing (use a shape).");
+             "spacing^3. The body's spacing must be the file's particle distance (median "
+             "nearest neighbour, 0.8 to 1.25 times it; 0.6 to 1.5 with volumes) and the median "
+             "volume within a factor 2 of spacing^3. As a region, selects nothing (use a "
+             "shape).");
     s.string("path", "particle file, relative to the case file's folder");
     return s;
   }
@@ -116,16 +123,74 @@ class FileGeometry : public Geometry {
   // An error in the file is prefixed with the case key that named it, so that a case with
   // several particle files says which body's file is wrong.
   ParticleCloud fill(Real dr) const override {
+    ParticleCloud c;
     try {
-      return readParticleFile(path_, dr * dr * dr);
+      c = readParticleFile(path_, dr * dr * dr);
     } catch (const InputError& e) {
       throw InputError(in_.where("path") + ": " + in_.keyPath("path") + ": " + e.what());
     }
+    checkAgainstSpacing(c, dr);
+    return c;
   }
   Real volume() const override { return 0.0; }
   bool contains(const Vec3&) const override { return false; }
 
  private:
+  // The body's spacing sets the smoothing length and, without a volume column, every particle's
+  // volume; the file's volumes set the masses. Neither was checked by reading: a spacing twice
+  // the file's particle distance gave 8x the mass and ran, and volumes in mm^3 made the step
+  // collapse with a hint about compression. Both are compared, as medians, with the file's own
+  // particle distance (the nearest neighbour's; exactly the spacing on a lattice), to within a
+  // factor 2 in volume (0.8 to 1.25 in length). With volumes from the file the spacing only sets
+  // h, and an irregular point set's nearest neighbour is closer than its mean spacing: the
+  // distance may then be 0.6 to 1.5 times the spacing.
+  void checkAgainstSpacing(const ParticleCloud& c, Real dr) const {
+    const std::size_t n = c.X.size();
+    if (n < 2) return;
+    auto fail = [&](const std::string& what) {
+      throw InputError(in_.where("path") + ": " + in_.keyPath("path") + ": '" + path_ + "': " +
+                       what);
+    };
+    auto median = [](std::vector<Real> v) {
+      std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+      return v[v.size() / 2];
+    };
+    const Real defaultVolume = dr * dr * dr;
+    const bool ownVolumes =
+        std::any_of(c.V.begin(), c.V.end(), [&](Real v) { return v != defaultVolume; });
+    const Real low = ownVolumes ? 0.6 : 0.8, high = ownVolumes ? 1.5 : 1.25;
+    const NeighbourGraph graph = NeighbourGraph::build(c.X, 1.5 * dr);
+    std::vector<Real> nearest(n, std::numeric_limits<Real>::infinity());
+    for (Index i = 0; i < static_cast<Index>(n); ++i)
+      for (auto k = graph.begin(i); k < graph.end(i); ++k)
+        nearest[i] = std::min(nearest[i], (c.X[graph.neighbours[k]] - c.X[i]).norm());
+    const Real distance = median(nearest);
+    if (distance == 0.0) return;  // duplicates: the body's own check names them
+    if (!(distance >= low * dr && distance <= high * dr)) {
+      std::ostringstream os;
+      os << "the particles' median nearest-neighbour distance is ";
+      if (std::isfinite(distance))
+        os << distance << " m";
+      else
+        os << "over " << 1.5 * dr << " m (1.5 spacings)";
+      os << ", but the body's spacing is " << dr << " m; expected " << low << " to " << high
+         << " times the spacing" << (ownVolumes ? "" : " (the file has no volumes: each "
+                                                      "particle gets spacing^3)")
+         << ": set spacing to the file's particle distance";
+      fail(os.str());
+    }
+    std::vector<Real> sizes(n);
+    for (std::size_t i = 0; i < n; ++i) sizes[i] = std::cbrt(c.V[i]);
+    const Real size = median(sizes);
+    if (!(size >= 0.8 * dr && size <= 1.25 * dr)) {
+      std::ostringstream os;
+      os << "volume: the median particle volume is " << size * size * size
+         << " m^3, expected about spacing^3 = " << defaultVolume << " m^3 (within a factor 2; "
+         << "volumes are in m^3, positions in m)";
+      fail(os.str());
+    }
+  }
+
   Input in_;
   std::string path_;
 };

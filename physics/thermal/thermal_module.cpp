@@ -177,7 +177,7 @@ void ThermalModule::initialize(Scene& scene) {
       }
       continue;
     }
-    if (set == "surface" && !tb.body->hasSet("surface")) {
+    if (set == "surface") {  // built in (a body set may not take the name)
       bc.particles = tb.surface.indices;
     } else {
       for (Index i : tb.body->set(set, in, "set"))

@@ -175,6 +175,37 @@ TEST(CaseErrors, ParticleFileWithDuplicates) {
   expectError(r, {"dup_file.yaml:", "bodies[0].geometry", "duplicate or overlapping"});
 }
 
+// The file's particle distance and volumes must fit the body's spacing (spacing 0.5 mm in
+// validCase): a lattice at 0.25 mm without volumes gave each particle 8x its volume and ran, and
+// volumes in mm^3 made the step collapse with a hint about compression.
+TEST(CaseErrors, ParticleFileMustFitTheBodysSpacing) {
+  const fs::path dir = scratch();
+  std::ofstream lattice(dir / "lattice_025mm.csv"), mm3(dir / "volumes_mm3.csv");
+  lattice << "x,y,z\n";
+  mm3 << "x,y,z,volume\n";
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i < 4; ++i) {
+        lattice << i * 0.25e-3 << "," << j * 0.25e-3 << "," << k * 0.25e-3 << "\n";
+        mm3 << i * 0.5e-3 << "," << j * 0.5e-3 << "," << k * 0.5e-3 << ",0.125\n";
+      }
+  lattice.close();
+  mm3.close();
+  auto withFile = [](const std::string& file) {
+    std::string c = validCase();
+    c.replace(c.find("{type: box, min: [0, 0, 0], max: [2.0e-3, 2.0e-3, 2.0e-3]}"), 58,
+              "{type: file, path: " + file + "}");
+    return c;
+  };
+  expectError(runCase("file_spacing", withFile("lattice_025mm.csv")),
+              {"file_spacing.yaml:", "bodies[0].geometry.path", "lattice_025mm.csv",
+               "median nearest-neighbour distance is 0.00025 m, but the body's spacing is 0.0005 m",
+               "the file has no volumes"});
+  expectError(runCase("file_volumes", withFile("volumes_mm3.csv")),
+              {"file_volumes.yaml:", "bodies[0].geometry.path", "volumes_mm3.csv",
+               "the median particle volume is 0.125 m^3, expected about spacing^3 = 1.25e-10 m^3"});
+}
+
 TEST(CaseErrors, EndTimeBeforeStart) {
   std::string c = validCase("7800\n    elastic: {youngs_modulus: 200.0e+9, poisson_ratio: 0.3}",
                             "", "time: {start: 2.0e-6, end: 1.0e-6}\n");
@@ -338,6 +369,19 @@ std::string thermalCase(const std::string& thermal) {
          "  thermal:\n" + thermal +
          "coupling: {window: 1.0e-3}\n"
          "time: {end: 1.0e-3}\n";
+}
+
+// The built-in set names are refused for a body's own sets: a set named 'surface' silently
+// became the default set of every flux and convection condition.
+TEST(CaseErrors, BuiltInSetNamesAreRefused) {
+  for (const std::string name : {"all", "surface"}) {
+    const std::string c = validCase(
+        "7800", "    sets:\n      - {name: " + name +
+                    ", region: {type: box, min: [-1, -1, -1], max: [0.5e-3, 1, 1]}}\n");
+    expectError(runCase("set_" + name, c),
+                {"set_" + name + ".yaml:", "bodies[0].sets[0].name", "found '" + name + "'",
+                 "another name ('" + name + "' is"});
+  }
 }
 
 TEST(CaseErrors, ConflictingTemperatureConditionsOnOverlappingSets) {

@@ -2,6 +2,7 @@
 // files (CSV, VTU) read back what was written.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -53,6 +54,18 @@ TEST(Geometry, CylinderFillHasExactVolumeAndFlatEnds) {
   const double dz = 25.4e-3 / std::lround(25.4e-3 / 0.5e-3);
   EXPECT_NEAR(zmin, 0.5 * dz, 1e-12);  // first layer half a layer above the base face
   EXPECT_NEAR(zmax, 25.4e-3 - 0.5 * dz, 1e-12);
+}
+
+// The auditor's sphere (r 2.5 mm at 1.1 mm: 56 particles) had 14 % too much mass with dr^3 each.
+TEST(Geometry, SphereFillHasExactVolumeAndEqualParticles) {
+  auto sphere = shape("type: sphere\ncenter: [0, 0, 0]\nradius: 2.5e-3\n");
+  const auto c = sphere->fill(1.1e-3);
+  ASSERT_EQ(c.X.size(), 56u);
+  EXPECT_NEAR(total(c.V), 4.0 / 3.0 * std::numbers::pi * std::pow(2.5e-3, 3), 1e-20);
+  for (std::size_t i = 0; i < c.V.size(); ++i) {
+    EXPECT_EQ(c.V[i], c.V[0]);  // one volume bit for bit: the pair loops' uniform-volume path
+    EXPECT_TRUE(sphere->contains(c.X[i]));
+  }
 }
 
 TEST(Geometry, CylinderWithTiltedAxis) {
