@@ -5,6 +5,8 @@
 //   tlsph check CASE [--set ...]      validate and print the plan; runs nothing
 //   tlsph help [NAME]                 the case-file reference, from the objects' own schemas
 #include <CLI/CLI.hpp>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -171,6 +173,14 @@ int main(int argc, char** argv) {
   } catch (const InterruptedError& e) {
     std::cerr << "interrupted: " << e.what() << "\n";
     return kExitInterrupted;
+  } catch (const OutputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    // Not through exit(): HDF5 1.10's exit handler closes the checkpoint whose write failed
+    // and crashes in H5F__close_cb (measured: a full disk, exit 139 after the message).
+    std::cout.flush();
+    std::cerr.flush();
+    std::fflush(nullptr);
+    std::_Exit(kExitOutput);
   } catch (const std::exception& e) {
     std::cerr << "internal error: " << e.what() << "\n";
     return kExitInternal;

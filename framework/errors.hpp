@@ -24,6 +24,14 @@ class InstabilityError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// An output file could not be written (no space left, a file-size limit, permissions): the
+// message names the file and the reason. The files already on disk are the last good ones
+// (every writer replaces its file atomically).
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // The run was stopped by SIGINT/SIGTERM after writing a checkpoint and summary.json.
 class InterruptedError : public std::runtime_error {
  public:
@@ -37,6 +45,7 @@ enum ExitCode : int {
   kExitSetup = 3,
   kExitUnstable = 4,
   kExitInterrupted = 5,
+  kExitOutput = 6,
   kExitInternal = 10,
 };
 

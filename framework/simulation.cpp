@@ -476,6 +476,8 @@ nlohmann::json Simulation::run(const RunOptions& options) {
                                       "false, so the run cannot be restarted)"));
       }
     }
+    if (progress) std::fprintf(stderr, "\n");
+    output(true);
   } catch (const InstabilityError& e) {
     if (progress) std::fprintf(stderr, "\n");
     // The frames and checkpoint on disk are the last good state; the summary says what failed.
@@ -483,9 +485,18 @@ nlohmann::json Simulation::run(const RunOptions& options) {
     summary["diagnosis"] = e.what();
     out.writeSummary(summary);
     throw;
+  } catch (const OutputError& e) {
+    if (progress) std::fprintf(stderr, "\n");
+    // Every file on disk is a complete earlier version. The summary says what failed, if the
+    // file system still takes it (a full disk may not).
+    finish("output_failed");
+    summary["diagnosis"] = e.what();
+    try {
+      out.writeSummary(summary);
+    } catch (const OutputError&) {
+    }
+    throw;
   }
-  if (progress) std::fprintf(stderr, "\n");
-  output(true);
   finish("completed");
   // time.max_steps can end a run before time.end: the metrics are then of that earlier state.
   summary["stopped_by"] = reachedEnd() ? "time.end" : "time.max_steps";

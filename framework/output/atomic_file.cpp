@@ -2,20 +2,25 @@
 
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
+
+#include "framework/errors.hpp"
 
 namespace tlsph {
 
 namespace {
 
 [[noreturn]] void failSys(const std::string& what, const std::string& path) {
-  throw std::runtime_error("cannot " + what + " '" + path + "': " + std::strerror(errno));
+  const std::string reason = std::strerror(errno);
+  throw OutputError("cannot " + what + " '" + path + "': " + reason + freeSpaceNote(path));
 }
 
 // Closes a file descriptor on every exit path.
@@ -62,6 +67,23 @@ void syncParentDirectory(const std::string& path) {
 }
 
 }  // namespace
+
+std::string freeSpaceNote(const std::string& path) {
+  std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (parent.empty()) parent = ".";
+  struct statvfs fs {};
+  if (::statvfs(parent.c_str(), &fs) != 0) return "";
+  const double bytes = static_cast<double>(fs.f_bavail) * static_cast<double>(fs.f_frsize);
+  std::ostringstream os;
+  os.precision(3);
+  os << " (";
+  if (bytes < 1e6)
+    os << bytes / 1e3 << " kB";
+  else
+    os << bytes / 1e6 << " MB";
+  os << " free on its file system)";
+  return os.str();
+}
 
 std::string temporaryPath(const std::string& path) {
   return path + ".tmp-" + std::to_string(::getpid());

@@ -20,8 +20,12 @@ void removeStaleTemporaries(const std::string& dir);
 // Calls `write(tmp)`, which must create and close the file `tmp` (writers such as VTK and HDF5
 // only take file names), then fsyncs it and renames it onto `path`. If `write` throws, the
 // temporary is removed, `path` is left untouched and the exception propagates. Failures of the
-// file system are std::runtime_error naming the file and the reason (errno).
+// file system are OutputError naming the file, the reason (errno) and the space left.
 void writeAtomically(const std::string& path, const std::function<void(const std::string& tmp)>& write);
+
+// " (N MB free on its file system)" (or kB) for the folder of `path`, for the messages of failed
+// writes; empty if the file system cannot be asked.
+std::string freeSpaceNote(const std::string& path);
 
 // writeAtomically for text held in memory (CSV, JSON, PVD).
 void writeTextAtomically(const std::string& path, const std::string& text);

@@ -3,7 +3,9 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <functional>
 #include <sstream>
@@ -56,9 +58,15 @@ class QuietHdf5 {
 struct Writer {
   std::string file;  // the final name, for messages (the data goes to a temporary)
 
+  // HDF5 reports a failed write as a negative id; the system call under it left errno (ENOSPC,
+  // EFBIG), which says why.
   template <class Id>
   Id check(Id id, const std::string& what) const {
-    if (id < 0) throw std::runtime_error("cannot write checkpoint '" + file + "': " + what);
+    if (id < 0) {
+      const std::string reason = errno != 0 ? std::string(" (") + std::strerror(errno) + ")" : "";
+      throw OutputError("cannot write checkpoint '" + file + "': " + what + reason +
+                        freeSpaceNote(file));
+    }
     return id;
   }
 
@@ -146,6 +154,7 @@ struct Writer {
 
 void writeFile(const std::string& tmp, const Writer& w, const Scene& scene,
                const ModuleState& modules) {
+  errno = 0;  // so that a failure's errno is the failed write's, not an older call's
   Handle file(w.check(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
                       "create '" + tmp + "'"),
               H5Fclose);

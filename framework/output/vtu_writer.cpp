@@ -1,10 +1,12 @@
 #include "framework/output/vtu_writer.hpp"
 
+#include <cstring>
 #include <stdexcept>
 
 #include <vtkCellArray.h>
 #include <vtkCellType.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
@@ -16,6 +18,7 @@
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include "framework/body.hpp"
+#include "framework/errors.hpp"
 #include "framework/output/atomic_file.hpp"
 
 namespace tlsph {
@@ -98,14 +101,23 @@ void writeVtu(const std::string& path, const FieldStore& fields, Real time) {
 
   writeAtomically(path, [&](const std::string& tmp) {
     vtkNew<vtkXMLUnstructuredGridWriter> writer;
+    // A failed write is reported below with the file and the reason; VTK's own report is a
+    // screen of executive dumps on stderr before it.
+    writer->GlobalWarningDisplayOff();
     writer->SetFileName(tmp.c_str());
     writer->SetInputData(grid);
     writer->SetDataModeToAppended();
     writer->EncodeAppendedDataOff();  // raw binary: smaller and faster than base64
     writer->SetCompressorTypeToLZ4();
-    if (writer->Write() != 1 || writer->GetErrorCode() != 0)
-      throw std::runtime_error("cannot write VTU frame '" + path + "' (VTK error code " +
-                               std::to_string(writer->GetErrorCode()) + ")");
+    if (writer->Write() != 1 || writer->GetErrorCode() != 0) {
+      // VTK passes the failed system call's errno on as its error code (28: ENOSPC).
+      const unsigned long code = writer->GetErrorCode();
+      const std::string reason = code > 0 && code < vtkErrorCode::UserError
+                                     ? std::strerror(static_cast<int>(code))
+                                     : vtkErrorCode::GetStringFromErrorCode(code);
+      throw OutputError("cannot write VTU frame '" + path + "': " + reason +
+                        freeSpaceNote(path));
+    }
   });
 }
 

@@ -80,6 +80,8 @@ ParticleCloud readVtu(const std::string& path, Real defaultVolume) {
     if (!probe) throw InputError(path + ": cannot open the particle file");
   }
   vtkNew<vtkXMLUnstructuredGridReader> reader;
+  // A file VTK cannot read is reported below with its name; VTK's own lines would come first.
+  reader->GlobalWarningDisplayOff();
   reader->SetFileName(path.c_str());
   reader->Update();
   vtkUnstructuredGrid* grid = reader->GetOutput();

@@ -655,6 +655,39 @@ TEST(CaseErrors, CheckPrintsThePlansNumbersAsGiven) {
   EXPECT_NE(capped.str().find("about 50 steps"), std::string::npos) << capped.str();
 }
 
+// A write that fails (here a file-size limit, EFBIG; a full disk gives ENOSPC the same way) ends
+// the run with exit 6 and a message naming the file and the reason, leaves no temporary and no
+// partial file, and says so in summary.json. A failed checkpoint used to end in a segfault
+// (exit 139: HDF5's exit handler closing the failed file), a failed frame in exit 10 after a
+// screen of VTK dumps.
+TEST(CaseErrors, OutputThatCannotBeWrittenStopsTheRunWithItsReason) {
+  const fs::path dir = scratch();
+  std::ofstream(dir / "limited.yaml") << mechanicsCase();
+  for (const std::string& which : {std::string("checkpoint"), std::string("frame")}) {
+    const fs::path out = dir / ("limited_" + which), err = dir / ("limited_" + which + ".err");
+    fs::remove_all(out);
+    const std::string only = which == "checkpoint" ? "--set output.frames=false"
+                                                   : "--set output.checkpoint=false";
+    const std::string cmd = "bash -c \"trap '' XFSZ; ulimit -f 4; " + std::string(TLSPH_BINARY) +
+                            " run " + (dir / "limited.yaml").string() + " -o " + out.string() +
+                            " -q " + only + " 2> " + err.string() + " > /dev/null\"";
+    EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 6) << which;
+    std::stringstream message, summary;
+    message << std::ifstream(err).rdbuf();
+    const std::string what = which == "checkpoint" ? "cannot write checkpoint '"
+                                                   : "cannot write VTU frame '";
+    EXPECT_NE(message.str().find(what + out.string()), std::string::npos) << message.str();
+    EXPECT_NE(message.str().find("File too large"), std::string::npos) << message.str();
+    EXPECT_EQ(message.str().find("vtkExecutive"), std::string::npos) << message.str();
+    for (const auto& entry : fs::recursive_directory_iterator(out))
+      EXPECT_EQ(entry.path().string().find(".tmp-"), std::string::npos) << entry.path();
+    EXPECT_FALSE(fs::exists(out / "checkpoint.h5"));
+    summary << std::ifstream(out / "summary.json").rdbuf();
+    EXPECT_NE(summary.str().find("\"status\": \"output_failed\""), std::string::npos)
+        << summary.str();
+  }
+}
+
 TEST(CaseErrors, InterruptWithoutCheckpointsSaysSo) {
   // "checkpoint and summary written" was printed with output.checkpoint false.
   const fs::path dir = scratch();
