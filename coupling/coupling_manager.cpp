@@ -103,6 +103,11 @@ void CouplingManager::initialize(Scene& scene) {
 Real CouplingManager::proposeStep(const Scene& scene) const {
   if (stepped_.empty()) return fixedWindow_;
   const SectionTimer::Scope timed(timer_, stableStepSlot_);
+  return stepEstimate(scene);
+}
+
+Real CouplingManager::stepEstimate(const Scene& scene) const {
+  if (stepped_.empty()) return fixedWindow_;
   Real dt = std::numeric_limits<Real>::infinity();
   for (const auto* m : stepped_) dt = std::min(dt, m->stableStep(scene));
   return dt;

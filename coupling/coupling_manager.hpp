@@ -39,6 +39,9 @@ class CouplingManager {
   void initialize(Scene& scene);
   // The step of the next window's stepped modules (s), or the whole window when none.
   Real proposeStep(const Scene& scene) const;
+  // The same step, not timed: for set-up and the plan, outside the time loop whose sections
+  // the timer adds up.
+  Real stepEstimate(const Scene& scene) const;
   // Advances one step of the stepped modules; when the window is complete (or `last`), the
   // windowed modules too. Returns the time actually advanced.
   void advance(Scene& scene, Real dt, bool last);

@@ -46,7 +46,7 @@ Schema bodySchema() {
       .defaultValue(293.15).positive();
   s.real("max_particles", "1",
          "largest particle count this body may have; a guard against a mistyped spacing")
-      .defaultValue(5e7).positive();
+      .defaultValue(5e7).atLeast(1.0);
   s.sectionList("sets", "named particle sets selected by region, for boundary conditions")
       .defaultValue("[]").documentedBy("set");
   return s;

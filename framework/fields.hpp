@@ -90,6 +90,9 @@ class FieldStore {
 
   bool has(const std::string& name) const { return entries_.count(name) != 0; }
   const FieldInfo& info(const std::string& name) const { return entries_.at(name).info; }
+  // Whether a declared field goes to the frames, for a module that can decide only once every
+  // module has declared its fields (see MechanicsModule::initialize).
+  void setOutput(const std::string& name, bool output) { entries_.at(name).info.output = output; }
   // Names in declaration order (outputs keep that order).
   const std::vector<std::string>& names() const { return order_; }
   const Storage& storage(const std::string& name) const { return entries_.at(name).data; }

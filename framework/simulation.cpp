@@ -106,7 +106,7 @@ Simulation::Simulation(const Input& root) {
   // first step that is the input's doing (a time.end of a million seconds on a microsecond
   // step), so it is refused here, before anything runs.
   if (maxSteps_ == 0) {
-    const Real dt = coupling_->proposeStep(scene_);
+    const Real dt = coupling_->stepEstimate(scene_);
     if (std::isfinite(dt) && dt > 0.0 && (endTime_ - startTime_) / dt > 1e12) {
       std::ostringstream found, expected;
       found << endTime_ << " s, about " << (endTime_ - startTime_) / dt << " steps of the first "
@@ -251,7 +251,7 @@ void Simulation::printPlan(std::ostream& os) const {
     os << "\n";
   }
   coupling_->printPlan(os);
-  const Real dt = coupling_->proposeStep(scene_);
+  const Real dt = coupling_->stepEstimate(scene_);
   const Real duration = endTime_ - startTime_;
   os << "time: " << startTime_ << " s to " << endTime_ << " s";
   if (maxSteps_ != 0) os << ", at most " << maxSteps_ << " steps (time.max_steps)";

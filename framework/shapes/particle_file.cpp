@@ -39,6 +39,9 @@ ParticleCloud readCsv(const std::string& path, Real defaultVolume) {
   std::vector<std::string> header;
   while (std::getline(in, line)) {
     ++lineNo;
+    // Spreadsheets' "CSV UTF-8" starts with a byte-order mark, invisible in the message's
+    // "found header" beside the expected one.
+    if (lineNo == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
     if (line.empty() || line[0] == '#') continue;
     header = splitCsv(line);
     break;

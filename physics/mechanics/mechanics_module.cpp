@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <sstream>
 
 #include "framework/errors.hpp"
@@ -177,7 +178,13 @@ MechanicsModule::MechanicsModule(const Input& in, Scene& scene)
   if (names == "all") {
     for (auto& b : scene.bodies) selected.push_back(b.get());
   } else {
-    for (const auto& n : splitNames(names)) selected.push_back(&scene.body(n, in, "bodies"));
+    for (const auto& n : splitNames(names)) {
+      Body* body = &scene.body(n, in, "bodies");
+      // Twice, it would declare the body's fields twice (a set-up error naming no key).
+      if (std::find(selected.begin(), selected.end(), body) != selected.end())
+        in.fail("bodies", "'" + n + "' twice", "each body once");
+      selected.push_back(body);
+    }
   }
 
   // Validate the lists before declaring anything, so that an input error leaves the bodies as
@@ -257,10 +264,27 @@ MechanicsModule::MechanicsModule(const Input& in, Scene& scene)
       if (b->body == body) return *b;
     throw SetupError("internal: mechanics body state missing");
   };
-  for (const auto& [body, e] : initialVelocities) {
+  // Entries whose sets overlap must agree there: the last one silently won, so the order of
+  // the list decided the impact energy. (They refine the body's own initial_velocity.)
+  std::map<const Body*, std::vector<int>> givenBy;
+  for (std::size_t k = 0; k < initialVelocities.size(); ++k) {
+    const auto& [body, e] = initialVelocities[k];
     BodyState& b = stateOf(body);
     const Vec3 v0 = e.vec3("velocity");
-    for (Index i : body->set(e.string("set"), e, "set")) (*b.v)[i] = v0;
+    std::vector<int>& by = givenBy.try_emplace(body, body->size(), -1).first->second;
+    for (Index i : body->set(e.string("set"), e, "set")) {
+      if (by[i] >= 0 && (*b.v)[i] != v0) {
+        const Input& other = initialVelocities[static_cast<std::size_t>(by[i])].second;
+        std::ostringstream os;
+        os << "[" << v0.transpose() << "] m/s at particle " << i << " of body '"
+           << body->name() << "' (X = (" << body->X()[i].transpose() << ") m), where "
+           << other.path() << " (set '" << other.string("set") << "') gives ["
+           << (*b.v)[i].transpose() << "] m/s";
+        e.fail("velocity", os.str(), "initial velocities that agree where their sets overlap");
+      }
+      (*b.v)[i] = v0;
+      by[i] = static_cast<int>(k);
+    }
   }
   for (const auto& [body, e] : constraints) stateOf(body).constraints.add(*body, e);
   toolSumPrev_.assign(scene.tools.size(), Vec3::Zero());
@@ -270,6 +294,10 @@ MechanicsModule::MechanicsModule(const Input& in, Scene& scene)
 void MechanicsModule::initialize(Scene& scene) {
   for (auto& bp : bodies_) {
     BodyState& b = *bp;
+    // Without a thermal module the material temperature (adiabatic heating, thermal softening)
+    // is the body's only temperature: the frames show it. With one it copies `temperature`
+    // (the thermal module's field, named here so that mechanics needs none of its headers).
+    b.body->fields.setOutput(field::kMaterialTemperature, !b.body->fields.has("temperature"));
     const Body& body = *b.body;
     const Index n = static_cast<Index>(body.size());
     const StressUpdate update(b.material);

@@ -384,6 +384,28 @@ TEST(CaseErrors, BuiltInSetNamesAreRefused) {
   }
 }
 
+// Initial velocities of overlapping sets must agree where they overlap: the last entry won, so
+// the order of the list decided the impact energy (as for the temperature conditions below).
+TEST(CaseErrors, BodyListedTwiceForAModule) {
+  // It was a set-up error (exit 3) about fields declared twice, naming no key.
+  expectError(runCase("body_twice", mechanicsCase("", "{bodies: \"block,block\"}")),
+              {"body_twice.yaml:", "modules.mechanics.bodies", "found 'block' twice",
+               "each body once"});
+}
+
+TEST(CaseErrors, ConflictingInitialVelocitiesOnOverlappingSets) {
+  const std::string sets =
+      "    sets:\n      - {name: left, region: {type: box, min: [-1, -1, -1], max: [0.5e-3, 1, 1]}}\n";
+  const std::string c = mechanicsCase(
+      sets, "\n    initial_velocity:\n"
+            "      - {body: block, set: left, velocity: [0, 0, 1]}\n"
+            "      - {body: block, set: all, velocity: [0, 0, 2]}\n");
+  expectError(runCase("velocity_conflict", c),
+              {"velocity_conflict.yaml:", "modules.mechanics.initial_velocity[1].velocity",
+               "found [0 0 2] m/s at particle", "where modules.mechanics.initial_velocity[0] "
+               "(set 'left') gives [0 0 1] m/s", "agree where their sets overlap"});
+}
+
 TEST(CaseErrors, ConflictingTemperatureConditionsOnOverlappingSets) {
   const std::string c = thermalCase(
       "    boundary_conditions:\n"

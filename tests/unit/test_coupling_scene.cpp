@@ -97,6 +97,22 @@ TEST(CouplingScene, MechanicsOnlySceneConstructsNoThermalObject) {
   EXPECT_EQ(plan.str().find("thermal"), plan.str().find("thermal-expansion")) << plan.str();
 }
 
+// The frames show a temperature whatever the scene: the material temperature when no thermal
+// module provides one (the Taylor impact's adiabatic heating was in no output), else only the
+// thermal module's.
+TEST(CouplingScene, FramesShowOneTemperature) {
+  for (const bool thermal : {false, true}) {
+    Simulation sim(Input::loadString(
+        std::string(kMaterials) +
+            (thermal ? "modules: {mechanics: {}, thermal: {}}\n" : "modules: {mechanics: {}}\n") +
+            "coupling: {exchanges: [{type: plastic-heating}]}\ntime: {end: 1.0e-7}\n",
+        "frames_temperature.yaml"));
+    const FieldStore& f = sim.scene().bodies[0]->fields;
+    EXPECT_EQ(f.info("material_temperature").output, !thermal);
+    EXPECT_EQ(f.has("temperature") && f.info("temperature").output, thermal);
+  }
+}
+
 TEST(CouplingScene, ThermalOnlySceneHasNoMotion) {
   Simulation sim(Input::loadString(std::string(kMaterials) +
                                        "modules: {thermal: {integrator: {type: arkode-dirk}}}\n"

@@ -83,6 +83,16 @@ TEST(Geometry, CsvParticleFileReadsBack) {
   EXPECT_EQ(c.V[1], 2e-9);
 }
 
+// As spreadsheets write "CSV UTF-8": the byte-order mark made the header 'found' and
+// 'expected' look the same in the error.
+TEST(Geometry, CsvWithAByteOrderMarkReadsBack) {
+  const auto path = tlsph::testing::scratchPath("bom.csv");
+  std::ofstream(path) << "\xEF\xBB\xBFx,y,z\n0,0,0\n0.001,0,0\n";
+  const auto c = readParticleFile(path.string(), 1e-9);
+  ASSERT_EQ(c.X.size(), 2u);
+  EXPECT_EQ(c.X[1], Vec3(0.001, 0, 0));
+}
+
 TEST(Geometry, CsvWithoutVolumeUsesDefault) {
   const auto path = tlsph::testing::scratchPath("particles_nov.csv");
   std::ofstream(path) << "x,y,z\n0,0,0\n";
