@@ -611,7 +611,14 @@ Vec3 Input::vec3(const std::string& key) const {
   component.type = ParamType::Real;
   Vec3 x;
   for (int i = 0; i < 3; ++i) x[i] = number(v[i], component, key);
-  if (s.direction && x.norm() == 0.0) fail(key, yamlText(v), s.expected());
+  if (s.direction) {
+    // Only the direction counts. Scaled by its largest component, it normalises where it is
+    // used without overflow ([1e200, 0, 0] became [0, 0, 0]) or underflow ([1e-200, 0, 0] was
+    // refused as zero).
+    const Real largest = x.cwiseAbs().maxCoeff();
+    if (largest == 0.0) fail(key, yamlText(v), s.expected());
+    x /= largest;
+  }
   return x;
 }
 

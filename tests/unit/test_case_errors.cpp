@@ -314,6 +314,18 @@ TEST(CaseErrors, ZeroDirectionOfAMetricAxis) {
               {"zero_axis.yaml:", "metrics[0].axis", "a non-zero direction"});
 }
 
+// A direction of any non-zero length is that direction: [0, 0, 1e200] overflowed to a zero
+// axis when normalised (the message blamed the body), [0, 0, 1e-200] was refused as zero.
+TEST(CaseErrors, DirectionOfAnyNonZeroLengthIsAccepted) {
+  for (const std::string z : {"1.0e+200", "1.0e-200"}) {
+    const std::string c = mechanicsCase() +
+                          "metrics:\n  - {type: taylor-impact, body: block, initial_length: "
+                          "2.0e-3, axis: [0, 0, " + z + "]}\n";
+    const CliResult r = runCase("long_axis", c);
+    EXPECT_EQ(r.exitCode, 0) << z << ": " << r.err;
+  }
+}
+
 TEST(CaseErrors, ConflictingVelocityConditionsOnOverlappingSets) {
   // Two entries prescribing vz on the same particles with different values: the later one
   // used to win silently, and the earlier one's reaction force read zero.
