@@ -129,7 +129,7 @@ if(TLSPH_TSAN_TESTS AND NOT TLSPH_TSAN_TREE)
     # The unit tests of the threaded loops that tests/tsan/run.sh runs (it is given this list),
     # and the command line for its case runs: all the tree builds.
     set(tsan_unit_tests test_internal_force_pairs test_row_blocks test_tool_contact
-        test_thermal_units test_mechanics_module test_stability_guards)
+        test_body_contact test_thermal_units test_mechanics_module test_stability_guards)
     list(TRANSFORM tsan_unit_tests PREPEND "--target;" OUTPUT_VARIABLE tsan_target_args)
     ExternalProject_Add(tlsph_tsan
       SOURCE_DIR ${PROJECT_SOURCE_DIR}

@@ -186,7 +186,10 @@ void CouplingManager::printPlan(std::ostream& os) const {
   for (const auto* m : stepped_) os << " " << m->name() << " (every step)";
   for (const auto* m : windowed_) os << " " << m->name() << " (per coupling window)";
   if (stepped_.empty() && windowed_.empty()) os << " none";
-  os << "\nexchanges:";
+  os << "\n";
+  for (const auto* m : stepped_) m->printPlan(os);
+  for (const auto* m : windowed_) m->printPlan(os);
+  os << "exchanges:";
   if (exchanges_.empty()) os << " none";
   for (const auto& e : exchanges_) {
     os << "\n  " << e->name() << ": reads";

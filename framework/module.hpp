@@ -15,6 +15,7 @@
 // wrote; the run must then continue exactly as the uninterrupted one (bit for bit, with the same
 // build and thread count). restoreState throws InputError when an array is missing or mis-sized
 // (StateReader does).
+#include <iosfwd>
 #include <limits>
 #include <string>
 
@@ -56,6 +57,9 @@ class Module {
   virtual void checkState(const Scene& scene) const {}
   virtual void recordHistory(const Scene& scene, HistoryRow& row) const {}
   virtual void writeSummary(nlohmann::json& summary) const {}
+  // Lines of the plan (`tlsph check`, the start of a run) about what this module built beyond
+  // its name, each "  ...\n" (the mechanics module: its contact between bodies); none by default.
+  virtual void printPlan(std::ostream& os) const {}
   // Restart state, saved under /modules/<name()> of checkpoint.h5 (module_state.hpp).
   virtual void saveState(ModuleArrays& state) const {}
   virtual void restoreState(const ModuleArrays& state) {}

@@ -293,6 +293,28 @@ cases:
       max_energy_error: 0.01
       why: >-
         the hint of the 600 m/s stop (reduce cfl) taken: at cfl 0.15 the run completes
+  # ---- extreme impact between bodies: two coarse rods head-on (symmetric_rods_extreme.yaml) -
+  # Reference: the energy balance (1 %), as the rod against the wall above at the same speed.
+  - name: symmetric_rods_400_m_s
+    case: symmetric_rods_extreme.yaml
+    set: ["bodies[0].initial_velocity=[0, 0, -400]", "bodies[1].initial_velocity=[0, 0, 400]"]
+    expect:
+      verdict: stable
+      reference: "energy balance"
+      error: "v('mechanics.energy_balance_error')"
+      max_error: 0.01
+      max_energy_error: 0.01
+      why: >-
+        each rod is taylor_400_m_s's against its wall (H 12.39 mm in both); the closest pair comes to 0.75 of its contact distance, above the 0.5 at which the run stops
+  - name: symmetric_rods_soft_contact
+    case: symmetric_rods_extreme.yaml
+    set: ["modules.mechanics.contact_penalty=1.0e-4"]
+    fast: true
+    expect:
+      verdict: unstable
+      diagnosis: ["penetration", "bodies 'rod' and 'mirror'", "did not hold them apart", "raise contact_penalty"]
+      why: >-
+        a contact 10^4 times too soft lets the rods into each other: the run stops when two centres come within half their contact distance
   - name: taylor_tilted_wall_10_deg
     case: taylor_tilted_wall.yaml
     expect:

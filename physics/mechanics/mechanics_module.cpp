@@ -18,6 +18,7 @@ struct MechanicsModule::BodyState {
   DeformationGradient kinematics;
   InternalForce internal;
   ToolContact contact;
+  int contactSide = -1;  // its side of the body contact (-1: none)
   VelocityConstraints constraints;
 
   // Fields of the body (declared by this module).
@@ -147,6 +148,12 @@ Schema MechanicsModule::schema() {
       .defaultValue(0.5).nonNegative();
   s.real("contact_damping", "1", "normal contact damping, as a fraction of critical")
       .defaultValue(0.0).nonNegative().atMost(1.0);
+  s.boolean("body_contact",
+            "penalty contact between the particles of different bodies of this module, with the "
+            "contact_* keys' law (body_contact.hpp; a body's contact with itself is not detected)")
+      .defaultValue(true);
+  s.real("body_friction", "1", "Coulomb friction coefficient of the contact between bodies")
+      .defaultValue(0.0).nonNegative();
   s.real("energy_error_bound", "1",
          "energy balance error (fraction of the largest energy input) beyond which the run "
          "stops as unstable, checked after the first 50 steps; 0 switches the guard off")
@@ -287,6 +294,28 @@ MechanicsModule::MechanicsModule(const Input& in, Scene& scene)
     }
   }
   for (const auto& [body, e] : constraints) stateOf(body).constraints.add(*body, e);
+  bodyFriction_ = in.real("body_friction");
+  if (in.boolean("body_contact") && bodies_.size() >= 2) {
+    bodyContact_ = std::make_unique<BodyContact>(contact_.damping, bodyFriction_);
+    for (auto& b : bodies_)
+      b->contactSide = bodyContact_->add({b->body->name(), &b->body->x(), b->v, &b->mass,
+                                          b->contact.radius(), b->contact.stiffness()});
+    // Bodies that overlap at the start would be blown apart by the first step's contact.
+    bodyContact_->compute(1.0);
+    if (bodyContact_->closest().ratio < BodyContact::kOverlapRatio) {
+      std::ostringstream os;
+      os << "true, and overlapping " << describeClosestPair();
+      in.fail("body_contact", os.str(),
+              "bodies apart at the start (centres of different bodies at least half their contact "
+              "distance, contact_gap x (spacing + spacing), apart), or body_contact: false to "
+              "let them pass through each other");
+    }
+  } else if (bodyFriction_ != 0.0) {
+    std::ostringstream os;
+    os << bodyFriction_;
+    in.fail("body_friction", os.str(),
+            "0 without contact between bodies (it needs two or more bodies and body_contact)");
+  }
   toolSumPrev_.assign(scene.tools.size(), Vec3::Zero());
   toolSumNow_.assign(scene.tools.size(), Vec3::Zero());
 }
@@ -325,6 +354,10 @@ void MechanicsModule::initialize(Scene& scene) {
   byproductsFresh_ = false;
   const Real dt0 = stableStep(scene);
   energy_ = EnergyAccount{};
+  if (bodyContact_) {
+    bodyContact_->compute(dt0);
+    closestRatioMin_ = bodyContact_->closest().ratio;
+  }
   for (auto& bp : bodies_) {
     computeForces(*bp, scene, dt0);
     Real ke = 0.0;
@@ -352,6 +385,7 @@ void MechanicsModule::pairAndContactForces(BodyState& b, const Scene& scene, Rea
                      b.forces, busy);
   b.contact.compute(scene.tools, body.x(), *b.v, b.mass, dt, b.contactForce, b.toolSum.data(),
                     *b.frictionPower, &b.deepestInTool);
+  if (bodyContact_) bodyContact_->addTo(b.contactSide, b.contactForce, *b.frictionPower);
 }
 
 namespace {
@@ -640,6 +674,11 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
   std::vector<Vec3>& toolNow = toolSumNow_;
   for (auto& s : toolNow) s.setZero();
   Real ke = 0.0;
+  if (bodyContact_) {  // every body's, from v^{n+1/2}, before the loop kicks the first body
+    const SectionTimer::Scope timedForces(phases_, forceSlot_);
+    bodyContact_->compute(dt);
+    closestRatioMin_ = std::min(closestRatioMin_, bodyContact_->closest().ratio);
+  }
   for (auto& bp : bodies_) {
     BodyState& b = *bp;
     {
@@ -766,6 +805,15 @@ void MechanicsModule::checkState(const Scene& scene) const {
         throw InstabilityError(os.str());
       }
   }
+  if (bodyContact_ && bodyContact_->closest().ratio < BodyContact::kOverlapRatio) {
+    std::ostringstream os;
+    os << "step " << scene.step << " (t = " << scene.time << " s): quantity penetration, "
+       << describeClosestPair() << " (under " << BodyContact::kOverlapRatio
+       << "): the contact between the bodies did not hold them apart."
+       << " Hint: raise contact_penalty (now " << contact_.penalty << ") or reduce cfl (now "
+       << cfl_ << ")";
+    throw InstabilityError(os.str());
+  }
   if (firstInputStep_ < 0 || !energyGuard_.violated(energy_, steps_ - firstInputStep_)) return;
   // Energy created from nothing shows first where the particles move fastest: name that one.
   const BodyState* fastest = nullptr;
@@ -784,6 +832,26 @@ void MechanicsModule::checkState(const Scene& scene) const {
   os << ". Hint: energy grows without a source: " << stiffnessHint()
      << ". Raise energy_error_bound only if the imbalance is understood.";
   throw InstabilityError(os.str());
+}
+
+std::string MechanicsModule::describeClosestPair() const {
+  const BodyContact::Closest& c = bodyContact_->closest();
+  const BodyState* sideOf[2] = {nullptr, nullptr};
+  for (const auto& bp : bodies_) {
+    if (bp->contactSide == c.a) sideOf[0] = bp.get();
+    if (bp->contactSide == c.b) sideOf[1] = bp.get();
+  }
+  if (!sideOf[0] || !sideOf[1]) return "no touching pair";
+  const Body &a = *sideOf[0]->body, &b = *sideOf[1]->body;
+  std::ostringstream os;
+  os << "bodies '" << a.name() << "' and '" << b.name() << "': particle " << c.i << " at X = ("
+     << a.X()[c.i].transpose() << ") m and particle " << c.j << " at X = ("
+     << b.X()[c.j].transpose() << ") m";
+  if (initialized_)
+    os << ", now at (" << a.x()[c.i].transpose() << ") and (" << b.x()[c.j].transpose() << ") m";
+  os << ", centres " << c.ratio * c.reach << " m apart, " << c.ratio
+     << " of their contact distance " << c.reach << " m";
+  return os.str();
 }
 
 std::string MechanicsModule::describeStableStep(const Scene& scene) const {
@@ -821,6 +889,17 @@ void MechanicsModule::recordHistory(const Scene& scene, HistoryRow& row) const {
   energy_.record(row);
   row.set("mechanics_time_step", "s", lastDt_);
   // The tools' forces are written with their displacements and work by OutputManager.
+  // The force between each two bodies, on the first from the second (LS-DYNA's RCFORC).
+  if (bodyContact_)
+    for (int a = 0; a < bodyContact_->sides(); ++a)
+      for (int b = a + 1; b < bodyContact_->sides(); ++b) {
+        const std::string p = "contact_" + bodyContact_->side(a).name + "_" +
+                              bodyContact_->side(b).name + "_force_";
+        const Vec3 f = bodyContact_->pairForce(a, b);
+        row.set(p + "x", "N", f.x());
+        row.set(p + "y", "N", f.y());
+        row.set(p + "z", "N", f.z());
+      }
   // Reaction of each velocity boundary condition (velocity_bc.hpp), from the forces of the step.
   for (const auto& bp : bodies_) {
     const VelocityConstraints& bc = bp->constraints;
@@ -882,6 +961,7 @@ void MechanicsModule::saveState(ModuleArrays& state) const {
   w.put("first_input_step", firstInputStep_);
   w.put("last_time_step", lastDt_);
   w.put("initialized", initialized_);
+  if (bodyContact_) w.put("body_contact_closest_ratio_min", closestRatioMin_);
 }
 
 void MechanicsModule::restoreState(const ModuleArrays& state) {
@@ -900,7 +980,17 @@ void MechanicsModule::restoreState(const ModuleArrays& state) {
   firstInputStep_ = r.integer("first_input_step");
   lastDt_ = r.real("last_time_step");
   initialized_ = r.boolean("initialized");
+  if (bodyContact_) closestRatioMin_ = r.real("body_contact_closest_ratio_min");
   byproductsFresh_ = false;  // the restored state has none of advance's byproducts
+}
+
+void MechanicsModule::printPlan(std::ostream& os) const {
+  if (!bodyContact_) return;
+  os << "  contact between bodies:";
+  for (int k = 0; k < bodyContact_->sides(); ++k)
+    os << (k ? ", " : " ") << bodyContact_->side(k).name;
+  os << " (contact_gap " << contact_.gap << " spacings, body_friction " << bodyFriction_
+     << "; self-contact not detected)\n";
 }
 
 void MechanicsModule::writeSummary(nlohmann::json& summary) const {
@@ -916,6 +1006,14 @@ void MechanicsModule::writeSummary(nlohmann::json& summary) const {
       {"kinematics_and_stress", stress},
       {"internal_and_contact_forces", forces},
       {"kicks_drift_energy", phases_.seconds(advanceSlot_) - stress - forces}};
+  // The closest approach of two bodies' particles, as a fraction of their contact distance
+  // (1 - the largest penetration; null if no pair ever touched).
+  if (bodyContact_)
+    s["body_contact"] = {
+        {"touching_pairs_last_step", bodyContact_->touching()},
+        {"closest_distance_ratio_min", std::isfinite(closestRatioMin_)
+                                           ? nlohmann::json(closestRatioMin_)
+                                           : nlohmann::json(nullptr)}};
   summary["timing"]["thread_busy"]["kinematics_and_stress"] = stressBusy_.summary();
   summary["timing"]["thread_busy"]["internal_force_pairs"] = forceBusy_.summary();
   for (const auto& bp : bodies_) {

@@ -9,7 +9,8 @@
 //   3. F^{n+1} (corrected gradient) and Fdot^{n+1/2} = (F^{n+1} - F^n) / dt, which is the
 //      gradient of v^{n+1/2} because F is linear in x; stress update (Jaumann, EOS, radial
 //      return), P = J sigma F^{-T};
-//   4. forces f^{n+1}: stress + hourglass + viscosity, then contact with the tools;
+//   4. forces f^{n+1}: stress + hourglass + viscosity, then contact with the tools and between
+//      the bodies (body_contact.hpp, for all bodies before any is kicked: it reads v^{n+1/2});
 //   5. kick   v^{n+1} = v^{n+1/2} + dt/2 f^{n+1} / m, then the prescribed components;
 //   6. energy account.
 // On the way, steps 2, 3 and 5 check the values they make (finite x, v, sigma, J > 0) and
@@ -35,6 +36,7 @@
 #include "framework/module.hpp"
 #include "framework/section_timer.hpp"
 #include "framework/thread_busy.hpp"
+#include "physics/mechanics/body_contact.hpp"
 #include "physics/mechanics/deformation_gradient.hpp"
 #include "physics/mechanics/energy_accounting.hpp"
 #include "physics/mechanics/internal_force.hpp"
@@ -73,6 +75,7 @@ class MechanicsModule : public Module {
   void checkState(const Scene& scene) const override;
   void recordHistory(const Scene& scene, HistoryRow& row) const override;
   void writeSummary(nlohmann::json& summary) const override;
+  void printPlan(std::ostream& os) const override;
   // The private per-particle state of every body (stresses P and B, the forces of the last step
   // that the next kick uses, sound speeds, densities, stretches, hourglass moduli, thermal
   // Jacobians, energy densities), the energy account, the tool force sums, the counters.
@@ -98,11 +101,19 @@ class MechanicsModule : public Module {
   // `busy` gets the threads' time in the pair loop (the time loop's calls, not set-up's).
   void pairAndContactForces(BodyState& b, const Scene& scene, Real dt, ThreadBusy* busy);
   void computeForces(BodyState& b, const Scene& scene, Real dt);
+  // "bodies 'a' and 'b': particle i at X = (..) m and particle j at X = (..) m, centres .. m
+  // apart", for the messages about the closest pair of the last body contact compute.
+  std::string describeClosestPair() const;
 
   Real cfl_, hourglassAlpha_;
   bool hourglassTangent_;
   Real viscosityAlpha_, viscosityBeta_, massScaling_;
   ContactParameters contact_;
+  // Contact between the bodies (body_contact.hpp): with two or more bodies, unless switched off.
+  std::unique_ptr<BodyContact> bodyContact_;
+  Real bodyFriction_ = 0.0;
+  // The smallest |x_i - x_j| / R of the touching pairs over the run (restart state).
+  Real closestRatioMin_ = std::numeric_limits<Real>::infinity();
   std::vector<std::unique_ptr<BodyState>> bodies_;
   EnergyAccount energy_;
   EnergyGuard energyGuard_;

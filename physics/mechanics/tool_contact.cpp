@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "physics/mechanics/contact_law.hpp"
+
 namespace tlsph {
 
 namespace {
@@ -17,21 +19,8 @@ bool ToolContact::forceOn(const Tool& tool, const Vec3& x, const Vec3& v, Real m
   Vec3 normal;
   const Real pen = radius_ - tool.signedDistance(x, normal);
   if (!(pen > 0.0)) return false;
-  const Vec3 vrel = v - tool.velocity();
-  const Real vn = vrel.dot(normal);
-  Real fn = k_ * pen;
-  if (p_.damping > 0.0 && vn < 0.0) fn -= 2.0 * p_.damping * std::sqrt(k_ * m) * vn;
-  f = fn * normal;
-  power = 0.0;
-  const Vec3 vt = vrel - vn * normal;
-  const Real vtNorm = vt.norm();
-  const Real mu = tool.friction();
-  if (vtNorm > 0.0 && mu != 0.0) {
-    const Real stop = m * vtNorm / dt;  // stops the sliding within one step
-    const Real ft = mu < 0.0 ? stop : std::min(mu * fn, stop);
-    f -= (ft / vtNorm) * vt;
-    power = ft * vtNorm;
-  }
+  f = penaltyContactForce(k_, p_.damping, m, pen, normal, v - tool.velocity(), tool.friction(),
+                          dt, power);
   return true;
 }
 

@@ -63,6 +63,8 @@ case "$mode" in
     run taylor "$root/cases/taylor_impact/taylor_impact.yaml" --set time.end=4e-6
     run taylor-hourglass "$root/cases/taylor_impact/taylor_impact.yaml" --set time.end=2e-6 \
       --set modules.mechanics.hourglass_coefficient=10
+    run symmetric-rods "$root/cases/taylor_impact/symmetric_rods.yaml" --set time.end=6e-6 \
+      --set "bodies[0].spacing=1.0e-3" --set "bodies[1].spacing=1.0e-3"
     run forging-coupled "$root/cases/hot_forging/coupled.yaml" --set time.end=0.3
     run block-between-bars "$root/cases/hot_forging/block_between_bars.yaml" --set time.end=0.2
     for integrator in arkode-dirk arkode-imex arkode-erk forward-euler; do

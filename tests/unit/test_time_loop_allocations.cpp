@@ -121,6 +121,13 @@ TEST(TimeLoopAllocations, TaylorImpactStepsAllocateNothing) {
                               {"bodies[0].spacing=1.1e-3"}, 50, 200);
 }
 
+// The symmetric Taylor impact, coarse (2 x 736 particles): the contact between the two rods
+// (the search's candidate lists and sorts reuse their buffers); 200 steps after 50.
+TEST(TimeLoopAllocations, ContactBetweenBodiesAllocatesNothing) {
+  expectNoAllocationInTheLoop(kCases + "taylor_impact/symmetric_rods.yaml",
+                              {"bodies[0].spacing=1.1e-3", "bodies[1].spacing=1.1e-3"}, 50, 200);
+}
+
 // The coupled hot forging at its default resolution: mechanics with velocity boundary
 // conditions and mass scaling, and every 50 steps a thermal window with the exchanges, with
 // the case's integrator (auto, which picks ARKODE ERK there) and with ARKODE DIRK (Jacobi

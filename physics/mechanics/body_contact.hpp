@@ -1,0 +1,102 @@
+#pragma once
+// Penalty contact between the particles of different bodies, so that bodies of one mechanics
+// module do not pass through each other (LS-DYNA's SPH parts and LAMMPS's smd/hertz pair style
+// interact likewise). Particle i of one body and j of another touch when their centres are
+// closer than R = r_i + r_j, r = gap * spacing of its body (the contact radius of
+// tool_contact.hpp); they then feel the law of contact_law.hpp with
+//   pen = R - |x_i - x_j|,  n = (x_i - x_j) / |x_i - x_j|,  vrel = v_i - v_j,
+//   k = k_i k_j / (k_i + k_j)  (the two particles' springs k = penalty E spacing in series),
+//   m = m_i m_j / (m_i + m_j)  (the reduced mass, for the damping and the friction cap).
+// So a body pressed against its mirror image feels what it feels against a rigid plane at the
+// mirror plane: the pair's penetration is twice a particle's at the wall, and k half the
+// wall's. Every pair force is evaluated from both sides with the operands swapped, which
+// negates it exactly (contact_law.hpp): momentum is conserved to the round-off of the sums, and
+// the two sides run in parallel without sharing a write. The friction power is shared half and
+// half (friction_power, the friction-heating exchange's source).
+// Search, each step: the particles of a body within R of the other body's bounding box are the
+// pair's candidates; each side's candidates are sorted by cell (cells of edge >= R) and each
+// candidate looks up the other side's in its 27 cells. Interfaces are thin, so a step costs a
+// pass over the positions (the bounding boxes) and work on the interface only. The buffers are
+// sized when the bodies are added: compute() does not allocate.
+// Self-contact (a body folding onto itself) is not detected.
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "physics/mechanics/tool_contact.hpp"
+
+namespace tlsph {
+
+class BodyContact {
+ public:
+  // One body's part: its name (for messages), positions, velocities and inertial masses (read
+  // at each compute), contact radius r (m) and particle spring k (N/m).
+  struct Side {
+    std::string name;
+    const std::vector<Vec3>* x = nullptr;
+    const std::vector<Vec3>* v = nullptr;
+    const std::vector<Real>* mass = nullptr;
+    Real radius = 0.0, stiffness = 0.0;
+  };
+  // The touching pair whose centres are closest relative to their contact distance R.
+  struct Closest {
+    Real ratio = std::numeric_limits<Real>::infinity();  // |x_i - x_j| / R
+    int a = -1, b = -1;                                   // the two sides
+    Index i = 0, j = 0;                                   // particle of a, of b
+    Real reach = 0.0;                                     // their R (m)
+  };
+
+  // Centres closer than this fraction of R: the bodies overlap (at set-up) or the contact did
+  // not hold them apart (in a run). A pair pressed at p has pen / R = 2 p / (penalty E): the
+  // Taylor impact's 8.7 GPa shock on iron gives a ratio of 0.92.
+  static constexpr Real kOverlapRatio = 0.5;
+
+  BodyContact(Real damping, Real friction) : damping_(damping), friction_(friction) {}
+  // Returns the side's index (0, 1, ... in the order added).
+  int add(Side side);
+
+  // The forces between every two sides at their current positions and velocities (dt: the step,
+  // for the friction cap). Returns the number of touching particle pairs.
+  long compute(Real dt);
+  // Adds side k's contact forces and its share of the friction power from the last compute.
+  void addTo(int k, std::vector<Vec3>& force, std::vector<Real>& power) const;
+
+  int sides() const { return static_cast<int>(sides_.size()); }
+  const Side& side(int k) const { return sides_[static_cast<std::size_t>(k)]; }
+  // The force on side a from side b (a < b) at the last compute (N).
+  Vec3 pairForce(int a, int b) const { return pairForce_[pairIndex(a, b)]; }
+  const Closest& closest() const { return closest_; }
+  long touching() const { return touching_; }
+
+ private:
+  using Key = std::uint64_t;
+  struct Buffers {
+    std::vector<std::pair<Key, Index>> cand;  // candidates, sorted by cell
+    std::vector<Vec3> force;                  // per particle (zero outside `listed`)
+    std::vector<Real> power;
+    std::vector<std::uint8_t> mark;           // 0 untouched, 1 touched in this pass, 2 listed
+    std::vector<Index> listed;                // the particles with a force
+  };
+  std::size_t pairIndex(int a, int b) const {
+    return static_cast<std::size_t>(a) * sides_.size() + static_cast<std::size_t>(b);
+  }
+  void clearForces();
+  void contactPair(int a, int b, Real dt);
+  // Forces on the candidates of side `from` by those of side `to` (both sorted); adds the
+  // resultant on `from` to `sum`.
+  void pass(int from, int to, Real dt, Vec3& sum, long& touching, Closest& closest);
+
+  Real damping_, friction_;
+  std::vector<Side> sides_;
+  std::vector<Buffers> buf_;
+  std::vector<Vec3> pairForce_;                      // sides x sides, a < b used
+  std::vector<std::pair<Vec3, Vec3>> box_;           // bounding boxes at this compute
+  Vec3 origin_ = Vec3::Zero();                       // of the cells of the current pair
+  Real cell_ = 0.0;
+  Closest closest_;
+  long touching_ = 0;
+};
+
+}  // namespace tlsph

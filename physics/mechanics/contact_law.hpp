@@ -1,0 +1,38 @@
+#pragma once
+// The penalty contact law shared by the tool contact (tool_contact.hpp) and the contact between
+// bodies (body_contact.hpp), for a penetration pen > 0 along the unit normal n (pointing away
+// from the other side) with the velocity vrel relative to the other side:
+//   f = f_n n - f_t vt / |vt|,   f_n = k pen (+ 2 zeta sqrt(k m) |vn| while approaching),
+//   f_t = min(mu f_n, m |vt| / dt)  (mu < 0: sticking, f_t = m |vt| / dt always),
+// where vn = vrel . n, vt = vrel - vn n and m is the mass the force acts on (a particle's
+// against a rigid tool, the reduced mass of two particles). The cap m |vt| / dt is the force
+// that stops the sliding within one step: Coulomb's law cannot reverse it. `power` receives
+// the power dissipated by friction, f_t |vt| (W).
+// Written once so that both contacts stay the same law; the operations are in a fixed order
+// so that swapping the two sides of a pair negates f exactly (body_contact.hpp relies on it).
+#include <algorithm>
+#include <cmath>
+
+#include "framework/types.hpp"
+
+namespace tlsph {
+
+inline Vec3 penaltyContactForce(Real k, Real damping, Real m, Real pen, const Vec3& normal,
+                                const Vec3& vrel, Real mu, Real dt, Real& power) {
+  const Real vn = vrel.dot(normal);
+  Real fn = k * pen;
+  if (damping > 0.0 && vn < 0.0) fn -= 2.0 * damping * std::sqrt(k * m) * vn;
+  Vec3 f = fn * normal;
+  power = 0.0;
+  const Vec3 vt = vrel - vn * normal;
+  const Real vtNorm = vt.norm();
+  if (vtNorm > 0.0 && mu != 0.0) {
+    const Real stop = m * vtNorm / dt;
+    const Real ft = mu < 0.0 ? stop : std::min(mu * fn, stop);
+    f -= (ft / vtNorm) * vt;
+    power = ft * vtNorm;
+  }
+  return f;
+}
+
+}  // namespace tlsph

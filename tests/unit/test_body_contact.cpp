@@ -1,0 +1,311 @@
+// Contact between bodies (physics/mechanics/body_contact.hpp): the cell search against every
+// pair by brute force with the law written out, the conservation laws of a collision run by the
+// mechanics module, and its input and run-time errors.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "framework/errors.hpp"
+#include "physics/mechanics/body_contact.hpp"
+#include "unit/test_mechanics_fixtures.hpp"
+
+namespace tlsph {
+namespace {
+
+using namespace tlsph::testing;
+
+// The law of body_contact.hpp for particle i (x, v, m, r, k) against j, written out from the
+// header: force on i and the whole pair's friction power.
+struct PairLaw {
+  Vec3 f = Vec3::Zero();
+  Real power = 0.0;
+  bool touches = false;
+};
+PairLaw pairLaw(const Vec3& xi, const Vec3& vi, Real mi, Real ri, Real ki, const Vec3& xj,
+                const Vec3& vj, Real mj, Real rj, Real kj, Real zeta, Real mu, Real dt) {
+  PairLaw e;
+  const Real reach = ri + rj, dist = (xi - xj).norm();
+  if (!(dist < reach)) return e;
+  e.touches = true;
+  const Vec3 n = (xi - xj) / dist;
+  const Real k = 1.0 / (1.0 / ki + 1.0 / kj), m = 1.0 / (1.0 / mi + 1.0 / mj);
+  const Vec3 w = vi - vj;
+  const Real approach = -w.dot(n);
+  const Real fn =
+      k * (reach - dist) + (approach > 0.0 ? 2.0 * zeta * std::sqrt(k * m) * approach : 0.0);
+  const Vec3 wt = w - w.dot(n) * n;
+  const Real slip = wt.norm();
+  const Real ft = slip > 0.0 ? std::min(mu * fn, m * slip / dt) : 0.0;
+  e.f = fn * n - (slip > 0.0 ? ft / slip : 0.0) * wt;
+  e.power = ft * slip;
+  return e;
+}
+
+struct Cloud {
+  std::vector<Vec3> x, v;
+  std::vector<Real> m;
+  Real r, k;
+};
+// n points in [lo, hi] with random velocities and masses.
+Cloud cloud(std::size_t n, const Vec3& lo, const Vec3& hi, Real r, Real k, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<Real> u(0.0, 1.0), s(-30.0, 30.0);
+  Cloud c{{}, {}, {}, r, k};
+  for (std::size_t i = 0; i < n; ++i) {
+    c.x.push_back(lo + (hi - lo).cwiseProduct(Vec3(u(rng), u(rng), u(rng))));
+    c.v.push_back(Vec3(s(rng), s(rng), s(rng)));
+    c.m.push_back(1e-6 * (1.0 + u(rng)));
+  }
+  return c;
+}
+
+// Requirement: every particle of each body gets the sum of the pair law over the particles of
+// the other bodies within reach, whatever the cells; forces on the two sides of each pair of
+// bodies cancel to round-off; the friction power is shared half and half; the result does not
+// depend on the threads. Three bodies of different radii and stiffnesses, interleaved in a slab
+// around z = 0, one of them 10^7 contact distances long (the cells are then capped at 2^20 a
+// side, larger than R). Reference: the law from its definition, summed by brute force.
+TEST(BodyContact, EveryPairWithinReachGetsTheLawAndItsOpposite) {
+  const Real zeta = 0.2, mu = 0.3, dt = 1e-8;
+  std::vector<Cloud> c;
+  c.push_back(cloud(700, Vec3(0, 0, -1e-3), Vec3(4e-3, 4e-3, 0.2e-3), 0.25e-3, 2e8, 1));
+  c.push_back(cloud(600, Vec3(0, 0, -0.2e-3), Vec3(4e-3, 4e-3, 1e-3), 0.2e-3, 3e8, 2));
+  c.push_back(cloud(500, Vec3(0, 0, -0.1e-3), Vec3(4e-3, 4e-3, 0.1e-3), 0.3e-3, 1e8, 3));
+  c[2].x.push_back(Vec3(5e3, 0, 0));  // a far end: 10^7 contact distances along x
+  c[2].v.push_back(Vec3::Zero());
+  c[2].m.push_back(1e-6);
+
+  std::vector<std::vector<Vec3>> fExp(c.size());
+  std::vector<std::vector<Real>> pExp(c.size());
+  Real powerTotal = 0.0, scale = 0.0;
+  long pairs = 0;
+  for (std::size_t a = 0; a < c.size(); ++a) {
+    fExp[a].assign(c[a].x.size(), Vec3::Zero());
+    pExp[a].assign(c[a].x.size(), 0.0);
+    for (std::size_t b = 0; b < c.size(); ++b)
+      for (std::size_t i = 0; i < c[a].x.size() && a != b; ++i)
+        for (std::size_t j = 0; j < c[b].x.size(); ++j) {
+          const PairLaw e = pairLaw(c[a].x[i], c[a].v[i], c[a].m[i], c[a].r, c[a].k, c[b].x[j],
+                                    c[b].v[j], c[b].m[j], c[b].r, c[b].k, zeta, mu, dt);
+          fExp[a][i] += e.f;
+          pExp[a][i] += 0.5 * e.power;
+          powerTotal += 0.5 * e.power;
+          scale += e.f.norm();
+          pairs += e.touches && a < b;
+        }
+  }
+  ASSERT_GT(pairs, 2000);  // the test means something
+
+  const int before = omp_get_max_threads();
+  for (int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    BodyContact contact(zeta, mu);
+    for (std::size_t a = 0; a < c.size(); ++a)
+      contact.add({"b" + std::to_string(a), &c[a].x, &c[a].v, &c[a].m, c[a].r, c[a].k});
+    EXPECT_EQ(contact.compute(dt), pairs) << threads << " threads";
+    Vec3 total = Vec3::Zero();
+    Real power = 0.0;
+    for (std::size_t a = 0; a < c.size(); ++a) {
+      std::vector<Vec3> f(c[a].x.size(), Vec3::Constant(1.0));  // added to
+      std::vector<Real> p(c[a].x.size(), 1.0);
+      contact.addTo(static_cast<int>(a), f, p);
+      for (std::size_t i = 0; i < f.size(); ++i) {
+        EXPECT_LT((f[i] - Vec3::Constant(1.0) - fExp[a][i]).norm(), 1e-12 * scale / pairs)
+            << "body " << a << ", particle " << i << ", " << threads << " threads";
+        EXPECT_NEAR(p[i] - 1.0, pExp[a][i], 1e-12 * powerTotal);
+        total += f[i] - Vec3::Constant(1.0);
+        power += p[i] - 1.0;
+      }
+    }
+    EXPECT_LT(total.norm(), 1e-13 * scale) << "the pair forces cancel";
+    EXPECT_NEAR(power, powerTotal, 1e-12 * powerTotal);
+    // The resultant of each pair of bodies is the sum of its forces on the first.
+    Vec3 onFirst = Vec3::Zero();
+    for (std::size_t i = 0; i < c[0].x.size(); ++i)
+      for (std::size_t j = 0; j < c[1].x.size(); ++j)
+        onFirst += pairLaw(c[0].x[i], c[0].v[i], c[0].m[i], c[0].r, c[0].k, c[1].x[j], c[1].v[j],
+                           c[1].m[j], c[1].r, c[1].k, zeta, mu, dt).f;
+    EXPECT_LT((contact.pairForce(0, 1) - onFirst).norm(), 1e-12 * scale);
+    EXPECT_LT(contact.closest().ratio, 1.0);
+    // A second compute starts from zero: it does not add to the first.
+    contact.compute(dt);
+    std::vector<Vec3> again(c[1].x.size(), Vec3::Zero());
+    std::vector<Real> p(c[1].x.size(), 0.0);
+    contact.addTo(1, again, p);
+    for (std::size_t i = 0; i < again.size(); ++i)
+      EXPECT_LT((again[i] - fExp[1][i]).norm(), 1e-12 * scale / pairs);
+  }
+  omp_set_num_threads(before);
+}
+
+// Two blocks of different materials and sizes, off-centre and oblique, collide under friction
+// and damping; no tools, no boundary conditions.
+struct Collision {
+  Scene scene;
+  std::unique_ptr<MechanicsModule> mech;
+  explicit Collision(const std::string& section, Real speed = 60.0) {
+    scene.bodies.push_back(makeBody(
+        "steel", "{type: box, min: [0, 0, 0], max: [0.004, 0.004, 0.003]}", 0.0005,
+        elasticSteel()));
+    scene.bodies.push_back(makeBody(
+        "iron", "{type: box, min: [0.0011, 0.0007, 0.0035], max: [0.0041, 0.0037, 0.0060]}",
+        0.0005, armcoIron()));
+    mech = makeMechanics(scene, section);
+    for (Index i = 0; i < static_cast<Index>(scene.bodies[0]->size()); ++i)
+      velocity(*scene.bodies[0], i) = Vec3(5.0, 0.0, speed);
+    for (Index i = 0; i < static_cast<Index>(scene.bodies[1]->size()); ++i)
+      velocity(*scene.bodies[1], i) = Vec3(-10.0, 3.0, -speed);
+  }
+  Vec3 momentum() const {
+    Vec3 p = Vec3::Zero();
+    for (const auto& b : scene.bodies) {
+      const auto& v = b->fields.require<Vec3>("velocity", "test");
+      for (std::size_t i = 0; i < b->size(); ++i) p += b->m()[i] * v[i];
+    }
+    return p;
+  }
+  Real momentumScale() const {
+    Real s = 0.0;
+    for (const auto& b : scene.bodies) {
+      const auto& v = b->fields.require<Vec3>("velocity", "test");
+      for (std::size_t i = 0; i < b->size(); ++i) s += b->m()[i] * v[i].norm();
+    }
+    return s;
+  }
+  // Mean z of a body's particles.
+  Real meanZ(int k) const {
+    Real z = 0.0;
+    for (const Vec3& x : scene.bodies[static_cast<std::size_t>(k)]->x()) z += x.z();
+    return z / static_cast<Real>(scene.bodies[static_cast<std::size_t>(k)]->size());
+  }
+};
+
+// Requirement: the collision conserves linear momentum to round-off (the contact's pair forces
+// are exactly opposite, the internal forces antisymmetric); the energy balance closes (the
+// contact's stored and dissipated energy is in contact_energy); the bodies bounce apart without
+// interpenetrating (the state check would stop the run), and while they touch the history's
+// pair force pushes them apart. Reference: conservation laws. Tolerances: momentum 1e-12 of
+// sum m |v| over the ~400 steps; energy within 1 % of the input (the Taylor impact: 0.01 %).
+TEST(BodyContact, CollisionConservesMomentumAndEnergy) {
+  Collision c("{hourglass_coefficient: 10, viscosity_alpha: 1, contact_damping: 0.2, "
+              "body_friction: 0.3}");
+  const Vec3 p0 = c.momentum();
+  const Real scale = c.momentumScale();
+  bool touched = false;
+  Real worstMomentum = 0.0;
+  run(*c.mech, c.scene, 40e-6, [&] {
+    worstMomentum = std::max(worstMomentum, (c.momentum() - p0).norm());
+    HistoryRow row;
+    c.mech->recordHistory(c.scene, row);
+    const Real fz = *row.find("contact_steel_iron_force_z");
+    if (fz != 0.0) touched = true;
+    EXPECT_LE(fz, 0.0) << "the iron block pushes the steel block down, at t = " << c.scene.time;
+  });
+  std::printf("momentum drift %.3g of sum m|v|, energy balance error %.3g, contact energy %.3g J\n",
+              worstMomentum / scale, c.mech->energy().balanceError(), c.mech->energy().contact);
+  EXPECT_TRUE(touched);
+  EXPECT_LT(worstMomentum, 1e-12 * scale);
+  EXPECT_LT(c.mech->energy().balanceError(), 0.01);
+  EXPECT_GT(c.mech->energy().contact, 0.0) << "damping and friction dissipate";
+  // Bounced: the blocks' centres move apart again (they approached at 120 m/s).
+  const Real gap0 = c.meanZ(1) - c.meanZ(0);
+  run(*c.mech, c.scene, 60e-6);
+  EXPECT_GT(c.meanZ(1) - c.meanZ(0), gap0);
+}
+
+// Requirement: without friction the pair forces are central, so the collision also conserves
+// angular momentum (to the 1e-8 of MechanicsConservation's free body).
+TEST(BodyContact, FrictionlessCollisionConservesAngularMomentum) {
+  Collision c("{hourglass_coefficient: 10, viscosity_alpha: 1}");
+  auto angular = [&] {
+    Vec3 l = Vec3::Zero();
+    for (const auto& b : c.scene.bodies) {
+      const auto& v = b->fields.require<Vec3>("velocity", "test");
+      for (std::size_t i = 0; i < b->size(); ++i) l += b->m()[i] * b->x()[i].cross(v[i]);
+    }
+    return l;
+  };
+  const Vec3 l0 = angular();
+  Real scale = 0.0;
+  for (const auto& b : c.scene.bodies) {
+    const auto& v = b->fields.require<Vec3>("velocity", "test");
+    for (std::size_t i = 0; i < b->size(); ++i) scale += b->m()[i] * b->x()[i].norm() * v[i].norm();
+  }
+  run(*c.mech, c.scene, 40e-6);
+  std::printf("angular momentum drift %.3g of sum m|x||v|\n", (angular() - l0).norm() / scale);
+  EXPECT_LT((angular() - l0).norm(), 1e-8 * scale);
+}
+
+// Requirement: body_contact: false lets the bodies pass through each other (the iron block's
+// centre ends below where contact stops it).
+TEST(BodyContact, SwitchedOffTheBodiesPassThrough) {
+  Collision on("{}", 100.0), off("{body_contact: false}", 100.0);
+  run(*on.mech, on.scene, 20e-6);
+  run(*off.mech, off.scene, 20e-6);
+  std::printf("centre distance with contact %.3g m, without %.3g m\n", on.meanZ(1) - on.meanZ(0),
+              off.meanZ(1) - off.meanZ(0));
+  EXPECT_LT(off.meanZ(1) - off.meanZ(0), on.meanZ(1) - on.meanZ(0) - 1e-3);
+}
+
+// Requirement: bodies that overlap at the start are refused at set-up, naming the key, both
+// bodies, their particles and what is expected; body_friction without contact between bodies
+// (one body, or body_contact: false) is refused.
+TEST(BodyContact, OverlapAndFrictionWithoutContactAreInputErrors) {
+  // Two blocks whose facing layers are 0.1 mm apart (the contact distance is 0.5 mm).
+  auto overlapping = [](Scene& scene) {
+    scene.bodies.push_back(makeBody(
+        "lower", "{type: box, min: [0, 0, 0], max: [0.003, 0.003, 0.003]}", 0.0005,
+        elasticSteel()));
+    scene.bodies.push_back(makeBody(
+        "upper", "{type: box, min: [0, 0, 0.0026], max: [0.003, 0.003, 0.006]}", 0.0005,
+        elasticSteel()));
+  };
+  Scene scene;
+  overlapping(scene);
+  try {
+    makeMechanics(scene, "{}");
+    FAIL() << "overlapping bodies accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    std::printf("%s\n", m.c_str());
+    for (const char* part : {"body_contact", "'lower'", "'upper'", "particle",
+                             "apart at the start", "body_contact: false"})
+      EXPECT_NE(m.find(part), std::string::npos) << part << " in: " << m;
+  }
+  Scene scene2;  // a fresh scene: the failed construction declared the fields of the first
+  overlapping(scene2);
+  EXPECT_NO_THROW(makeMechanics(scene2, "{body_contact: false}"));
+  Scene one;
+  one.bodies.push_back(makeBody(
+      "only", "{type: box, min: [0, 0, 0], max: [0.003, 0.003, 0.003]}", 0.0005, elasticSteel()));
+  try {
+    makeMechanics(one, "{body_friction: 0.2}");
+    FAIL() << "body_friction on one body accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("body_friction"), std::string::npos) << e.what();
+  }
+}
+
+// Requirement: a contact too soft to hold the bodies apart stops the run with the step, both
+// bodies, both particles and the quantity (penetration).
+TEST(BodyContact, ContactThatDoesNotHoldTheBodiesApartStopsTheRun) {
+  Collision c("{contact_penalty: 1.0e-6}", 200.0);
+  try {
+    run(*c.mech, c.scene, 60e-6);
+    FAIL() << "the bodies went through each other unnoticed";
+  } catch (const InstabilityError& e) {
+    const std::string m = e.what();
+    std::printf("%s\n", m.c_str());
+    for (const char* part : {"step ", "penetration", "'steel'", "'iron'", "particle",
+                             "contact_penalty"})
+      EXPECT_NE(m.find(part), std::string::npos) << part << " in: " << m;
+  }
+}
+
+}  // namespace
+}  // namespace tlsph
