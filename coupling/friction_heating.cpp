@@ -1,7 +1,8 @@
-// Friction heating at tool contacts, mechanics -> thermal: the power dissipated by Coulomb
-// friction at each contacting particle (friction_power, W) is heat, of which the fraction
-// `partition` goes into the body and the rest into the tool (the heat partition of forging
-// codes: Abaqus' gap heat generation fraction, LS-DYNA's contact FRCENG).
+// Friction heating, mechanics -> thermal: the power dissipated by Coulomb friction at each
+// contacting particle is heat. At a tool (friction_power, W) the fraction `partition` goes into
+// the body and the rest into the tool (the heat partition of forging codes: Abaqus' gap heat
+// generation fraction, LS-DYNA's contact FRCENG); between two bodies (body_friction_power, W)
+// each particle of a pair already holds its half, and all of it stays in the bodies.
 //  - With a thermal module: the heat of the window's steps is added to heat_source (per unit
 //    reference volume) before the thermal window.
 //  - Adiabatic scenes: the particle heats locally, dT = partition P dt / (m c(T)).
@@ -18,8 +19,9 @@ class FrictionHeating : public Exchange {
  public:
   static Schema schema() {
     Schema s("friction-heating",
-             "Heat from Coulomb friction at tool contacts; a fraction enters the body.");
-    s.real("partition", "1", "fraction of the friction heat that enters the body")
+             "Heat from Coulomb friction at tool contacts (a fraction enters the body) and "
+             "between bodies (half into each).");
+    s.real("partition", "1", "fraction of the friction heat at a tool that enters the body")
         .defaultValue(0.5).nonNegative().atMost(1.0);
     return s;
   }
@@ -29,7 +31,9 @@ class FrictionHeating : public Exchange {
   std::string name() const override {
     return adiabatic_ ? "friction-heating (adiabatic)" : "friction-heating";
   }
-  std::vector<std::string> reads() const override { return {"friction_power"}; }
+  std::vector<std::string> reads() const override {
+    return {"friction_power", "body_friction_power"};
+  }
   std::vector<std::string> writes() const override {
     return {adiabatic_ ? "material_temperature" : "heat_source"};
   }
@@ -40,6 +44,7 @@ class FrictionHeating : public Exchange {
       l.body = b.get();
       l.material = ThermalMaterial::of(*b, name());
       l.power = &b->fields.require<Real>("friction_power", name());
+      l.bodyPower = &b->fields.require<Real>("body_friction_power", name());
       l.target = &b->fields.require<Real>(writes().front(), name());
       if (!adiabatic_) heat_.addBody(*b, *l.target);
       links_.push_back(std::move(l));
@@ -50,12 +55,13 @@ class FrictionHeating : public Exchange {
     for (std::size_t k = 0; k < links_.size(); ++k) {
       Link& l = links_[k];
       const auto& P = *l.power;
+      const auto& Pb = *l.bodyPower;
       auto& target = *l.target;
       const auto& m = l.body->m();
       const auto& V = l.body->V();
       for (std::size_t i = 0; i < P.size(); ++i) {
-        if (P[i] == 0.0) continue;
-        const Real q = partition_ * P[i] * dt;  // J into particle i
+        if (P[i] == 0.0 && Pb[i] == 0.0) continue;
+        const Real q = (partition_ * P[i] + Pb[i]) * dt;  // J into particle i
         if (adiabatic_)
           target[i] += q / (m[i] * l.material->specificHeat(target[i]));
         else
@@ -89,7 +95,8 @@ class FrictionHeating : public Exchange {
   struct Link {
     Body* body;
     std::optional<ThermalMaterial> material;
-    const std::vector<Real>* power;
+    const std::vector<Real>* power;      // at tools
+    const std::vector<Real>* bodyPower;  // between bodies
     std::vector<Real>* target;
   };
   Real partition_;

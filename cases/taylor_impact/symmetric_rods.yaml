@@ -3,7 +3,7 @@
 # frictionless contact exerts no shear: each rod deforms as the rod of taylor_impact.yaml does
 # against its frictionless rigid wall. The rods touch through the contact between bodies
 # (modules.mechanics.body_contact, on by default), not through a tool: this case checks that
-# contact against the wall case and the experiment (tests/verification/test_body_contact.cpp).
+# contact against the wall case and the experiment (tests/verification/test_body_contact_taylor.cpp).
 # SI units throughout (m, s, kg, Pa, K).
 title: Symmetric Taylor impact, two Armco iron rods at 221 m/s each, head-on
 units: SI

@@ -94,7 +94,9 @@ void BodyContact::contactPair(int a, int b, Real dt) {
     cand.clear();
     const std::vector<Vec3>& x = *side(k).x;
     for (Index i = 0; i < static_cast<Index>(x.size()); ++i) {
-      if ((x[i].array() < lo.array()).any() || (x[i].array() > hi.array()).any()) continue;
+      // Outside the region, or not finite (the state check names it after the step; a NaN
+      // would make a meaningless cell key).
+      if (!((x[i].array() >= lo.array()).all() && (x[i].array() <= hi.array()).all())) continue;
       const Vec3 c = ((x[i] - origin_) / cell_).array().floor();
       cand.emplace_back(pack(static_cast<std::int64_t>(c.x()), static_cast<std::int64_t>(c.y()),
                              static_cast<std::int64_t>(c.z())),
@@ -178,9 +180,10 @@ void BodyContact::pass(int from, int to, Real dt, Vec3& sum, long& touching, Clo
 
 void BodyContact::addTo(int k, std::vector<Vec3>& force, std::vector<Real>& power) const {
   const Buffers& b = buf_[static_cast<std::size_t>(k)];
+  std::fill(power.begin(), power.end(), 0.0);  // a pass, but nothing stale after a restart
   for (Index i : b.listed) {
     force[i] += b.force[i];
-    power[i] += b.power[i];
+    power[i] = b.power[i];
   }
 }
 

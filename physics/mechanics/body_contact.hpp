@@ -48,10 +48,18 @@ class BodyContact {
     Real reach = 0.0;                                     // their R (m)
   };
 
-  // Centres closer than this fraction of R: the bodies overlap (at set-up) or the contact did
-  // not hold them apart (in a run). A pair pressed at p has pen / R = 2 p / (penalty E): the
-  // Taylor impact's 8.7 GPa shock on iron gives a ratio of 0.92.
+  // Centres closer than this fraction of R in a run: the contact did not hold the bodies
+  // apart. A pair pressed at p has pen / R = 2 p / (penalty E): the Taylor impact at 400 m/s a
+  // rod comes to 0.75.
   static constexpr Real kOverlapRatio = 0.5;
+  // At the start, closer than this: the bodies overlap, and the penalty would throw them apart
+  // (two resting blocks 40 % into each other left at 680 m/s). The tolerance admits fills whose
+  // end layers sit a little inside half a spacing (the Taylor rod's: 0.996).
+  static constexpr Real kStartRatio = 0.99;
+  // Spacings of two bodies in contact at most this far apart: the gaps of a square face of
+  // the coarser body are spacing / sqrt(2) wide, and a particle of the finer one passes through
+  // when contact_gap (s_fine + s_coarse) is smaller, i.e. below s_coarse / 2.4 at gap 0.5.
+  static constexpr Real kSpacingRatio = 2.0;
 
   BodyContact(Real damping, Real friction) : damping_(damping), friction_(friction) {}
   // Returns the side's index (0, 1, ... in the order added).
@@ -60,7 +68,8 @@ class BodyContact {
   // The forces between every two sides at their current positions and velocities (dt: the step,
   // for the friction cap). Returns the number of touching particle pairs.
   long compute(Real dt);
-  // Adds side k's contact forces and its share of the friction power from the last compute.
+  // Adds side k's contact forces from the last compute to `force`, and writes its share of the
+  // friction power into `power` (every particle: zero where it touches nothing).
   void addTo(int k, std::vector<Vec3>& force, std::vector<Real>& power) const;
 
   int sides() const { return static_cast<int>(sides_.size()); }

@@ -33,6 +33,7 @@ struct MechanicsModule::BodyState {
   std::vector<Real>* thermalRate;
   std::vector<Real>* J;
   std::vector<Real>* frictionPower;
+  std::vector<Real>* bodyFrictionPower;
 
   // Private per-particle state.
   std::vector<Mat3> P, B;                 // first Piola-Kirchhoff stress, V P L^{-1}
@@ -119,7 +120,8 @@ Schema MechanicsModule::schema() {
   Schema s("mechanics",
            "Corrected total-Lagrangian SPH solid mechanics: hypoelastic-plastic stress (Jaumann "
            "rate, J2 radial return), hourglass control, artificial viscosity, explicit "
-           "kick-drift-kick time integration, penalty contact with rigid tools.");
+           "kick-drift-kick time integration, penalty contact with rigid tools and between "
+           "bodies.");
   s.string("bodies", "bodies this module moves: 'all', or names separated by commas")
       .defaultValue("all");
   s.real("cfl", "1", "Courant number C of the stable step dt = C min(h_i / (c_i + |v_i|))")
@@ -150,7 +152,9 @@ Schema MechanicsModule::schema() {
       .defaultValue(0.0).nonNegative().atMost(1.0);
   s.boolean("body_contact",
             "penalty contact between the particles of different bodies of this module, with the "
-            "contact_* keys' law (body_contact.hpp; a body's contact with itself is not detected)")
+            "contact_* keys' law (body_contact.hpp; on by default with two or more bodies, which "
+            "must then start apart and have spacings within a factor 2; a body's contact with "
+            "itself is not detected)")
       .defaultValue(true);
   s.real("body_friction", "1", "Coulomb friction coefficient of the contact between bodies")
       .defaultValue(0.0).nonNegative();
@@ -237,6 +241,7 @@ MechanicsModule::MechanicsModule(const Input& in, Scene& scene)
     b->thermalRate = &f.declare<Real>(field::kThermalStrainRate, owner, "1/s", 0.0, false);
     b->J = &f.declare<Real>(field::kJacobian, owner, "1", 1.0);
     b->frictionPower = &f.declare<Real>(field::kFrictionPower, owner, "W", 0.0);
+    b->bodyFrictionPower = &f.declare<Real>(field::kBodyFrictionPower, owner, "W", 0.0, false);
 
     const ElasticConstants& el = b->material.elastic;
     b->kinematics = DeformationGradient(*body);
@@ -295,21 +300,11 @@ MechanicsModule::MechanicsModule(const Input& in, Scene& scene)
   }
   for (const auto& [body, e] : constraints) stateOf(body).constraints.add(*body, e);
   bodyFriction_ = in.real("body_friction");
+  for (const auto& body : scene.bodies)
+    if (std::find(selected.begin(), selected.end(), body.get()) == selected.end())
+      outsideContact_.push_back(body->name());
   if (in.boolean("body_contact") && bodies_.size() >= 2) {
-    bodyContact_ = std::make_unique<BodyContact>(contact_.damping, bodyFriction_);
-    for (auto& b : bodies_)
-      b->contactSide = bodyContact_->add({b->body->name(), &b->body->x(), b->v, &b->mass,
-                                          b->contact.radius(), b->contact.stiffness()});
-    // Bodies that overlap at the start would be blown apart by the first step's contact.
-    bodyContact_->compute(1.0);
-    if (bodyContact_->closest().ratio < BodyContact::kOverlapRatio) {
-      std::ostringstream os;
-      os << "true, and overlapping " << describeClosestPair();
-      in.fail("body_contact", os.str(),
-              "bodies apart at the start (centres of different bodies at least half their contact "
-              "distance, contact_gap x (spacing + spacing), apart), or body_contact: false to "
-              "let them pass through each other");
-    }
+    startBodyContact(in);
   } else if (bodyFriction_ != 0.0) {
     std::ostringstream os;
     os << bodyFriction_;
@@ -385,7 +380,7 @@ void MechanicsModule::pairAndContactForces(BodyState& b, const Scene& scene, Rea
                      b.forces, busy);
   b.contact.compute(scene.tools, body.x(), *b.v, b.mass, dt, b.contactForce, b.toolSum.data(),
                     *b.frictionPower, &b.deepestInTool);
-  if (bodyContact_) bodyContact_->addTo(b.contactSide, b.contactForce, *b.frictionPower);
+  if (bodyContact_) bodyContact_->addTo(b.contactSide, b.contactForce, *b.bodyFrictionPower);
 }
 
 namespace {
@@ -834,6 +829,45 @@ void MechanicsModule::checkState(const Scene& scene) const {
   throw InstabilityError(os.str());
 }
 
+void MechanicsModule::startBodyContact(const Input& in) {
+  const char* onByDefault = "true (the default with two or more bodies)";
+  for (std::size_t a = 0; a < bodies_.size(); ++a)
+    for (std::size_t b = a + 1; b < bodies_.size(); ++b) {
+      const Body &A = *bodies_[a]->body, &B = *bodies_[b]->body;
+      const Real ratio = std::max(A.spacing(), B.spacing()) / std::min(A.spacing(), B.spacing());
+      if (!(ratio > BodyContact::kSpacingRatio)) continue;
+      std::ostringstream os;
+      os << onByDefault << ", with body '" << A.name() << "' at spacing " << A.spacing()
+         << " m and '" << B.name() << "' at " << B.spacing() << " m (" << ratio << "x)";
+      in.fail("body_contact", os.str(),
+              "spacings within a factor 2 of each other (particles of the finer body would pass "
+              "through the gaps of the coarser one's surface), or body_contact: false");
+    }
+  bodyContact_ = std::make_unique<BodyContact>(contact_.damping, bodyFriction_);
+  for (auto& b : bodies_) {
+    b->contactSide = bodyContact_->add({b->body->name(), &b->body->x(), b->v, &b->mass,
+                                        b->contact.radius(), b->contact.stiffness()});
+    b->body->fields.setOutput(field::kBodyFrictionPower, bodyFriction_ != 0.0);
+  }
+  // Bodies that overlap at the start would be thrown apart by the first step's contact.
+  bodyContact_->compute(1.0);
+  const BodyContact::Closest& c = bodyContact_->closest();
+  if (!(c.ratio < BodyContact::kStartRatio)) return;
+  const Real sa = bodyContact_->side(c.a).radius / contact_.gap;
+  const Real sb = bodyContact_->side(c.b).radius / contact_.gap;
+  std::ostringstream os;
+  os << onByDefault << ", with bodies that start inside their contact distance ("
+     << describeClosestPair() << " = contact_gap " << contact_.gap << " x (spacing " << sa
+     << " m + " << sb << " m))";
+  std::ostringstream expected;
+  expected << "bodies at least their contact distance apart at the start: move them "
+           << (1.0 - c.ratio) * c.reach << " m further apart";
+  if (c.ratio > 0.5)  // layers a little closer than the spacing, not bodies inside each other
+    expected << ", or set contact_gap to at most " << contact_.gap * c.ratio;
+  expected << ", or body_contact: false to let them pass through each other";
+  in.fail("body_contact", os.str(), expected.str());
+}
+
 std::string MechanicsModule::describeClosestPair() const {
   const BodyContact::Closest& c = bodyContact_->closest();
   const BodyState* sideOf[2] = {nullptr, nullptr};
@@ -985,12 +1019,15 @@ void MechanicsModule::restoreState(const ModuleArrays& state) {
 }
 
 void MechanicsModule::printPlan(std::ostream& os) const {
-  if (!bodyContact_) return;
-  os << "  contact between bodies:";
-  for (int k = 0; k < bodyContact_->sides(); ++k)
-    os << (k ? ", " : " ") << bodyContact_->side(k).name;
-  os << " (contact_gap " << contact_.gap << " spacings, body_friction " << bodyFriction_
-     << "; self-contact not detected)\n";
+  if (bodyContact_) {
+    os << "  contact between bodies:";
+    for (int k = 0; k < bodyContact_->sides(); ++k)
+      os << (k ? ", " : " ") << bodyContact_->side(k).name;
+    os << " (contact_gap " << contact_.gap << " spacings, body_friction " << bodyFriction_
+       << "; self-contact not detected)\n";
+  }
+  for (const std::string& name : outsideContact_)
+    os << "  body '" << name << "' is not moved by mechanics: no contact with it\n";
 }
 
 void MechanicsModule::writeSummary(nlohmann::json& summary) const {

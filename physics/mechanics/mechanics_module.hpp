@@ -25,7 +25,8 @@
 //   flow_stress (Pa), material_temperature (K, read by the flow stress; initial = the body's
 //   initial temperature; the coupling layer writes it), thermal_strain_rate (1/s, alpha dT/dt,
 //   written by the coupling layer, default 0), jacobian (1), friction_power (W per particle,
-//   dissipated by tool friction in the last step).
+//   dissipated by tool friction in the last step), body_friction_power (W per particle, its
+//   half of the friction between bodies in the last step; in the frames with body contact).
 // Initial velocity: the module's `initial_velocity` list, or write the velocity field after
 // construction and before initialize() (the cauchy_stress field likewise for a pre-stress).
 #include <limits>
@@ -59,6 +60,8 @@ inline constexpr const char* kMaterialTemperature = "material_temperature";
 inline constexpr const char* kThermalStrainRate = "thermal_strain_rate";
 inline constexpr const char* kJacobian = "jacobian";
 inline constexpr const char* kFrictionPower = "friction_power";  // W per particle, at tools
+// W per particle: its half of the friction power of its pairs with other bodies' particles.
+inline constexpr const char* kBodyFrictionPower = "body_friction_power";
 }  // namespace field
 
 class MechanicsModule : public Module {
@@ -104,6 +107,9 @@ class MechanicsModule : public Module {
   // "bodies 'a' and 'b': particle i at X = (..) m and particle j at X = (..) m, centres .. m
   // apart", for the messages about the closest pair of the last body contact compute.
   std::string describeClosestPair() const;
+  // Builds the contact between the bodies; InputError (key body_contact of `in`) if two bodies'
+  // spacings differ by more than BodyContact::kSpacingRatio or two bodies overlap at the start.
+  void startBodyContact(const Input& in);
 
   Real cfl_, hourglassAlpha_;
   bool hourglassTangent_;
@@ -112,6 +118,8 @@ class MechanicsModule : public Module {
   // Contact between the bodies (body_contact.hpp): with two or more bodies, unless switched off.
   std::unique_ptr<BodyContact> bodyContact_;
   Real bodyFriction_ = 0.0;
+  std::vector<std::string> outsideContact_;  // the scene's bodies this module does not move
+                                             // (named in the plan: no contact with them)
   // The smallest |x_i - x_j| / R of the touching pairs over the run (restart state).
   Real closestRatioMin_ = std::numeric_limits<Real>::infinity();
   std::vector<std::unique_ptr<BodyState>> bodies_;

@@ -7,10 +7,13 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "framework/errors.hpp"
+#include "framework/simulation.hpp"
+#include "coupling/coupling_manager.hpp"
 #include "physics/mechanics/body_contact.hpp"
 #include "unit/test_mechanics_fixtures.hpp"
 
@@ -112,14 +115,14 @@ TEST(BodyContact, EveryPairWithinReachGetsTheLawAndItsOpposite) {
     Real power = 0.0;
     for (std::size_t a = 0; a < c.size(); ++a) {
       std::vector<Vec3> f(c[a].x.size(), Vec3::Constant(1.0));  // added to
-      std::vector<Real> p(c[a].x.size(), 1.0);
+      std::vector<Real> p(c[a].x.size(), 7.0);                   // overwritten
       contact.addTo(static_cast<int>(a), f, p);
       for (std::size_t i = 0; i < f.size(); ++i) {
         EXPECT_LT((f[i] - Vec3::Constant(1.0) - fExp[a][i]).norm(), 1e-12 * scale / pairs)
             << "body " << a << ", particle " << i << ", " << threads << " threads";
-        EXPECT_NEAR(p[i] - 1.0, pExp[a][i], 1e-12 * powerTotal);
+        EXPECT_NEAR(p[i], pExp[a][i], 1e-12 * powerTotal);
         total += f[i] - Vec3::Constant(1.0);
-        power += p[i] - 1.0;
+        power += p[i];
       }
     }
     EXPECT_LT(total.norm(), 1e-13 * scale) << "the pair forces cancel";
@@ -280,6 +283,55 @@ TEST(BodyContact, OverlapAndFrictionWithoutContactAreInputErrors) {
   Scene scene2;  // a fresh scene: the failed construction declared the fields of the first
   overlapping(scene2);
   EXPECT_NO_THROW(makeMechanics(scene2, "{body_contact: false}"));
+  // Faces that touch, but the fill squeezes a 2.5 mm box's layers to 0.83 mm: its top layer is
+  // 0.92 of the contact distance from the next box's bottom one (the two left at 100 m/s).
+  // Faces that touch with layers of the spacing (2 mm boxes at 1 mm) are accepted.
+  for (const char* top : {"0.0025", "0.002"}) {
+    Scene touching;
+    touching.bodies.push_back(makeBody(
+        "lower", std::string("{type: box, min: [0, 0, 0], max: [0.004, 0.004, ") + top + "]}",
+        0.001, elasticSteel()));
+    touching.bodies.push_back(makeBody(
+        "upper",
+        std::string("{type: box, min: [0, 0, ") + top + "], max: [0.004, 0.004, 0.0045]}",
+        0.001, elasticSteel()));
+    if (std::string(top) == "0.002") {
+      EXPECT_NO_THROW(makeMechanics(touching, "{}"));
+      continue;
+    }
+    try {
+      makeMechanics(touching, "{}");
+      FAIL() << "bodies starting inside their contact distance accepted";
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      for (const char* part : {"the default with two or more bodies", "contact_gap 0.5 x (spacing",
+                               "move them", "m further apart", "contact_gap to at most"})
+        EXPECT_NE(m.find(part), std::string::npos) << part << " in: " << m;
+    }
+  }
+  // Spacings more than 2x apart: refused, naming both; 2x is accepted.
+  for (const Real coarse : {0.0015, 0.001}) {
+    Scene mixed;
+    mixed.bodies.push_back(makeBody(
+        "fine", "{type: box, min: [0, 0, 0], max: [0.003, 0.003, 0.003]}", 0.0005,
+        elasticSteel()));
+    mixed.bodies.push_back(makeBody(
+        "coarse", "{type: box, min: [0, 0, 0.006], max: [0.006, 0.006, 0.012]}", coarse,
+        elasticSteel()));
+    if (coarse == 0.001) {
+      EXPECT_NO_THROW(makeMechanics(mixed, "{}"));
+      continue;
+    }
+    try {
+      makeMechanics(mixed, "{}");
+      FAIL() << "spacings 3x apart accepted";
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      for (const char* part : {"'fine' at spacing 0.0005 m", "'coarse' at 0.0015 m", "(3x)",
+                               "within a factor 2"})
+        EXPECT_NE(m.find(part), std::string::npos) << part << " in: " << m;
+    }
+  }
   Scene one;
   one.bodies.push_back(makeBody(
       "only", "{type: box, min: [0, 0, 0], max: [0.003, 0.003, 0.003]}", 0.0005, elasticSteel()));
@@ -305,6 +357,78 @@ TEST(BodyContact, ContactThatDoesNotHoldTheBodiesApartStopsTheRun) {
                              "contact_penalty"})
       EXPECT_NE(m.find(part), std::string::npos) << part << " in: " << m;
   }
+}
+
+// Requirement: the friction between two bodies heats them by all of its power, half into each
+// particle of a pair (body_friction_power); the friction-heating exchange's `partition` (the
+// share of a tool contact's heat that enters the body) does not apply to it. Reference: the
+// pair powers of the law (the heat of a step is their sum times dt, whatever the partition).
+TEST(BodyContact, FrictionBetweenBodiesHeatsTheBodiesWhateverThePartition) {
+  auto frictionHeat = [](const std::string& partition) {
+    Simulation sim(Input::loadString(
+        "materials:\n"
+        "  - name: steel\n"
+        "    density: 7800\n"
+        "    elastic: {youngs_modulus: 200.0e+9, poisson_ratio: 0.3}\n"
+        "    thermal: {conductivity: 50.0, specific_heat: 450.0, expansion: 12.0e-6}\n"
+        "bodies:\n"
+        "  - {name: lower, material: steel, spacing: 1.0e-3,\n"
+        "     geometry: {type: box, min: [0, 0, 0], max: [4.0e-3, 4.0e-3, 2.0e-3]}}\n"
+        "  - {name: upper, material: steel, spacing: 1.0e-3, initial_velocity: [20, 0, -30],\n"
+        "     geometry: {type: box, min: [0, 0, 2.0e-3], max: [4.0e-3, 4.0e-3, 4.0e-3]}}\n"
+        "modules: {mechanics: {body_friction: 0.3}}\n"
+        "coupling: {exchanges: [{type: friction-heating, partition: " + partition + "}]}\n"
+        "time: {end: 1.0e-6}\n",
+        "friction_heat.yaml"));
+    Real expected = 0.0;
+    for (int k = 0; k < 40; ++k) {
+      const Real dt = sim.coupling().proposeStep(sim.scene());
+      sim.step(dt, false);
+      for (const auto& b : sim.scene().bodies) {
+        const auto& p = b->fields.require<Real>("body_friction_power", "test");
+        for (Real pi : p) expected += pi * dt;
+      }
+    }
+    nlohmann::json summary;
+    sim.coupling().writeSummary(summary);
+    return std::make_pair(summary["coupling"]["friction_heat_J"].get<Real>(), expected);
+  };
+  const auto [heatHalf, expectedHalf] = frictionHeat("0.5");
+  const auto [heatAll, expectedAll] = frictionHeat("1.0");
+  EXPECT_GT(expectedHalf, 0.0) << "the blocks slide on each other";
+  EXPECT_NEAR(heatHalf, expectedHalf, 1e-12 * expectedHalf);
+  EXPECT_NEAR(heatAll, expectedAll, 1e-12 * expectedAll);
+  EXPECT_EQ(heatHalf, heatAll);
+}
+
+// Requirement: the plan says which bodies are in contact, and names a scene body that the
+// mechanics module does not move (others pass through it).
+TEST(BodyContact, PlanNamesTheContactAndTheBodiesOutsideIt) {
+  const std::string scene =
+      "materials: [{name: steel, density: 7800, elastic: {youngs_modulus: 200.0e+9, "
+      "poisson_ratio: 0.3}}]\n"
+      "bodies:\n"
+      "  - {name: a, material: steel, spacing: 1.0e-3,\n"
+      "     geometry: {type: box, min: [0, 0, 0], max: [2.0e-3, 2.0e-3, 2.0e-3]}}\n"
+      "  - {name: b, material: steel, spacing: 1.0e-3,\n"
+      "     geometry: {type: box, min: [0, 0, 3.0e-3], max: [2.0e-3, 2.0e-3, 5.0e-3]}}\n"
+      "  - {name: c, material: steel, spacing: 1.0e-3,\n"
+      "     geometry: {type: box, min: [0, 0, 6.0e-3], max: [2.0e-3, 2.0e-3, 8.0e-3]}}\n"
+      "time: {end: 1.0e-6}\n";
+  auto plan = [&](const std::string& mechanics) {
+    Simulation sim(Input::loadString(scene + "modules: {mechanics: " + mechanics + "}\n", "p"));
+    std::ostringstream os;
+    sim.printPlan(os);
+    return os.str();
+  };
+  const std::string all = plan("{}"), two = plan("{bodies: 'a, b'}");
+  const std::string off = plan("{body_contact: false}");
+  EXPECT_NE(all.find("contact between bodies: a, b, c (contact_gap 0.5"), std::string::npos) << all;
+  EXPECT_EQ(all.find("not moved"), std::string::npos) << all;
+  EXPECT_NE(two.find("contact between bodies: a, b ("), std::string::npos) << two;
+  EXPECT_NE(two.find("body 'c' is not moved by mechanics: no contact with it"), std::string::npos)
+      << two;
+  EXPECT_EQ(off.find("contact between bodies"), std::string::npos) << off;
 }
 
 }  // namespace
