@@ -263,7 +263,39 @@ void Simulation::printPlan(std::ostream& os) const {
     n << std::setprecision(3) << steps * static_cast<double>(scene_.particleCount());
     os << "estimated step: " << dt << " s, about " << static_cast<long long>(steps)
        << " steps, " << n.str() << " particle-steps\n";
+    printOutputPlan(os, steps, duration);
   }
+}
+
+// How much the run will write, from the step estimate: a frames_every_seconds of 1e-12 wrote a
+// frame every step, and nothing said so before the disk filled.
+void Simulation::printOutputPlan(std::ostream& os, double steps, double duration) const {
+  const Input out = output_.validated(OutputManager::schema());
+  auto every = [&](const char* key) { return static_cast<double>(out.integer(key)); };
+  auto count = [&](double perSteps, double perSeconds) {  // the start and end always
+    double n = 2.0;
+    if (perSteps > 0) n += std::floor(steps / perSteps);
+    if (perSeconds > 0) n += std::floor(duration / perSeconds);
+    return static_cast<long long>(std::min(n, steps + 1.0));
+  };
+  os << "output: ";
+  if (out.boolean("frames")) {
+    const long long frames = count(every("frames_every_steps"), out.real("frames_every_seconds"));
+    os << "about " << frames << " frames of " << scene_.bodies.size() << " bod"
+       << (scene_.bodies.size() == 1 ? "y" : "ies");
+    if (static_cast<double>(frames) > 0.5 * steps && steps > 100)
+      os << " (about one every step: check frames_every_steps / frames_every_seconds)";
+  } else {
+    os << "no frames";
+  }
+  os << ", about " << count(every("history_every_steps"), 0.0) << " history rows, ";
+  if (!out.boolean("checkpoint"))
+    os << "no checkpoint";
+  else if (out.integer("checkpoint_every_steps") > 0)
+    os << "a checkpoint every " << out.integer("checkpoint_every_steps") << " steps and at the end";
+  else
+    os << "a checkpoint at the end";
+  os << "\n";
 }
 
 nlohmann::json Simulation::baseSummary() const {

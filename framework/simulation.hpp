@@ -63,6 +63,9 @@ class Simulation {
 
  private:
   void buildMaterialsAndBodies(const Input& root);
+  // The plan's line about the outputs: frames, history rows and checkpoints of about `steps`
+  // steps over `duration` seconds.
+  void printOutputPlan(std::ostream& os, double steps, double duration) const;
   nlohmann::json baseSummary() const;
 
   Input case_;

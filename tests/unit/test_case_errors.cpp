@@ -687,6 +687,23 @@ TEST(CaseErrors, CheckPrintsThePlansNumbersAsGiven) {
   EXPECT_NE(capped.str().find("at most 50 steps (time.max_steps)"), std::string::npos)
       << capped.str();
   EXPECT_NE(capped.str().find("about 50 steps"), std::string::npos) << capped.str();
+  // What the outputs will hold (the start and end always): frames every 100 steps and history
+  // rows every 10 by default; a frame interval shorter than the step is pointed out.
+  EXPECT_NE(capped.str().find("output: about 2 frames of 1 body, about 7 history rows, a "
+                              "checkpoint at the end"),
+            std::string::npos)
+      << capped.str();
+  const std::string everyStep = std::string(TLSPH_BINARY) + " check " +
+                                (dir / "plan.yaml").string() +
+                                " --set time.end=1e-3 --set time.max_steps=500"
+                                " --set output.frames_every_seconds=1e-12"
+                                " --set output.checkpoint=false > " + out.string();
+  ASSERT_EQ(std::system(everyStep.c_str()), 0);
+  std::stringstream dense;
+  dense << std::ifstream(out).rdbuf();
+  for (const char* part : {"frames of 1 body (about one every step: check frames_every_steps",
+                           "no checkpoint"})
+    EXPECT_NE(dense.str().find(part), std::string::npos) << part << " in " << dense.str();
 }
 
 // A write that fails (here a file-size limit, EFBIG; a full disk gives ENOSPC the same way) ends
