@@ -244,6 +244,46 @@ TEST(BodyContact, FrictionlessCollisionConservesAngularMomentum) {
   EXPECT_LT((angular() - l0).norm(), 1e-8 * scale);
 }
 
+// Requirement: two identical elastic bars, one moving at v onto the other at rest, exchange
+// their velocities after a contact of 2L / c0 (Saint-Venant's 1D impact: the compression wave
+// runs to the far end of each bar and back). Poisson ratio 0 makes the 3D bar exactly 1D.
+// Reference: the analytic solution. Tolerances: the contact time within 5 % (the penalty
+// spring and the smoothed wave front), the velocities after within 5 % of v (measured: 8.02
+// against 7.93 us, 1.2 %; 0.015 and 1.985 m/s at v = 2 m/s).
+TEST(BodyContact, ElasticBarsExchangeTheirVelocitiesAfterTwoTransits) {
+  const Real L = 0.02, v0 = 2.0, rho = 7850.0, E = 200e9;
+  Scene scene;
+  const char* moving = "{type: box, min: [0, 0, -0.02], max: [0.002, 0.002, 0]}";
+  const char* resting = "{type: box, min: [0, 0, 0], max: [0.002, 0.002, 0.02]}";
+  scene.bodies.push_back(makeBody("moving", moving, 0.0005, elasticSteel(0.0)));
+  scene.bodies.push_back(makeBody("resting", resting, 0.0005, elasticSteel(0.0)));
+  auto mech = makeMechanics(scene, "{viscosity_alpha: 0}");
+  for (Index i = 0; i < static_cast<Index>(scene.bodies[0]->size()); ++i)
+    velocity(*scene.bodies[0], i) = Vec3(0, 0, v0);
+  auto meanVz = [&](int k) {
+    const Body& b = *scene.bodies[static_cast<std::size_t>(k)];
+    const auto& v = b.fields.require<Vec3>("velocity", "test");
+    Real p = 0.0, m = 0.0;
+    for (std::size_t i = 0; i < b.size(); ++i) p += b.m()[i] * v[i].z(), m += b.m()[i];
+    return p / m;
+  };
+  const Real c0 = std::sqrt(E / rho), tContact = 2.0 * L / c0;
+  Real first = -1.0, last = -1.0;
+  run(*mech, scene, 2.0 * tContact, [&] {
+    HistoryRow row;
+    mech->recordHistory(scene, row);
+    if (*row.find("contact_moving_resting_force_z") != 0.0) {
+      if (first < 0) first = scene.time;
+      last = scene.time;
+    }
+  });
+  std::printf("contact %.4g s (analytic %.4g s); after: moving %.4g m/s, resting %.4g m/s\n",
+              last - first, tContact, meanVz(0), meanVz(1));
+  EXPECT_NEAR(last - first, tContact, 0.05 * tContact);
+  EXPECT_NEAR(meanVz(0), 0.0, 0.05 * v0);
+  EXPECT_NEAR(meanVz(1), v0, 0.05 * v0);
+}
+
 // Requirement: body_contact: false lets the bodies pass through each other (the iron block's
 // centre ends below where contact stops it).
 TEST(BodyContact, SwitchedOffTheBodiesPassThrough) {
