@@ -18,7 +18,7 @@ struct MechanicsModule::BodyState {
   DeformationGradient kinematics;
   InternalForce internal;
   ToolContact contact;
-  int contactSide = -1;  // its side of the body contact (-1: none)
+  int contactSide = -1;  // its side of the body contact: its index in bodies_ (-1: none)
   VelocityConstraints constraints;
 
   // Fields of the body (declared by this module).
@@ -853,12 +853,11 @@ void MechanicsModule::startBodyContact(const Input& in) {
   bodyContact_->compute(1.0);
   const BodyContact::Closest& c = bodyContact_->closest();
   if (!(c.ratio < BodyContact::kStartRatio)) return;
-  const Real sa = bodyContact_->side(c.a).radius / contact_.gap;
-  const Real sb = bodyContact_->side(c.b).radius / contact_.gap;
   std::ostringstream os;
   os << onByDefault << ", with bodies that start inside their contact distance ("
-     << describeClosestPair() << " = contact_gap " << contact_.gap << " x (spacing " << sa
-     << " m + " << sb << " m))";
+     << describeClosestPair() << " = contact_gap " << contact_.gap << " x (spacing "
+     << bodies_[static_cast<std::size_t>(c.a)]->body->spacing() << " m + "
+     << bodies_[static_cast<std::size_t>(c.b)]->body->spacing() << " m))";
   std::ostringstream expected;
   expected << "bodies at least their contact distance apart at the start: move them "
            << (1.0 - c.ratio) * c.reach << " m further apart";
@@ -870,13 +869,10 @@ void MechanicsModule::startBodyContact(const Input& in) {
 
 std::string MechanicsModule::describeClosestPair() const {
   const BodyContact::Closest& c = bodyContact_->closest();
-  const BodyState* sideOf[2] = {nullptr, nullptr};
-  for (const auto& bp : bodies_) {
-    if (bp->contactSide == c.a) sideOf[0] = bp.get();
-    if (bp->contactSide == c.b) sideOf[1] = bp.get();
-  }
-  if (!sideOf[0] || !sideOf[1]) return "no touching pair";
-  const Body &a = *sideOf[0]->body, &b = *sideOf[1]->body;
+  if (c.a < 0) return "no touching pair";
+  // The sides were added in the order of bodies_ (startBodyContact).
+  const Body &a = *bodies_[static_cast<std::size_t>(c.a)]->body;
+  const Body &b = *bodies_[static_cast<std::size_t>(c.b)]->body;
   std::ostringstream os;
   os << "bodies '" << a.name() << "' and '" << b.name() << "': particle " << c.i << " at X = ("
      << a.X()[c.i].transpose() << ") m and particle " << c.j << " at X = ("

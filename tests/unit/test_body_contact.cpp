@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <random>
 #include <sstream>
 #include <string>
@@ -47,6 +48,21 @@ PairLaw pairLaw(const Vec3& xi, const Vec3& vi, Real mi, Real ri, Real ki, const
   e.f = fn * n - (slip > 0.0 ? ft / slip : 0.0) * wt;
   e.power = ft * slip;
   return e;
+}
+
+// Runs `f`, which must throw E (else `what` was accepted), and checks that the message holds
+// every part; the message is printed for the test log.
+template <class E, class F>
+void expectError(F&& f, const char* what, std::initializer_list<const char*> parts) {
+  try {
+    f();
+    ADD_FAILURE() << what << " accepted";
+  } catch (const E& e) {
+    const std::string m = e.what();
+    std::printf("%s\n", m.c_str());
+    for (const char* part : parts)
+      EXPECT_NE(m.find(part), std::string::npos) << part << " in: " << m;
+  }
 }
 
 struct Cloud {
@@ -164,22 +180,6 @@ struct Collision {
     for (Index i = 0; i < static_cast<Index>(scene.bodies[1]->size()); ++i)
       velocity(*scene.bodies[1], i) = Vec3(-10.0, 3.0, -speed);
   }
-  Vec3 momentum() const {
-    Vec3 p = Vec3::Zero();
-    for (const auto& b : scene.bodies) {
-      const auto& v = b->fields.require<Vec3>("velocity", "test");
-      for (std::size_t i = 0; i < b->size(); ++i) p += b->m()[i] * v[i];
-    }
-    return p;
-  }
-  Real momentumScale() const {
-    Real s = 0.0;
-    for (const auto& b : scene.bodies) {
-      const auto& v = b->fields.require<Vec3>("velocity", "test");
-      for (std::size_t i = 0; i < b->size(); ++i) s += b->m()[i] * v[i].norm();
-    }
-    return s;
-  }
   // Mean z of a body's particles.
   Real meanZ(int k) const {
     Real z = 0.0;
@@ -197,12 +197,12 @@ struct Collision {
 TEST(BodyContact, CollisionConservesMomentumAndEnergy) {
   Collision c("{hourglass_coefficient: 10, viscosity_alpha: 1, contact_damping: 0.2, "
               "body_friction: 0.3}");
-  const Vec3 p0 = c.momentum();
-  const Real scale = c.momentumScale();
+  const Vec3 p0 = momenta(c.scene).linear;
+  const Real scale = momenta(c.scene).linearScale;
   bool touched = false;
   Real worstMomentum = 0.0;
   run(*c.mech, c.scene, 40e-6, [&] {
-    worstMomentum = std::max(worstMomentum, (c.momentum() - p0).norm());
+    worstMomentum = std::max(worstMomentum, (momenta(c.scene).linear - p0).norm());
     HistoryRow row;
     c.mech->recordHistory(c.scene, row);
     const Real fz = *row.find("contact_steel_iron_force_z");
@@ -225,23 +225,12 @@ TEST(BodyContact, CollisionConservesMomentumAndEnergy) {
 // angular momentum (to the 1e-8 of MechanicsConservation's free body).
 TEST(BodyContact, FrictionlessCollisionConservesAngularMomentum) {
   Collision c("{hourglass_coefficient: 10, viscosity_alpha: 1}");
-  auto angular = [&] {
-    Vec3 l = Vec3::Zero();
-    for (const auto& b : c.scene.bodies) {
-      const auto& v = b->fields.require<Vec3>("velocity", "test");
-      for (std::size_t i = 0; i < b->size(); ++i) l += b->m()[i] * b->x()[i].cross(v[i]);
-    }
-    return l;
-  };
-  const Vec3 l0 = angular();
-  Real scale = 0.0;
-  for (const auto& b : c.scene.bodies) {
-    const auto& v = b->fields.require<Vec3>("velocity", "test");
-    for (std::size_t i = 0; i < b->size(); ++i) scale += b->m()[i] * b->x()[i].norm() * v[i].norm();
-  }
+  const Vec3 l0 = momenta(c.scene).angular;
+  const Real scale = momenta(c.scene).angularScale;
   run(*c.mech, c.scene, 40e-6);
-  std::printf("angular momentum drift %.3g of sum m|x||v|\n", (angular() - l0).norm() / scale);
-  EXPECT_LT((angular() - l0).norm(), 1e-8 * scale);
+  const Vec3 drift = momenta(c.scene).angular - l0;
+  std::printf("angular momentum drift %.3g of sum m|x||v|\n", drift.norm() / scale);
+  EXPECT_LT(drift.norm(), 1e-8 * scale);
 }
 
 // Requirement: two identical elastic bars, one moving at v onto the other at rest, exchange
@@ -310,99 +299,70 @@ TEST(BodyContact, OverlapAndFrictionWithoutContactAreInputErrors) {
   };
   Scene scene;
   overlapping(scene);
-  try {
-    makeMechanics(scene, "{}");
-    FAIL() << "overlapping bodies accepted";
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    std::printf("%s\n", m.c_str());
-    for (const char* part : {"body_contact", "'lower'", "'upper'", "particle",
-                             "apart at the start", "body_contact: false"})
-      EXPECT_NE(m.find(part), std::string::npos) << part << " in: " << m;
-  }
+  expectError<InputError>([&] { makeMechanics(scene, "{}"); }, "overlapping bodies",
+                          {"body_contact", "'lower'", "'upper'", "particle", "apart at the start",
+                           "body_contact: false"});
   Scene scene2;  // a fresh scene: the failed construction declared the fields of the first
   overlapping(scene2);
   EXPECT_NO_THROW(makeMechanics(scene2, "{body_contact: false}"));
   // Faces that touch, but the fill squeezes a 2.5 mm box's layers to 0.83 mm: its top layer is
   // 0.92 of the contact distance from the next box's bottom one (the two left at 100 m/s).
   // Faces that touch with layers of the spacing (2 mm boxes at 1 mm) are accepted.
-  for (const char* top : {"0.0025", "0.002"}) {
-    Scene touching;
-    touching.bodies.push_back(makeBody(
-        "lower", std::string("{type: box, min: [0, 0, 0], max: [0.004, 0.004, ") + top + "]}",
-        0.001, elasticSteel()));
-    touching.bodies.push_back(makeBody(
-        "upper",
-        std::string("{type: box, min: [0, 0, ") + top + "], max: [0.004, 0.004, 0.0045]}",
-        0.001, elasticSteel()));
-    if (std::string(top) == "0.002") {
-      EXPECT_NO_THROW(makeMechanics(touching, "{}"));
-      continue;
-    }
-    try {
-      makeMechanics(touching, "{}");
-      FAIL() << "bodies starting inside their contact distance accepted";
-    } catch (const InputError& e) {
-      const std::string m = e.what();
-      for (const char* part : {"the default with two or more bodies", "contact_gap 0.5 x (spacing",
-                               "move them", "m further apart", "contact_gap to at most"})
-        EXPECT_NE(m.find(part), std::string::npos) << part << " in: " << m;
-    }
-  }
+  auto stacked = [](Scene& scene, const std::string& top) {
+    scene.bodies.push_back(makeBody("lower",
+                                    "{type: box, min: [0, 0, 0], max: [0.004, 0.004, " + top + "]}",
+                                    0.001, elasticSteel()));
+    scene.bodies.push_back(makeBody(
+        "upper", "{type: box, min: [0, 0, " + top + "], max: [0.004, 0.004, 0.0045]}", 0.001,
+        elasticSteel()));
+  };
+  Scene squeezed, exact;
+  stacked(squeezed, "0.0025");
+  stacked(exact, "0.002");
+  expectError<InputError>([&] { makeMechanics(squeezed, "{}"); },
+                          "bodies starting inside their contact distance",
+                          {"the default with two or more bodies", "contact_gap 0.5 x (spacing",
+                           "move them", "m further apart", "contact_gap to at most"});
+  EXPECT_NO_THROW(makeMechanics(exact, "{}"));
   // Spacings more than 2x apart: refused, naming both; 2x is accepted.
-  for (const Real coarse : {0.0015, 0.001}) {
-    Scene mixed;
-    mixed.bodies.push_back(makeBody(
+  auto mixed = [](Scene& scene, Real coarse) {
+    scene.bodies.push_back(makeBody(
         "fine", "{type: box, min: [0, 0, 0], max: [0.003, 0.003, 0.003]}", 0.0005,
         elasticSteel()));
-    mixed.bodies.push_back(makeBody(
+    scene.bodies.push_back(makeBody(
         "coarse", "{type: box, min: [0, 0, 0.006], max: [0.006, 0.006, 0.012]}", coarse,
         elasticSteel()));
-    if (coarse == 0.001) {
-      EXPECT_NO_THROW(makeMechanics(mixed, "{}"));
-      continue;
-    }
-    try {
-      makeMechanics(mixed, "{}");
-      FAIL() << "spacings 3x apart accepted";
-    } catch (const InputError& e) {
-      const std::string m = e.what();
-      for (const char* part : {"'fine' at spacing 0.0005 m", "'coarse' at 0.0015 m", "(3x)",
-                               "within a factor 2"})
-        EXPECT_NE(m.find(part), std::string::npos) << part << " in: " << m;
-    }
-  }
+  };
+  Scene threeTimes, twice;
+  mixed(threeTimes, 0.0015);
+  mixed(twice, 0.001);
+  expectError<InputError>([&] { makeMechanics(threeTimes, "{}"); }, "spacings 3x apart",
+                          {"'fine' at spacing 0.0005 m", "'coarse' at 0.0015 m", "(3x)",
+                           "within a factor 2"});
+  EXPECT_NO_THROW(makeMechanics(twice, "{}"));
   Scene one;
   one.bodies.push_back(makeBody(
       "only", "{type: box, min: [0, 0, 0], max: [0.003, 0.003, 0.003]}", 0.0005, elasticSteel()));
-  try {
-    makeMechanics(one, "{body_friction: 0.2}");
-    FAIL() << "body_friction on one body accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("body_friction"), std::string::npos) << e.what();
-  }
+  expectError<InputError>([&] { makeMechanics(one, "{body_friction: 0.2}"); },
+                          "body_friction on one body", {"body_friction"});
 }
 
 // Requirement: a contact too soft to hold the bodies apart stops the run with the step, both
 // bodies, both particles and the quantity (penetration).
 TEST(BodyContact, ContactThatDoesNotHoldTheBodiesApartStopsTheRun) {
   Collision c("{contact_penalty: 1.0e-6}", 200.0);
-  try {
-    run(*c.mech, c.scene, 60e-6);
-    FAIL() << "the bodies went through each other unnoticed";
-  } catch (const InstabilityError& e) {
-    const std::string m = e.what();
-    std::printf("%s\n", m.c_str());
-    for (const char* part : {"step ", "penetration", "'steel'", "'iron'", "particle",
-                             "contact_penalty"})
-      EXPECT_NE(m.find(part), std::string::npos) << part << " in: " << m;
-  }
+  expectError<InstabilityError>([&] { run(*c.mech, c.scene, 60e-6); },
+                                "bodies going through each other",
+                                {"step ", "penetration", "'steel'", "'iron'", "particle",
+                                 "contact_penalty"});
 }
 
 // Requirement: the friction between two bodies heats them by all of its power, half into each
 // particle of a pair (body_friction_power); the friction-heating exchange's `partition` (the
-// share of a tool contact's heat that enters the body) does not apply to it. Reference: the
-// pair powers of the law (the heat of a step is their sum times dt, whatever the partition).
+// share of a tool contact's heat that enters the body) does not apply to it. What it checks is
+// the exchange's bookkeeping: the heat is the sum over the steps of body_friction_power times
+// dt, as the mechanics module wrote it, whatever the partition. The power itself is checked
+// against the law written out in EveryPairWithinReachGetsTheLawAndItsOpposite.
 TEST(BodyContact, FrictionBetweenBodiesHeatsTheBodiesWhateverThePartition) {
   auto frictionHeat = [](const std::string& partition) {
     Simulation sim(Input::loadString(

@@ -10,19 +10,6 @@ namespace {
 
 using namespace tlsph::testing;
 
-struct Momenta {
-  Vec3 linear = Vec3::Zero(), angular = Vec3::Zero();
-};
-Momenta momenta(const Body& b) {
-  const auto& v = b.fields.require<Vec3>("velocity", "test");
-  Momenta m;
-  for (std::size_t i = 0; i < b.size(); ++i) {
-    m.linear += b.m()[i] * v[i];
-    m.angular += b.m()[i] * b.x()[i].cross(v[i]);
-  }
-  return m;
-}
-
 // Requirement: a free body conserves linear momentum to round-off and angular momentum to 1e-8
 // relative, while it spins, translates and vibrates under a non-equilibrium pre-stress with
 // plasticity, hourglass control and viscosity on. Reference: exact conservation laws. The
@@ -46,11 +33,7 @@ TEST(MechanicsConservation, SpinningPrestressedBodyConservesMomenta) {
   }
   mech->initialize(scene);
   const Momenta start = momenta(b);
-  Real scale = 0, scaleL = 0;
-  for (std::size_t i = 0; i < b.size(); ++i) {
-    scale += b.m()[i] * velocity(b, i).norm();
-    scaleL += b.m()[i] * b.x()[i].norm() * velocity(b, i).norm();
-  }
+  const Real scale = start.linearScale, scaleL = start.angularScale;
   for (int s = 0; s < 300; ++s) {
     const Real dt = mech->stableStep(scene);
     mech->advance(scene, scene.time, dt);

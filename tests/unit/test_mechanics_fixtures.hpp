@@ -72,4 +72,30 @@ inline void run(MechanicsModule& m, Scene& scene, Real tEnd,
 
 inline Vec3& velocity(Body& b, Index i) { return b.fields.require<Vec3>("velocity", "test")[i]; }
 
+// Linear and angular momentum (about the origin) of a body or of all bodies of a scene, with
+// their scales sum m |v| and sum m |x| |v| for relative tolerances.
+struct Momenta {
+  Vec3 linear = Vec3::Zero(), angular = Vec3::Zero();
+  Real linearScale = 0.0, angularScale = 0.0;
+};
+inline void addMomenta(const Body& b, Momenta& m) {
+  const auto& v = b.fields.require<Vec3>("velocity", "test");
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    m.linear += b.m()[i] * v[i];
+    m.angular += b.m()[i] * b.x()[i].cross(v[i]);
+    m.linearScale += b.m()[i] * v[i].norm();
+    m.angularScale += b.m()[i] * b.x()[i].norm() * v[i].norm();
+  }
+}
+inline Momenta momenta(const Body& b) {
+  Momenta m;
+  addMomenta(b, m);
+  return m;
+}
+inline Momenta momenta(const Scene& scene) {
+  Momenta m;
+  for (const auto& b : scene.bodies) addMomenta(*b, m);
+  return m;
+}
+
 }  // namespace tlsph::testing
