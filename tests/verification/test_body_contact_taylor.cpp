@@ -15,14 +15,15 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "history_column.hpp"
+
 namespace fs = std::filesystem;
+using tlsph::testing::historyColumn;
 
 namespace {
 
@@ -35,25 +36,6 @@ fs::path runCase(const std::string& file, const std::string& tag, int bodies) {
   for (int b = 0; b < bodies; ++b) cmd += " --set bodies[" + std::to_string(b) + "].spacing=1.0e-3";
   cmd += " > " + out.string() + ".log 2>&1";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << "see " << out.string() << ".log";
-  return out;
-}
-
-// One column of history.csv, by its name without the unit.
-std::vector<double> column(const fs::path& csv, const std::string& name) {
-  std::ifstream in(csv);
-  std::string line, cell;
-  std::getline(in, line);
-  std::stringstream header(line);
-  int at = -1;
-  for (int k = 0; std::getline(header, cell, ','); ++k)
-    if (cell.rfind(name + " [", 0) == 0) at = k;
-  EXPECT_GE(at, 0) << name << " in " << csv;
-  std::vector<double> out;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    for (int k = 0; std::getline(row, cell, ','); ++k)
-      if (k == at) out.push_back(std::stod(cell));
-  }
   return out;
 }
 
@@ -80,8 +62,8 @@ TEST(BodyContactTaylor, SymmetricRodsAreTheRodAgainstTheWall) {
               tw["H_mm"].get<double>(), tw["D_mm"].get<double>(), tw["W_mm"].get<double>(),
               tr["error_percent"].get<double>());
   // The force on the rod from its mirror is the wall's reaction on the rod, row by row.
-  const std::vector<double> onRod = column(rods / "history.csv", "contact_rod_mirror_force_z");
-  const std::vector<double> onWall = column(wall / "history.csv", "wall_force_z");
+  const std::vector<double> onRod = historyColumn(rods, "contact_rod_mirror_force_z [N]");
+  const std::vector<double> onWall = historyColumn(wall, "wall_force_z [N]");
   ASSERT_EQ(onRod.size(), onWall.size());
   double peak = 0.0;
   for (double f : onWall) peak = std::max(peak, std::abs(f));

@@ -29,7 +29,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "history_column.hpp"
+
 namespace fs = std::filesystem;
+using tlsph::testing::historyColumn;
 
 namespace {
 
@@ -47,25 +50,6 @@ nlohmann::json runCase(const std::string& name, const std::string& file, const s
   EXPECT_EQ(std::system(cmd.c_str()), 0) << "see " << out.string() << ".log";
   std::ifstream in(out / "summary.json");
   return nlohmann::json::parse(in);
-}
-
-// A column of history.csv by its header cell, e.g. "top_bar_force_z [N]".
-std::vector<double> historyColumn(const fs::path& out, const std::string& header) {
-  std::ifstream in(out / "history.csv");
-  std::string line, cell;
-  std::getline(in, line);
-  std::stringstream hs(line);
-  int index = -1;
-  for (int k = 0; std::getline(hs, cell, ','); ++k)
-    if (cell == header) index = k;
-  EXPECT_GE(index, 0) << "no column " << header;
-  std::vector<double> v;
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    for (int k = 0; std::getline(ls, cell, ','); ++k)
-      if (k == index) v.push_back(std::stod(cell));
-  }
-  return v;
 }
 
 void printForging(const char* what, const nlohmann::json& s) {
