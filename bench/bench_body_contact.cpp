@@ -7,6 +7,7 @@
 // (2 x 85k) and 0.11 mm (2 x 0.9M).
 //   OMP_NUM_THREADS=1 ./build/bench/bench_body_contact --benchmark_repetitions=5 \
 //       --benchmark_report_aggregates_only
+// BM_BodyContactWithFriction adds the friction power's pass (body_friction 0.3).
 // Counters: per_particle (s, over both rods: compare BM_ForceLoop's of bench_pair_loops, the
 // force pass of one rod, 2 rods per step here) and touching (pairs).
 #include <benchmark/benchmark.h>
@@ -57,16 +58,19 @@ const Rods& rods(int spacingMicrons) {
   return *r;
 }
 
-void BM_BodyContact(benchmark::State& state) {
+// One step's contact: compute(), and with friction (mu != 0) also the friction power after
+// the kick, computeFrictionPower (a second walk of the pairs).
+void bodyContactStep(benchmark::State& state, Real mu) {
   const Rods& r = rods(static_cast<int>(state.range(0)));
   const Real dr = state.range(0) * 1e-6, k = 207e9 * dr;
-  BodyContact contact(0.0, 0.0);
+  BodyContact contact(0.0, mu);
   for (int s = 0; s < 2; ++s)
     contact.add({s ? "mirror" : "rod", &r.x[s], &r.v[s], &r.m[s], 0.5 * dr, k});
   long touching = 0;
   for (auto _ : state) {
     touching = contact.compute(1e-8);
     benchmark::DoNotOptimize(touching);
+    if (mu != 0.0) benchmark::DoNotOptimize(contact.computeFrictionPower(1e-8));
   }
   const double n = static_cast<double>(r.x[0].size() + r.x[1].size());
   state.counters["particles"] = n;
@@ -74,7 +78,13 @@ void BM_BodyContact(benchmark::State& state) {
   state.counters["per_particle"] = benchmark::Counter(
       n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
+
+void BM_BodyContact(benchmark::State& state) { bodyContactStep(state, 0.0); }
 BENCHMARK(BM_BodyContact)->Arg(510)->Arg(240)->Arg(110)->Unit(benchmark::kMillisecond);
+
+// With friction 0.3 (the velocities have a random tangential part, so every pair slides).
+void BM_BodyContactWithFriction(benchmark::State& state) { bodyContactStep(state, 0.3); }
+BENCHMARK(BM_BodyContactWithFriction)->Arg(510)->Arg(240)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -11,8 +11,9 @@
 // mirror plane: the pair's penetration is twice a particle's at the wall, and k half the
 // wall's. Every pair force is evaluated from both sides with the operands swapped, which
 // negates it exactly (contact_law.hpp): momentum is conserved to the round-off of the sums, and
-// the two sides run in parallel without sharing a write. The friction power is shared half and
-// half (friction_power, the friction-heating exchange's source).
+// the two sides run in parallel without sharing a write. The friction power, the
+// friction-heating exchange's source, is shared half and half; it is taken after the closing
+// kick (computeFrictionPower), with the velocities of the forces' time.
 // Search, each step: the particles of a body within R of the other body's bounding box are the
 // pair's candidates; each side's candidates are sorted by cell (cells of edge >= R) and each
 // candidate looks up the other side's in its 27 cells. Interfaces are thin, so a step costs a
@@ -68,9 +69,16 @@ class BodyContact {
   // The forces between every two sides at their current positions and velocities (dt: the step,
   // for the friction cap). Returns the number of touching particle pairs.
   long compute(Real dt);
-  // Adds side k's contact forces from the last compute to `force`, and writes its share of the
-  // friction power into `power` (every particle: zero where it touches nothing).
-  void addTo(int k, std::vector<Vec3>& force, std::vector<Real>& power) const;
+  // The friction power of the pairs of the last compute, -f_t . (v_i - v_j) with the forces of
+  // that compute and the current velocities: called once the velocities are at the forces'
+  // time (the step's closing kick). The law's vrel, and so f_t, is that of compute() (its
+  // velocities are kept). Returns the total over all pairs (W); nothing without friction.
+  Real computeFrictionPower(Real dt);
+  // Adds side k's contact forces from the last compute to `force`.
+  void addTo(int k, std::vector<Vec3>& force) const;
+  // Writes side k's share of the friction power from computeFrictionPower into `power` (every
+  // particle: zero where it touches nothing).
+  void frictionPowerTo(int k, std::vector<Real>& power) const;
 
   int sides() const { return static_cast<int>(sides_.size()); }
   const Side& side(int k) const { return sides_[static_cast<std::size_t>(k)]; }
@@ -85,6 +93,7 @@ class BodyContact {
     std::vector<std::pair<Key, Index>> cand;  // candidates, sorted by cell
     std::vector<Vec3> force;                  // per particle (zero outside `listed`)
     std::vector<Real> power;
+    std::vector<Vec3> vHalf;                  // the velocities of compute() (with friction)
     std::vector<std::uint8_t> mark;           // 0 untouched, 1 touched in this pass, 2 listed
     std::vector<Index> listed;                // the particles with a force
   };
@@ -92,10 +101,13 @@ class BodyContact {
     return static_cast<std::size_t>(a) * sides_.size() + static_cast<std::size_t>(b);
   }
   void clearForces();
-  void contactPair(int a, int b, Real dt);
+  // The forces between sides a and b, or (power) their friction power.
+  void contactPair(int a, int b, Real dt, bool power);
   // Forces on the candidates of side `from` by those of side `to` (both sorted); adds the
   // resultant on `from` to `sum`.
   void pass(int from, int to, Real dt, Vec3& sum, long& touching, Closest& closest);
+  // The friction power of side `from`'s candidates against side `to`'s, half of each pair's.
+  void powerPass(int from, int to, Real dt);
 
   Real damping_, friction_;
   std::vector<Side> sides_;
@@ -106,6 +118,8 @@ class BodyContact {
   Real cell_ = 0.0;
   Closest closest_;
   long touching_ = 0;
+  Real frictionPower_ = 0.0;
+  int lastCollected_ = -1;  // pairIndex of the last pair whose candidates compute() collected
 };
 
 }  // namespace tlsph

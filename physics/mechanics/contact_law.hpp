@@ -6,8 +6,12 @@
 //   f_t = min(mu f_n, m |vt| / dt)  (mu < 0: sticking, f_t = m |vt| / dt always),
 // where vn = vrel . n, vt = vrel - vn n and m is the mass the force acts on (a particle's
 // against a rigid tool, the reduced mass of two particles). The cap m |vt| / dt is the force
-// that stops the sliding within one step: Coulomb's law cannot reverse it. `power` receives
-// the power dissipated by friction, f_t |vt| (W).
+// that stops the sliding within one step: Coulomb's law cannot reverse it. `friction`
+// receives the friction part of f, -f_t vt / |vt| (N; zero without sliding or friction).
+// Its power is not f_t |vt|: vrel is a half-step velocity, and where the cap binds the sliding
+// stops during the step, so f_t |vt| would be twice the work the force does. The callers take
+// the power with the velocities at the force's time, -friction . vrel(t)
+// (ToolFriction::power, BodyContact::computeFrictionPower).
 // Written once so that both contacts stay the same law; the operations are in a fixed order
 // so that swapping the two sides of a pair negates f exactly (body_contact.hpp relies on it).
 #include <algorithm>
@@ -18,19 +22,19 @@
 namespace tlsph {
 
 inline Vec3 penaltyContactForce(Real k, Real damping, Real m, Real pen, const Vec3& normal,
-                                const Vec3& vrel, Real mu, Real dt, Real& power) {
+                                const Vec3& vrel, Real mu, Real dt, Vec3& friction) {
   const Real vn = vrel.dot(normal);
   Real fn = k * pen;
   if (damping > 0.0 && vn < 0.0) fn -= 2.0 * damping * std::sqrt(k * m) * vn;
   Vec3 f = fn * normal;
-  power = 0.0;
+  friction.setZero();
   const Vec3 vt = vrel - vn * normal;
   const Real vtNorm = vt.norm();
   if (vtNorm > 0.0 && mu != 0.0) {
     const Real stop = m * vtNorm / dt;
     const Real ft = mu < 0.0 ? stop : std::min(mu * fn, stop);
-    f -= (ft / vtNorm) * vt;
-    power = ft * vtNorm;
+    friction = -(ft / vtNorm) * vt;
+    f += friction;  // the same bits as f -= (ft / vtNorm) vt
   }
   return f;
 }

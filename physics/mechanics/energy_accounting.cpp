@@ -18,6 +18,7 @@ void EnergyAccount::record(HistoryRow& row) const {
   row.set("hourglass_energy", "J", hourglass);
   row.set("viscous_dissipation", "J", viscous);
   row.set("contact_energy", "J", contact);
+  row.set("friction_dissipation", "J", friction);
   row.set("tool_work", "J", toolWork);
   row.set("boundary_work", "J", bcWork);
   row.set("integration_defect", "J", integrationDefect);
@@ -35,6 +36,7 @@ nlohmann::json EnergyAccount::summary() const {
   j["hourglass_energy_J"] = hourglass;
   j["viscous_dissipation_J"] = viscous;
   j["contact_energy_J"] = contact;
+  j["friction_dissipation_J"] = friction;
   j["tool_work_J"] = toolWork;
   j["boundary_work_J"] = bcWork;
   j["integration_defect_J"] = integrationDefect;

@@ -5,7 +5,11 @@
 // the plastic dissipation sum sigma_y dep J V and the stored (elastic) part. The other terms are
 // the work absorbed by the hourglass, viscous and contact forces (the trapezoidal work
 // dt v^{n+1/2} . (f^n + f^{n+1})/2, the one that matches the kick-drift-kick update), the work
-// of the tools (contact force times tool velocity) and of the velocity constraints.
+// of the tools (contact force times tool velocity) and of the velocity constraints. E_friction,
+// a part of E_contact as the plastic dissipation is of E_int, is the work the friction forces
+// absorb, sum dt f_t^{n+1} . (v_tool - v^{n+1}) over the contacts (synchronous force and
+// velocity, the midpoint form of the trapezoidal work): the heat the friction-heating exchange
+// hands on, with partition 1.
 // The balance error is |E_kin + E_int + E_hg + E_visc + E_contact - E_kin0 - W_tools - W_bc|
 // divided by the largest energy put in so far, max(E_kin0 + W_tools + W_bc).
 // Kick-drift-kick changes the kinetic energy by exactly the trapezoidal work plus
@@ -38,6 +42,7 @@ struct EnergyAccount {
   Real toolWork = 0.0, bcWork = 0.0;
   Real maxInput = 0.0;
   Real integrationDefect = 0.0;
+  Real friction = 0.0;  // part of contact
 
   Real elastic() const { return internal - plastic; }
   Real input() const { return initialKinetic + toolWork + bcWork; }

@@ -18,6 +18,7 @@ struct MechanicsModule::BodyState {
   DeformationGradient kinematics;
   InternalForce internal;
   ToolContact contact;
+  ToolFriction toolFriction;  // the tools' friction forces (empty when no tool has friction)
   int contactSide = -1;  // its side of the body contact: its index in bodies_ (-1: none)
   VelocityConstraints constraints;
 
@@ -248,6 +249,9 @@ MechanicsModule::MechanicsModule(const Input& in, Scene& scene)
     b->internal = InternalForce(*body, HourglassControl(*body, hourglassAlpha_),
                                 ArtificialViscosity(*body, viscosityAlpha_, viscosityBeta_));
     b->contact = ToolContact(contact_, el.youngsModulus, body->spacing());
+    if (std::any_of(scene.tools.begin(), scene.tools.end(),
+                    [](const auto& t) { return t->friction() != 0.0; }))
+      b->toolFriction.resize(n);
     b->constraints = VelocityConstraints(n);
 
     b->P.assign(n, Mat3::Zero());
@@ -357,10 +361,16 @@ void MechanicsModule::initialize(Scene& scene) {
     computeForces(*bp, scene, dt0);
     Real ke = 0.0;
     const std::vector<Vec3>& v = *bp->v;
+    const ToolFriction& tf = bp->toolFriction;
+    std::vector<Real>& power = *bp->frictionPower;
 #pragma omp parallel for reduction(+ : ke)
-    for (std::size_t i = 0; i < v.size(); ++i) ke += 0.5 * bp->mass[i] * v[i].squaredNorm();
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      ke += 0.5 * bp->mass[i] * v[i].squaredNorm();
+      if (!tf.empty()) power[i] = tf.power(i, v[i]);
+    }
     energy_.kinetic += ke;
   }
+  bodyFrictionPower(dt0);
   for (std::size_t t = 0; t < scene.tools.size(); ++t) {
     Vec3 s = Vec3::Zero();
     for (auto& bp : bodies_) s += Vec3(bp->toolSum[3 * t], bp->toolSum[3 * t + 1], bp->toolSum[3 * t + 2]);
@@ -379,8 +389,15 @@ void MechanicsModule::pairAndContactForces(BodyState& b, const Scene& scene, Rea
                                 b.hourglassModulus, b.uniformMass},
                      b.forces, busy);
   b.contact.compute(scene.tools, body.x(), *b.v, b.mass, dt, b.contactForce, b.toolSum.data(),
-                    *b.frictionPower, &b.deepestInTool);
-  if (bodyContact_) bodyContact_->addTo(b.contactSide, b.contactForce, *b.bodyFrictionPower);
+                    b.toolFriction, &b.deepestInTool);
+  if (bodyContact_) bodyContact_->addTo(b.contactSide, b.contactForce);
+}
+
+Real MechanicsModule::bodyFrictionPower(Real dt) {
+  if (!bodyContact_ || bodyFriction_ == 0.0) return 0.0;
+  const Real total = bodyContact_->computeFrictionPower(dt);
+  for (auto& bp : bodies_) bodyContact_->frictionPowerTo(bp->contactSide, *bp->bodyFrictionPower);
+  return total;
 }
 
 namespace {
@@ -668,7 +685,7 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
   for (auto& tool : scene.tools) tool->force.setZero();
   std::vector<Vec3>& toolNow = toolSumNow_;
   for (auto& s : toolNow) s.setZero();
-  Real ke = 0.0;
+  Real ke = 0.0, friction = 0.0;
   if (bodyContact_) {  // every body's, from v^{n+1/2}, before the loop kicks the first body
     const SectionTimer::Scope timedForces(phases_, forceSlot_);
     bodyContact_->compute(dt);
@@ -682,14 +699,16 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
     }
     std::vector<Vec3>& v = *b.v;
     const std::size_t n = v.size();
-    Real norm = 0.0, hg = 0.0, av = 0.0, con = 0.0, rp = 0.0, k = 0.0;
+    Real norm = 0.0, hg = 0.0, av = 0.0, con = 0.0, rp = 0.0, k = 0.0, fr = 0.0;
     Index bad = b.firstBad;
+    const ToolFriction& tf = b.toolFriction;
+    std::vector<Real>& frictionPower = *b.frictionPower;
     // With v^{n+1}: the stable step's pass 1 (stableStep's bounds) and its smallest bound.
     const Real h = b.body->h();
     Real* lbs = b.stepBound.data();
     Real lowest = std::numeric_limits<Real>::infinity();
     Index lowestAt = 0;
-#pragma omp parallel reduction(+ : norm, hg, av, con, rp, k) reduction(min : bad)
+#pragma omp parallel reduction(+ : norm, hg, av, con, rp, k, fr) reduction(min : bad)
     {
       Real myLowest = std::numeric_limits<Real>::infinity();
       Index myAt = 0;
@@ -700,6 +719,10 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
         const Vec3 vi = kicked(b, i);
         v[i] = vi;
         k += 0.5 * b.mass[i] * vi.squaredNorm();
+        if (!tf.empty()) {  // f^{n+1} with v^{n+1}
+          frictionPower[i] = tf.power(i, vi);
+          fr += frictionPower[i];
+        }
         if (!vi.allFinite()) bad = std::min(bad, static_cast<Index>(i));
         const Real lb = stepBoundOf(h, b.c[i], vi.norm(), b.stretchRoot[i]);
         lbs[i] = lb;
@@ -716,7 +739,10 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
     for (std::size_t t = 0; t < scene.tools.size(); ++t)
       toolNow[t] += Vec3(b.toolSum[3 * t], b.toolSum[3 * t + 1], b.toolSum[3 * t + 2]);
     ke += k;
+    friction += fr;
   }
+  friction += bodyFrictionPower(dt);
+  energy_.friction += dt * friction;
   for (std::size_t t = 0; t < scene.tools.size(); ++t) {
     Tool& tool = *scene.tools[t];
     const Real w = half * (toolSumPrev_[t] + toolNow[t]).dot(tool.velocity());
@@ -948,11 +974,11 @@ void MechanicsModule::recordHistory(const Scene& scene, HistoryRow& row) const {
 
 namespace {
 // The energy account as one array, in a fixed order. (A new member must be added here.)
-static_assert(sizeof(EnergyAccount) == 11 * sizeof(Real), "EnergyAccount changed: update energyTerms");
+static_assert(sizeof(EnergyAccount) == 12 * sizeof(Real), "EnergyAccount changed: update energyTerms");
 std::vector<Real*> energyTerms(EnergyAccount& e) {
   return {&e.kinetic,  &e.initialKinetic, &e.internal, &e.plastic,  &e.hourglass,
           &e.viscous,  &e.contact,        &e.toolWork, &e.bcWork,   &e.maxInput,
-          &e.integrationDefect};
+          &e.integrationDefect, &e.friction};
 }
 // The private per-particle arrays of a body's state, by checkpoint name: one list for
 // saveState and restoreState (b is a BodyState, const or not). A new array must be added here.

@@ -25,8 +25,9 @@
 //   flow_stress (Pa), material_temperature (K, read by the flow stress; initial = the body's
 //   initial temperature; the coupling layer writes it), thermal_strain_rate (1/s, alpha dT/dt,
 //   written by the coupling layer, default 0), jacobian (1), friction_power (W per particle,
-//   dissipated by tool friction in the last step), body_friction_power (W per particle, its
-//   half of the friction between bodies in the last step; in the frames with body contact).
+//   dissipated by tool friction at the end of the last step: the friction force times the
+//   sliding velocity, both at that time), body_friction_power (W per particle, its half of the
+//   friction between bodies, likewise; in the frames with body contact).
 // Initial velocity: the module's `initial_velocity` list, or write the velocity field after
 // construction and before initialize() (the cauchy_stress field likewise for a pre-stress).
 #include <limits>
@@ -104,6 +105,9 @@ class MechanicsModule : public Module {
   // `busy` gets the threads' time in the pair loop (the time loop's calls, not set-up's).
   void pairAndContactForces(BodyState& b, const Scene& scene, Real dt, ThreadBusy* busy);
   void computeForces(BodyState& b, const Scene& scene, Real dt);
+  // The friction power between the bodies at the current velocities, into each body's
+  // body_friction_power, for the forces of the last body-contact compute; returns its total (W).
+  Real bodyFrictionPower(Real dt);
   // "bodies 'a' and 'b': particle i at X = (..) m and particle j at X = (..) m, centres .. m
   // apart", for the messages about the closest pair of the last body contact compute.
   std::string describeClosestPair() const;

@@ -25,6 +25,19 @@ struct ContactParameters {
   Real damping = 0.0;   // normal damping, fraction of critical (1)
 };
 
+// The tools' friction on each particle, kept from the force evaluation for its power at the
+// velocities of the force's time, which the closing kick makes: `force` sums the tools'
+// friction forces (N), `toolPower` each one's power against its tool's velocity (W), so the
+// power dissipated at particle velocity v is -sum_t f_t . (v - v_tool) = toolPower - force . v.
+// Empty when no tool has friction.
+struct ToolFriction {
+  std::vector<Vec3> force;
+  std::vector<Real> toolPower;
+  bool empty() const { return force.empty(); }
+  void resize(std::size_t n) { force.assign(n, Vec3::Zero()), toolPower.assign(n, 0.0); }
+  Real power(std::size_t i, const Vec3& v) const { return toolPower[i] - force[i].dot(v); }
+};
+
 class ToolContact {
  public:
   ToolContact() = default;
@@ -34,14 +47,14 @@ class ToolContact {
 
   // Contact forces on the particles against all tools into fContact (overwritten); toolSum
   // (3 per tool) receives the sum of the forces each tool exerts on the particles. Returns the
-  // number of contacts (a particle touching two tools counts twice). frictionPower receives,
-  // per particle, the power dissipated by friction, |f_t| |v_t| (W), the source of the
-  // friction-heating exchange. `deepest`, if given, receives the smallest signed distance of
+  // number of contacts (a particle touching two tools counts twice). `friction` (unless empty)
+  // receives the friction part of the forces, for the friction power (the source of the
+  // friction-heating exchange). `deepest`, if given, receives the smallest signed distance of
   // a particle centre to a tool (m; negative inside; +infinity without tools), for the state
   // check that catches a body the contact failed to stop (MechanicsModule::checkState).
   long compute(const std::vector<std::unique_ptr<Tool>>& tools, const std::vector<Vec3>& x,
                const std::vector<Vec3>& v, const std::vector<Real>& mass, Real dt,
-               std::vector<Vec3>& fContact, Real* toolSum, std::vector<Real>& frictionPower,
+               std::vector<Vec3>& fContact, Real* toolSum, ToolFriction& friction,
                Real* deepest = nullptr) const;
 
   Real stiffness() const { return k_; }
@@ -54,9 +67,9 @@ class ToolContact {
   // up to ~10^9 spacings from the origin. In spacings, not radii: the gap may be zero.
   static constexpr Real kScreenSlack = 1e-6;
   // The force f of one tool on one particle at x with velocity v and mass m, and its friction
-  // power (W); false (f, power untouched) when the particle does not touch the tool.
+  // part; false (f, friction untouched) when the particle does not touch the tool.
   bool forceOn(const Tool& tool, const Vec3& x, const Vec3& v, Real m, Real dt, Vec3& f,
-               Real& power) const;
+               Vec3& friction) const;
 
   ContactParameters p_;
   Real k_ = 0.0, radius_ = 0.0, screen_ = 0.0;

@@ -24,9 +24,9 @@ namespace {
 using namespace tlsph::testing;
 
 // The law of body_contact.hpp for particle i (x, v, m, r, k) against j, written out from the
-// header: force on i and the whole pair's friction power.
+// header: force on i, its friction part and the whole pair's friction power at vi - vj.
 struct PairLaw {
-  Vec3 f = Vec3::Zero();
+  Vec3 f = Vec3::Zero(), friction = Vec3::Zero();
   Real power = 0.0;
   bool touches = false;
 };
@@ -45,7 +45,8 @@ PairLaw pairLaw(const Vec3& xi, const Vec3& vi, Real mi, Real ri, Real ki, const
   const Vec3 wt = w - w.dot(n) * n;
   const Real slip = wt.norm();
   const Real ft = slip > 0.0 ? std::min(mu * fn, m * slip / dt) : 0.0;
-  e.f = fn * n - (slip > 0.0 ? ft / slip : 0.0) * wt;
+  e.friction = -(slip > 0.0 ? ft / slip : 0.0) * wt;
+  e.f = fn * n + e.friction;
   e.power = ft * slip;
   return e;
 }
@@ -85,7 +86,8 @@ Cloud cloud(std::size_t n, const Vec3& lo, const Vec3& hi, Real r, Real k, unsig
 
 // Requirement: every particle of each body gets the sum of the pair law over the particles of
 // the other bodies within reach, whatever the cells; forces on the two sides of each pair of
-// bodies cancel to round-off; the friction power is shared half and half; the result does not
+// bodies cancel to round-off; the friction power is shared half and half, and taken again at
+// later velocities it is the same friction forces' power at those; the result does not
 // depend on the threads. Three bodies of different radii and stiffnesses, interleaved in a slab
 // around z = 0, one of them 10^7 contact distances long (the cells are then capped at 2^20 a
 // side, larger than R). Reference: the law from its definition, summed by brute force.
@@ -99,13 +101,18 @@ TEST(BodyContact, EveryPairWithinReachGetsTheLawAndItsOpposite) {
   c[2].v.push_back(Vec3::Zero());
   c[2].m.push_back(1e-6);
 
+  // The velocities after a kick, for the power at the forces' time.
+  std::vector<std::vector<Vec3>> kicked(c.size());
+  for (std::size_t a = 0; a < c.size(); ++a)
+    kicked[a] = cloud(c[a].x.size(), Vec3::Zero(), Vec3::Zero(), 0, 0, static_cast<unsigned>(10 + a)).v;
   std::vector<std::vector<Vec3>> fExp(c.size());
-  std::vector<std::vector<Real>> pExp(c.size());
-  Real powerTotal = 0.0, scale = 0.0;
+  std::vector<std::vector<Real>> pExp(c.size()), pKicked(c.size());
+  Real powerTotal = 0.0, scale = 0.0, kickedScale = 0.0;
   long pairs = 0;
   for (std::size_t a = 0; a < c.size(); ++a) {
     fExp[a].assign(c[a].x.size(), Vec3::Zero());
     pExp[a].assign(c[a].x.size(), 0.0);
+    pKicked[a].assign(c[a].x.size(), 0.0);
     for (std::size_t b = 0; b < c.size(); ++b)
       for (std::size_t i = 0; i < c[a].x.size() && a != b; ++i)
         for (std::size_t j = 0; j < c[b].x.size(); ++j) {
@@ -114,6 +121,9 @@ TEST(BodyContact, EveryPairWithinReachGetsTheLawAndItsOpposite) {
           fExp[a][i] += e.f;
           pExp[a][i] += 0.5 * e.power;
           powerTotal += 0.5 * e.power;
+          const Real p = -0.5 * e.friction.dot(kicked[a][i] - kicked[b][j]);
+          pKicked[a][i] += p;
+          kickedScale += std::abs(p);
           scale += e.f.norm();
           pairs += e.touches && a < b;
         }
@@ -127,12 +137,14 @@ TEST(BodyContact, EveryPairWithinReachGetsTheLawAndItsOpposite) {
     for (std::size_t a = 0; a < c.size(); ++a)
       contact.add({"b" + std::to_string(a), &c[a].x, &c[a].v, &c[a].m, c[a].r, c[a].k});
     EXPECT_EQ(contact.compute(dt), pairs) << threads << " threads";
+    EXPECT_NEAR(contact.computeFrictionPower(dt), powerTotal, 1e-12 * powerTotal);
     Vec3 total = Vec3::Zero();
     Real power = 0.0;
     for (std::size_t a = 0; a < c.size(); ++a) {
       std::vector<Vec3> f(c[a].x.size(), Vec3::Constant(1.0));  // added to
       std::vector<Real> p(c[a].x.size(), 7.0);                   // overwritten
-      contact.addTo(static_cast<int>(a), f, p);
+      contact.addTo(static_cast<int>(a), f);
+      contact.frictionPowerTo(static_cast<int>(a), p);
       for (std::size_t i = 0; i < f.size(); ++i) {
         EXPECT_LT((f[i] - Vec3::Constant(1.0) - fExp[a][i]).norm(), 1e-12 * scale / pairs)
             << "body " << a << ", particle " << i << ", " << threads << " threads";
@@ -151,11 +163,20 @@ TEST(BodyContact, EveryPairWithinReachGetsTheLawAndItsOpposite) {
                            c[1].m[j], c[1].r, c[1].k, zeta, mu, dt).f;
     EXPECT_LT((contact.pairForce(0, 1) - onFirst).norm(), 1e-12 * scale);
     EXPECT_LT(contact.closest().ratio, 1.0);
+    // The velocities kicked: the power of the same forces at the new velocities.
+    for (std::size_t a = 0; a < c.size(); ++a) std::swap(c[a].v, kicked[a]);
+    contact.computeFrictionPower(dt);
+    for (std::size_t a = 0; a < c.size(); ++a) {
+      std::vector<Real> p(c[a].x.size(), 7.0);
+      contact.frictionPowerTo(static_cast<int>(a), p);
+      for (std::size_t i = 0; i < p.size(); ++i)
+        EXPECT_NEAR(p[i], pKicked[a][i], 1e-12 * kickedScale) << "body " << a << ", particle " << i;
+    }
+    for (std::size_t a = 0; a < c.size(); ++a) std::swap(c[a].v, kicked[a]);
     // A second compute starts from zero: it does not add to the first.
     contact.compute(dt);
     std::vector<Vec3> again(c[1].x.size(), Vec3::Zero());
-    std::vector<Real> p(c[1].x.size(), 0.0);
-    contact.addTo(1, again, p);
+    contact.addTo(1, again);
     for (std::size_t i = 0; i < again.size(); ++i)
       EXPECT_LT((again[i] - fExp[1][i]).norm(), 1e-12 * scale / pairs);
   }

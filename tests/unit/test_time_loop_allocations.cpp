@@ -122,10 +122,15 @@ TEST(TimeLoopAllocations, TaylorImpactStepsAllocateNothing) {
 }
 
 // The symmetric Taylor impact, coarse (2 x 736 particles): the contact between the two rods
-// (the search's candidate lists and sorts reuse their buffers); 200 steps after 50.
+// (the search's candidate lists and sorts reuse their buffers), without and with friction
+// (its power's second walk of the pairs); 200 steps after 50.
 TEST(TimeLoopAllocations, ContactBetweenBodiesAllocatesNothing) {
   expectNoAllocationInTheLoop(kCases + "taylor_impact/symmetric_rods.yaml",
                               {"bodies[0].spacing=1.1e-3", "bodies[1].spacing=1.1e-3"}, 50, 200);
+  expectNoAllocationInTheLoop(kCases + "taylor_impact/symmetric_rods.yaml",
+                              {"bodies[0].spacing=1.1e-3", "bodies[1].spacing=1.1e-3",
+                               "modules.mechanics.body_friction=0.3"},
+                              50, 200);
 }
 
 // The coupled hot forging at its default resolution: mechanics with velocity boundary

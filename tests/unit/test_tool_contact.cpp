@@ -58,8 +58,8 @@ TEST(Tool, BatchedDistancesAreTheSignedDistances) {
 // penalty k delta n with damping on approach, Coulomb friction on the relative tangential
 // velocity capped by the force that stops it within dt (sticking: that force always).
 struct Expected {
-  Vec3 f = Vec3::Zero();
-  Real power = 0.0;
+  Vec3 f = Vec3::Zero(), friction = Vec3::Zero();
+  Real power = 0.0;  // of the friction at v
   bool touches = false;
 };
 Expected contactLaw(const Tool& tool, const Vec3& x, const Vec3& v, Real m, Real dt, Real k,
@@ -79,13 +79,15 @@ Expected contactLaw(const Tool& tool, const Vec3& x, const Vec3& v, Real m, Real
     const Real stopping = m * slip / dt;
     ft = tool.friction() < 0.0 ? stopping : std::min(tool.friction() * fn, stopping);
   }
-  e.f = fn * n - (slip > 0.0 ? ft / slip : 0.0) * wt;
+  e.friction = -(slip > 0.0 ? ft / slip : 0.0) * wt;
+  e.f = fn * n + e.friction;
   e.power = ft * slip;
   return e;
 }
 
 // Requirement: compute() gives every particle the sum over the tools of the contact law, its
-// friction power, each tool the sum of its forces, and counts the contacts, on any number of
+// friction part and power (at the velocity of the compute, f_t |v_t|; at another velocity
+// that of the same forces), each tool the sum of its forces, and counts the contacts, on any number of
 // threads; the blocks of its screening (256 particles) do not show: 1000 particles (a partial
 // last block), many of them near the tools, some just inside and just outside the contact
 // radius. Tolerance: round-off (the compiler may fuse the law's multiply-adds differently
@@ -117,15 +119,18 @@ TEST(ToolContact, EveryParticleGetsTheContactLawOfEveryTool) {
     x[100 + 7 * i] = onWall + (d - (onWall - Vec3(0, 0, -4.0e-3)).dot(wallNormal)) * wallNormal;
   }
 
-  std::vector<Vec3> fExpected(n, Vec3::Zero());
-  std::vector<Real> powerExpected(n, 0.0);
+  std::vector<Vec3> fExpected(n, Vec3::Zero()), frictionExpected(n, Vec3::Zero());
+  std::vector<Real> powerExpected(n, 0.0), powerLater(n, 0.0);
+  const Vec3 later(1.0, -2.0, 0.5);  // a velocity of every particle after a kick
   std::vector<Vec3> toolExpected(tools.size(), Vec3::Zero());
   long contactsExpected = 0;
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t t = 0; t < tools.size(); ++t) {
       const Expected e = contactLaw(*tools[t], x[i], v[i], mass[i], dt, k, radius, params.damping);
       fExpected[i] += e.f;
+      frictionExpected[i] += e.friction;
       powerExpected[i] += e.power;
+      powerLater[i] -= e.friction.dot(later - tools[t]->velocity());
       toolExpected[t] += e.f;
       contactsExpected += e.touches;
     }
@@ -136,13 +141,20 @@ TEST(ToolContact, EveryParticleGetsTheContactLawOfEveryTool) {
   for (int threads : {1, 2, 3}) {
     omp_set_num_threads(threads);
     std::vector<Vec3> f(n, Vec3::Constant(7.0));  // overwritten, not added to
-    std::vector<Real> power(n, 7.0), toolSum(3 * tools.size(), 7.0);
-    const long contacts = contact.compute(tools, x, v, mass, dt, f, toolSum.data(), power);
+    std::vector<Real> toolSum(3 * tools.size(), 7.0);
+    ToolFriction friction;
+    friction.force.assign(n, Vec3::Constant(7.0));
+    friction.toolPower.assign(n, 7.0);
+    const long contacts = contact.compute(tools, x, v, mass, dt, f, toolSum.data(), friction);
     EXPECT_EQ(contacts, contactsExpected) << threads << " threads";
     for (std::size_t i = 0; i < n; ++i) {
       EXPECT_LE((f[i] - fExpected[i]).norm(), 1e-13 * (1.0 + fExpected[i].norm()))
           << "particle " << i << ", " << threads << " threads";
-      EXPECT_NEAR(power[i], powerExpected[i], 1e-13 * (1.0 + powerExpected[i])) << i;
+      EXPECT_LE((friction.force[i] - frictionExpected[i]).norm(),
+                1e-13 * (1.0 + frictionExpected[i].norm())) << i;
+      EXPECT_NEAR(friction.power(i, v[i]), powerExpected[i], 1e-12 * (1.0 + powerExpected[i])) << i;
+      EXPECT_NEAR(friction.power(i, later), powerLater[i], 1e-12 * (1.0 + std::abs(powerLater[i])))
+          << i;
     }
     for (std::size_t t = 0; t < tools.size(); ++t)
       EXPECT_LE((Vec3(toolSum[3 * t], toolSum[3 * t + 1], toolSum[3 * t + 2]) - toolExpected[t])
@@ -193,8 +205,10 @@ TEST(ToolContact, ScreeningMissesNoContactWithinItsMargin) {
       std::vector<std::unique_ptr<Tool>> tools;
       tools.push_back(std::make_unique<BiasedPlane>(bias));
       std::vector<Vec3> f(x.size());
-      std::vector<Real> power(x.size()), toolSum(3);
-      const long contacts = contact.compute(tools, x, v, mass, dt, f, toolSum.data(), power);
+      std::vector<Real> toolSum(3);
+      ToolFriction friction;
+      friction.resize(x.size());
+      const long contacts = contact.compute(tools, x, v, mass, dt, f, toolSum.data(), friction);
       long expected = 0;
       for (std::size_t i = 0; i < x.size(); ++i) {
         const Expected e = contactLaw(*tools[0], x[i], v[i], mass[i], dt, k, radius, 0.0);
@@ -202,7 +216,8 @@ TEST(ToolContact, ScreeningMissesNoContactWithinItsMargin) {
         if (bias < 1e-6 * spacing) {
           EXPECT_LE((f[i] - e.f).norm(), 1e-13 * (1.0 + e.f.norm()))
               << "gap " << gap << ", bias " << bias << ", particle " << i;
-          EXPECT_NEAR(power[i], e.power, 1e-13 * (1.0 + e.power)) << gap << " " << bias << " " << i;
+          EXPECT_NEAR(friction.power(i, v[i]), e.power, 1e-12 * (1.0 + e.power))
+              << gap << " " << bias << " " << i;
         }
       }
       ASSERT_EQ(expected, 150) << "gap " << gap;
@@ -214,19 +229,16 @@ TEST(ToolContact, ScreeningMissesNoContactWithinItsMargin) {
   }
 }
 
-// Requirement: without tools every particle's contact force and friction power are zero.
+// Requirement: without tools every particle's contact force is zero.
 TEST(ToolContact, NoToolsNoForces) {
   const ToolContact contact(ContactParameters{}, 200e9, 1e-3);
   const std::vector<std::unique_ptr<Tool>> none;
   const std::vector<Vec3> x = pointsAround(300, 3), v(300, Vec3(1, 2, 3));
   const std::vector<Real> mass(300, 1e-6);
   std::vector<Vec3> f(300, Vec3::Constant(1.0));
-  std::vector<Real> power(300, 1.0);
-  EXPECT_EQ(contact.compute(none, x, v, mass, 1e-8, f, nullptr, power), 0);
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    EXPECT_EQ(f[i], Vec3::Zero()) << i;
-    EXPECT_EQ(power[i], 0.0) << i;
-  }
+  ToolFriction noFriction;
+  EXPECT_EQ(contact.compute(none, x, v, mass, 1e-8, f, nullptr, noFriction), 0);
+  for (std::size_t i = 0; i < x.size(); ++i) EXPECT_EQ(f[i], Vec3::Zero()) << i;
 }
 
 }  // namespace
