@@ -16,7 +16,8 @@
 
 namespace tlsph {
 
-inline constexpr int kCheckpointFormatVersion = 1;
+// 2 (session 25): the mechanics module's energy account has a twelfth term (friction).
+inline constexpr int kCheckpointFormatVersion = 2;
 
 // Writes the scene (and `modules`) to `path`, atomically. std::runtime_error naming the file and
 // the failed operation if the file cannot be written.

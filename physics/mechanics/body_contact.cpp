@@ -33,7 +33,7 @@ int BodyContact::add(Side side) {
   b.cand.reserve(n);
   b.force.assign(n, Vec3::Zero());
   b.power.assign(n, 0.0);
-  if (friction_ != 0.0) b.vHalf.assign(n, Vec3::Zero());
+  if (friction_ != 0.0) b.vHalf.assign(n, Vec3::Zero()), b.vTrial.assign(n, Vec3::Zero());
   b.mark.assign(n, 0);
   b.listed.reserve(n);
   sides_.push_back(std::move(side));
@@ -119,7 +119,7 @@ void BodyContact::contactPair(int a, int b, Real dt, bool power) {
       // Outside the region, or not finite (the state check names it after the step; a NaN
       // would make a meaningless cell key).
       if (!((x[i].array() >= lo.array()).all() && (x[i].array() <= hi.array()).all())) continue;
-      if (keepVelocity) buf.vHalf[i] = (*side(k).v)[i];
+      if (keepVelocity) buf.vHalf[i] = (*side(k).v)[i], buf.vTrial[i] = trial(k, i, dt);
       const Vec3 c = ((x[i] - origin_) / cell_).array().floor();
       cand.emplace_back(pack(static_cast<std::int64_t>(c.x()), static_cast<std::int64_t>(c.y()),
                              static_cast<std::int64_t>(c.z())),
@@ -197,7 +197,7 @@ void BodyContact::pass(int from, int to, Real dt, Vec3& sum, long& touching, Clo
         const Real reduced = m[i] * mo[j] / (m[i] + mo[j]);
         Vec3 friction;
         f += penaltyContactForce(k, damping_, reduced, reach - dist, d / dist, v[i] - vo[j],
-                                 friction_, dt, friction);
+                                 trial(from, i, dt) - trial(to, j, dt), friction_, dt, friction);
         touched = true;
       });
       if (!touched) continue;
@@ -236,7 +236,8 @@ void BodyContact::powerPass(int from, int to, Real dt) {
       const Real reduced = m[i] * mo[j] / (m[i] + mo[j]);
       Vec3 friction;  // the force pass's, from the same positions and velocities
       penaltyContactForce(k, damping_, reduced, reach - dist, d / dist,
-                          mine.vHalf[i] - yours.vHalf[j], friction_, dt, friction);
+                          mine.vHalf[i] - yours.vHalf[j], mine.vTrial[i] - yours.vTrial[j],
+                          friction_, dt, friction);
       power -= 0.5 * friction.dot(v[i] - vo[j]);
     });
     mine.power[i] += power;

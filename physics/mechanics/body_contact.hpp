@@ -5,6 +5,8 @@
 // closer than R = r_i + r_j, r = gap * spacing of its body (the contact radius of
 // tool_contact.hpp); they then feel the law of contact_law.hpp with
 //   pen = R - |x_i - x_j|,  n = (x_i - x_j) / |x_i - x_j|,  vrel = v_i - v_j,
+//   vtrial = (v_i + dt f_i / m_i) - (v_j + dt f_j / m_j)  (f: the internal forces, the
+//            friction's trial velocity),
 //   k = k_i k_j / (k_i + k_j)  (the two particles' springs k = penalty E spacing in series),
 //   m = m_i m_j / (m_i + m_j)  (the reduced mass, for the damping and the friction cap).
 // So a body pressed against its mirror image feels what it feels against a rigid plane at the
@@ -32,13 +34,15 @@ namespace tlsph {
 
 class BodyContact {
  public:
-  // One body's part: its name (for messages), positions, velocities and inertial masses (read
-  // at each compute), contact radius r (m) and particle spring k (N/m).
+  // One body's part: its name (for messages), positions, velocities, inertial masses and
+  // internal forces of the step (read at each compute), contact radius r (m) and particle
+  // spring k (N/m).
   struct Side {
     std::string name;
     const std::vector<Vec3>* x = nullptr;
     const std::vector<Vec3>* v = nullptr;
     const std::vector<Real>* mass = nullptr;
+    const std::vector<Vec3>* force = nullptr;
     Real radius = 0.0, stiffness = 0.0;
   };
   // The touching pair whose centres are closest relative to their contact distance R.
@@ -93,10 +97,15 @@ class BodyContact {
     std::vector<std::pair<Key, Index>> cand;  // candidates, sorted by cell
     std::vector<Vec3> force;                  // per particle (zero outside `listed`)
     std::vector<Real> power;
-    std::vector<Vec3> vHalf;                  // the velocities of compute() (with friction)
+    std::vector<Vec3> vHalf, vTrial;          // compute()'s velocities (with friction)
     std::vector<std::uint8_t> mark;           // 0 untouched, 1 touched in this pass, 2 listed
     std::vector<Index> listed;                // the particles with a force
   };
+  // Particle i of side k's trial velocity v + dt f / m (the same bits from either side).
+  Vec3 trial(int k, Index i, Real dt) const {
+    const Side& s = side(k);
+    return (*s.v)[i] + (dt / (*s.mass)[i]) * (*s.force)[i];
+  }
   std::size_t pairIndex(int a, int b) const {
     return static_cast<std::size_t>(a) * sides_.size() + static_cast<std::size_t>(b);
   }

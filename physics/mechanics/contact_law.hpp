@@ -4,16 +4,21 @@
 // from the other side) with the velocity vrel relative to the other side:
 //   f = f_n n - f_t vt / |vt|,   f_n = k pen (+ 2 zeta sqrt(k m) |vn| while approaching),
 //   f_t = min(mu f_n, m |vt| / dt)  (mu < 0: sticking, f_t = m |vt| / dt always),
-// where vn = vrel . n, vt = vrel - vn n and m is the mass the force acts on (a particle's
-// against a rigid tool, the reduced mass of two particles). The cap m |vt| / dt is the force
-// that stops the sliding within one step: Coulomb's law cannot reverse it. `friction`
+// where vn = vrel . n, m is the mass the force acts on (a particle's against a rigid tool, the
+// reduced mass of two particles), and vt the tangential part of the trial velocity vtrial: the
+// relative velocity the step would end with under the other forces alone, vrel + dt (f_i / m_i
+// - f_j / m_j) with the internal forces f. So m |vt| / dt is the friction force that makes the
+// contact stick, and Coulomb's law is exact: stick while that is within mu f_n, else slide
+// with mu f_n. (A trial from vrel alone, without the other forces, capped the friction at the
+// particles' momentum m |vrel| / dt: a die sliding at 0.05 m/s under a block held at its top
+// gave a friction coefficient of 0.02 for 0.3.) `friction`
 // receives the friction part of f, -f_t vt / |vt| (N; zero without sliding or friction).
-// Its power is not f_t |vt|: vrel is a half-step velocity, and where the cap binds the sliding
-// stops during the step, so f_t |vt| would be twice the work the force does. The callers take
-// the power with the velocities at the force's time, -friction . vrel(t)
-// (ToolFriction::power, BodyContact::computeFrictionPower).
+// Its power is not f_t |vt|: the callers take it with the velocities at the force's time,
+// -friction . vrel(t) (ToolFriction::power, BodyContact::computeFrictionPower), the rate of
+// the work the kick-drift-kick update does with it (energy_accounting.hpp).
 // Written once so that both contacts stay the same law; the operations are in a fixed order
-// so that swapping the two sides of a pair negates f exactly (body_contact.hpp relies on it).
+// so that swapping the two sides of a pair (vrel and vtrial each the difference of the two
+// particles' own values) negates f exactly (body_contact.hpp relies on it).
 #include <algorithm>
 #include <cmath>
 
@@ -22,13 +27,14 @@
 namespace tlsph {
 
 inline Vec3 penaltyContactForce(Real k, Real damping, Real m, Real pen, const Vec3& normal,
-                                const Vec3& vrel, Real mu, Real dt, Vec3& friction) {
+                                const Vec3& vrel, const Vec3& vtrial, Real mu, Real dt,
+                                Vec3& friction) {
   const Real vn = vrel.dot(normal);
   Real fn = k * pen;
   if (damping > 0.0 && vn < 0.0) fn -= 2.0 * damping * std::sqrt(k * m) * vn;
   Vec3 f = fn * normal;
   friction.setZero();
-  const Vec3 vt = vrel - vn * normal;
+  const Vec3 vt = vtrial - vtrial.dot(normal) * normal;
   const Real vtNorm = vt.norm();
   if (vtNorm > 0.0 && mu != 0.0) {
     const Real stop = m * vtNorm / dt;

@@ -6,10 +6,12 @@
 // the work absorbed by the hourglass, viscous and contact forces (the trapezoidal work
 // dt v^{n+1/2} . (f^n + f^{n+1})/2, the one that matches the kick-drift-kick update), the work
 // of the tools (contact force times tool velocity) and of the velocity constraints. E_friction,
-// a part of E_contact as the plastic dissipation is of E_int, is the work the friction forces
-// absorb, sum dt f_t^{n+1} . (v_tool - v^{n+1}) over the contacts (synchronous force and
-// velocity, the midpoint form of the trapezoidal work): the heat the friction-heating exchange
-// hands on, with partition 1.
+// a part of E_contact as the plastic dissipation is of E_int (not to be added to it), is the
+// work the friction forces absorb, sum dt f_t^{n+1} . (v_tool - v^{n+1}) over the contacts:
+// force and velocity at the same time, which is the trapezoidal work of E_contact regrouped by
+// force at constant dt. It differs from the friction's share of E_contact by O(dt) where dt
+// changes and by half a step's power at the ends of a run. It is the heat the friction-heating
+// exchange hands on (with partition 1).
 // The balance error is |E_kin + E_int + E_hg + E_visc + E_contact - E_kin0 - W_tools - W_bc|
 // divided by the largest energy put in so far, max(E_kin0 + W_tools + W_bc).
 // Kick-drift-kick changes the kinetic energy by exactly the trapezoidal work plus

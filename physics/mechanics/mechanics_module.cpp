@@ -353,6 +353,7 @@ void MechanicsModule::initialize(Scene& scene) {
   byproductsFresh_ = false;
   const Real dt0 = stableStep(scene);
   energy_ = EnergyAccount{};
+  for (auto& bp : bodies_) internalForces(*bp, nullptr);
   if (bodyContact_) {
     bodyContact_->compute(dt0);
     closestRatioMin_ = bodyContact_->closest().ratio;
@@ -381,15 +382,17 @@ void MechanicsModule::initialize(Scene& scene) {
   energy_.updateMaxInput();
 }
 
-void MechanicsModule::pairAndContactForces(BodyState& b, const Scene& scene, Real dt,
-                                           ThreadBusy* busy) {
+void MechanicsModule::internalForces(BodyState& b, ThreadBusy* busy) {
   const Body& body = *b.body;
   b.internal.compute(body,
                      ForceState{body.x(), *b.v, *b.F, b.B, b.mass, b.c, b.rho,
                                 b.hourglassModulus, b.uniformMass},
                      b.forces, busy);
-  b.contact.compute(scene.tools, body.x(), *b.v, b.mass, dt, b.contactForce, b.toolSum.data(),
-                    b.toolFriction, &b.deepestInTool);
+}
+
+void MechanicsModule::contactForces(BodyState& b, const Scene& scene, Real dt) {
+  b.contact.compute(scene.tools, b.body->x(), *b.v, b.mass, b.forces.total, dt, b.contactForce,
+                    b.toolSum.data(), b.toolFriction, &b.deepestInTool);
   if (bodyContact_) bodyContact_->addTo(b.contactSide, b.contactForce);
 }
 
@@ -417,7 +420,7 @@ Real totalForce(std::vector<Vec3>& total, const ParticleForces& forces,
 }  // namespace
 
 void MechanicsModule::computeForces(BodyState& b, const Scene& scene, Real dt) {
-  pairAndContactForces(b, scene, dt, nullptr);
+  contactForces(b, scene, dt);
   Real norm = 0.0;
 #pragma omp parallel for schedule(static) reduction(+ : norm)
   for (std::size_t i = 0; i < b.total.size(); ++i)
@@ -686,16 +689,21 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
   std::vector<Vec3>& toolNow = toolSumNow_;
   for (auto& s : toolNow) s.setZero();
   Real ke = 0.0, friction = 0.0;
-  if (bodyContact_) {  // every body's, from v^{n+1/2}, before the loop kicks the first body
+  {
+    // Every body's internal forces, then the contact between bodies (from v^{n+1/2}, and the
+    // internal forces for the friction's trial velocity), before the loop kicks the first body.
     const SectionTimer::Scope timedForces(phases_, forceSlot_);
-    bodyContact_->compute(dt);
-    closestRatioMin_ = std::min(closestRatioMin_, bodyContact_->closest().ratio);
+    for (auto& bp : bodies_) internalForces(*bp, &forceBusy_);
+    if (bodyContact_) {
+      bodyContact_->compute(dt);
+      closestRatioMin_ = std::min(closestRatioMin_, bodyContact_->closest().ratio);
+    }
   }
   for (auto& bp : bodies_) {
     BodyState& b = *bp;
     {
       const SectionTimer::Scope timedForces(phases_, forceSlot_);
-      pairAndContactForces(b, scene, dt, &forceBusy_);
+      contactForces(b, scene, dt);
     }
     std::vector<Vec3>& v = *b.v;
     const std::size_t n = v.size();
@@ -872,7 +880,8 @@ void MechanicsModule::startBodyContact(const Input& in) {
   bodyContact_ = std::make_unique<BodyContact>(contact_.damping, bodyFriction_);
   for (auto& b : bodies_) {
     b->contactSide = bodyContact_->add({b->body->name(), &b->body->x(), b->v, &b->mass,
-                                        b->contact.radius(), b->contact.stiffness()});
+                                        &b->forces.total, b->contact.radius(),
+                                        b->contact.stiffness()});
     b->body->fields.setOutput(field::kBodyFrictionPower, bodyFriction_ != 0.0);
   }
   // Bodies that overlap at the start would be thrown apart by the first step's contact.

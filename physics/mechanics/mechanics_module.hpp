@@ -101,9 +101,13 @@ class MechanicsModule : public Module {
     const BodyState* body = nullptr;
   };
   ToolLimit toolStepLimit(const Scene& scene) const;
-  // The internal and contact forces of a body; computeForces adds its total and force norm.
-  // `busy` gets the threads' time in the pair loop (the time loop's calls, not set-up's).
-  void pairAndContactForces(BodyState& b, const Scene& scene, Real dt, ThreadBusy* busy);
+  // The internal forces of a body (stress, hourglass, viscosity); `busy` gets the threads'
+  // time in the pair loop (the time loop's calls, not set-up's).
+  void internalForces(BodyState& b, ThreadBusy* busy);
+  // Its contact forces, after every body's internal forces (the friction's trial velocity
+  // reads them) and the contact between bodies' compute; computeForces adds the total and the
+  // force norm.
+  void contactForces(BodyState& b, const Scene& scene, Real dt);
   void computeForces(BodyState& b, const Scene& scene, Real dt);
   // The friction power between the bodies at the current velocities, into each body's
   // body_friction_power, for the forces of the last body-contact compute; returns its total (W).

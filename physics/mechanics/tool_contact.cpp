@@ -14,19 +14,21 @@ namespace {
 constexpr Index kScreenBlock = 256;
 }  // namespace
 
-bool ToolContact::forceOn(const Tool& tool, const Vec3& x, const Vec3& v, Real m, Real dt,
-                          Vec3& f, Vec3& friction) const {
+bool ToolContact::forceOn(const Tool& tool, const Vec3& x, const Vec3& v, Real m,
+                          const Vec3& fOther, Real dt, Vec3& f, Vec3& friction) const {
   Vec3 normal;
   const Real pen = radius_ - tool.signedDistance(x, normal);
   if (!(pen > 0.0)) return false;
-  f = penaltyContactForce(k_, p_.damping, m, pen, normal, v - tool.velocity(), tool.friction(),
-                          dt, friction);
+  const Vec3 vrel = v - tool.velocity();
+  f = penaltyContactForce(k_, p_.damping, m, pen, normal, vrel, vrel + (dt / m) * fOther,
+                          tool.friction(), dt, friction);
   return true;
 }
 
 long ToolContact::compute(const std::vector<std::unique_ptr<Tool>>& tools,
                           const std::vector<Vec3>& x, const std::vector<Vec3>& v,
-                          const std::vector<Real>& mass, Real dt, std::vector<Vec3>& fContact,
+                          const std::vector<Real>& mass, const std::vector<Vec3>& fOther,
+                          Real dt, std::vector<Vec3>& fContact,
                           Real* toolSum, ToolFriction& friction, Real* deepest) const {
   const Index n = static_cast<Index>(x.size());
   const int nt = static_cast<int>(tools.size());
@@ -58,7 +60,8 @@ long ToolContact::compute(const std::vector<std::unique_ptr<Tool>>& tools,
         for (Index i = i0; i < i1; ++i) {
           lowest = std::min(lowest, d[i - i0]);
           Vec3 fc, ft;
-          if (!(d[i - i0] < screen_) || !forceOn(tool, x[i], v[i], mass[i], dt, fc, ft))
+          if (!(d[i - i0] < screen_) ||
+              !forceOn(tool, x[i], v[i], mass[i], fOther[i], dt, fc, ft))
             continue;
           ++touching;
           fContact[i] += fc;

@@ -8,9 +8,11 @@
 // / spacing; with dt = cfl h / c_d this is omega dt ~ cfl (h/dr) sqrt(penalty) << 2 for
 // penalty ~ 1, so the penalty is stable at the explicit step. Under a contact pressure p the
 // penetration is p/(penalty E) spacing, below 1 % of the spacing for metals up to ~2 GPa.
-// Tangential: Coulomb friction on the tangential velocity relative to the tool, capped by the
-// force that stops the sliding within one step; sticking (friction -1) applies that force
-// always, holding the tangential velocity at the tool's.
+// Tangential: Coulomb friction against the tangential velocity relative to the tool that the
+// step would end with under the particle's other forces (contact_law.hpp), capped by the force
+// that stops that sliding within the step: the particle sticks while that force is within
+// mu f_n; sticking (friction -1) applies it always, holding the tangential velocity at the
+// tool's.
 #include <limits>
 #include <memory>
 #include <vector>
@@ -52,8 +54,11 @@ class ToolContact {
   // friction-heating exchange). `deepest`, if given, receives the smallest signed distance of
   // a particle centre to a tool (m; negative inside; +infinity without tools), for the state
   // check that catches a body the contact failed to stop (MechanicsModule::checkState).
+  // fOther: each particle's other forces of this step (its internal forces, N), for the
+  // friction's trial velocity.
   long compute(const std::vector<std::unique_ptr<Tool>>& tools, const std::vector<Vec3>& x,
-               const std::vector<Vec3>& v, const std::vector<Real>& mass, Real dt,
+               const std::vector<Vec3>& v, const std::vector<Real>& mass,
+               const std::vector<Vec3>& fOther, Real dt,
                std::vector<Vec3>& fContact, Real* toolSum, ToolFriction& friction,
                Real* deepest = nullptr) const;
 
@@ -66,10 +71,11 @@ class ToolContact {
   // the contact radius plus this many spacings gets the exact test, enough for coordinates
   // up to ~10^9 spacings from the origin. In spacings, not radii: the gap may be zero.
   static constexpr Real kScreenSlack = 1e-6;
-  // The force f of one tool on one particle at x with velocity v and mass m, and its friction
-  // part; false (f, friction untouched) when the particle does not touch the tool.
-  bool forceOn(const Tool& tool, const Vec3& x, const Vec3& v, Real m, Real dt, Vec3& f,
-               Vec3& friction) const;
+  // The force f of one tool on one particle at x with velocity v, mass m and other forces
+  // fOther, and its friction part; false (f, friction untouched) when the particle does not
+  // touch the tool.
+  bool forceOn(const Tool& tool, const Vec3& x, const Vec3& v, Real m, const Vec3& fOther,
+               Real dt, Vec3& f, Vec3& friction) const;
 
   ContactParameters p_;
   Real k_ = 0.0, radius_ = 0.0, screen_ = 0.0;

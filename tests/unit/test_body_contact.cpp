@@ -23,15 +23,17 @@ namespace {
 
 using namespace tlsph::testing;
 
-// The law of body_contact.hpp for particle i (x, v, m, r, k) against j, written out from the
-// header: force on i, its friction part and the whole pair's friction power at vi - vj.
+// The law of body_contact.hpp for particle i (x, v, m, internal force g, r, k) against j,
+// written out from the header: force on i, its friction part and the whole pair's friction
+// power at vi - vj.
 struct PairLaw {
   Vec3 f = Vec3::Zero(), friction = Vec3::Zero();
   Real power = 0.0;
   bool touches = false;
 };
-PairLaw pairLaw(const Vec3& xi, const Vec3& vi, Real mi, Real ri, Real ki, const Vec3& xj,
-                const Vec3& vj, Real mj, Real rj, Real kj, Real zeta, Real mu, Real dt) {
+PairLaw pairLaw(const Vec3& xi, const Vec3& vi, Real mi, const Vec3& gi, Real ri, Real ki,
+                const Vec3& xj, const Vec3& vj, Real mj, const Vec3& gj, Real rj, Real kj,
+                Real zeta, Real mu, Real dt) {
   PairLaw e;
   const Real reach = ri + rj, dist = (xi - xj).norm();
   if (!(dist < reach)) return e;
@@ -42,12 +44,13 @@ PairLaw pairLaw(const Vec3& xi, const Vec3& vi, Real mi, Real ri, Real ki, const
   const Real approach = -w.dot(n);
   const Real fn =
       k * (reach - dist) + (approach > 0.0 ? 2.0 * zeta * std::sqrt(k * m) * approach : 0.0);
-  const Vec3 wt = w - w.dot(n) * n;
+  const Vec3 trial = w + dt * (gi / mi - gj / mj);  // the velocity the step ends with, unfrictioned
+  const Vec3 wt = trial - trial.dot(n) * n;
   const Real slip = wt.norm();
   const Real ft = slip > 0.0 ? std::min(mu * fn, m * slip / dt) : 0.0;
   e.friction = -(slip > 0.0 ? ft / slip : 0.0) * wt;
   e.f = fn * n + e.friction;
-  e.power = ft * slip;
+  e.power = -e.friction.dot(w);  // at the velocities of the compute
   return e;
 }
 
@@ -67,18 +70,20 @@ void expectError(F&& f, const char* what, std::initializer_list<const char*> par
 }
 
 struct Cloud {
-  std::vector<Vec3> x, v;
+  std::vector<Vec3> x, v, g;  // g: internal forces
   std::vector<Real> m;
   Real r, k;
 };
-// n points in [lo, hi] with random velocities and masses.
+// n points in [lo, hi] with random velocities, internal forces (that change a velocity by up
+// to about 30 m/s in a step of 1e-8 s) and masses.
 Cloud cloud(std::size_t n, const Vec3& lo, const Vec3& hi, Real r, Real k, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<Real> u(0.0, 1.0), s(-30.0, 30.0);
-  Cloud c{{}, {}, {}, r, k};
+  Cloud c{{}, {}, {}, {}, r, k};
   for (std::size_t i = 0; i < n; ++i) {
     c.x.push_back(lo + (hi - lo).cwiseProduct(Vec3(u(rng), u(rng), u(rng))));
     c.v.push_back(Vec3(s(rng), s(rng), s(rng)));
+    c.g.push_back(1e-6 / 1e-8 * Vec3(s(rng), s(rng), s(rng)));
     c.m.push_back(1e-6 * (1.0 + u(rng)));
   }
   return c;
@@ -116,8 +121,9 @@ TEST(BodyContact, EveryPairWithinReachGetsTheLawAndItsOpposite) {
     for (std::size_t b = 0; b < c.size(); ++b)
       for (std::size_t i = 0; i < c[a].x.size() && a != b; ++i)
         for (std::size_t j = 0; j < c[b].x.size(); ++j) {
-          const PairLaw e = pairLaw(c[a].x[i], c[a].v[i], c[a].m[i], c[a].r, c[a].k, c[b].x[j],
-                                    c[b].v[j], c[b].m[j], c[b].r, c[b].k, zeta, mu, dt);
+          const PairLaw e =
+              pairLaw(c[a].x[i], c[a].v[i], c[a].m[i], c[a].g[i], c[a].r, c[a].k, c[b].x[j],
+                      c[b].v[j], c[b].m[j], c[b].g[j], c[b].r, c[b].k, zeta, mu, dt);
           fExp[a][i] += e.f;
           pExp[a][i] += 0.5 * e.power;
           powerTotal += 0.5 * e.power;
@@ -135,7 +141,7 @@ TEST(BodyContact, EveryPairWithinReachGetsTheLawAndItsOpposite) {
     omp_set_num_threads(threads);
     BodyContact contact(zeta, mu);
     for (std::size_t a = 0; a < c.size(); ++a)
-      contact.add({"b" + std::to_string(a), &c[a].x, &c[a].v, &c[a].m, c[a].r, c[a].k});
+      contact.add({"b" + std::to_string(a), &c[a].x, &c[a].v, &c[a].m, &c[a].g, c[a].r, c[a].k});
     EXPECT_EQ(contact.compute(dt), pairs) << threads << " threads";
     EXPECT_NEAR(contact.computeFrictionPower(dt), powerTotal, 1e-12 * powerTotal);
     Vec3 total = Vec3::Zero();
@@ -159,8 +165,9 @@ TEST(BodyContact, EveryPairWithinReachGetsTheLawAndItsOpposite) {
     Vec3 onFirst = Vec3::Zero();
     for (std::size_t i = 0; i < c[0].x.size(); ++i)
       for (std::size_t j = 0; j < c[1].x.size(); ++j)
-        onFirst += pairLaw(c[0].x[i], c[0].v[i], c[0].m[i], c[0].r, c[0].k, c[1].x[j], c[1].v[j],
-                           c[1].m[j], c[1].r, c[1].k, zeta, mu, dt).f;
+        onFirst += pairLaw(c[0].x[i], c[0].v[i], c[0].m[i], c[0].g[i], c[0].r, c[0].k, c[1].x[j],
+                           c[1].v[j], c[1].m[j], c[1].g[j], c[1].r, c[1].k, zeta, mu, dt)
+                       .f;
     EXPECT_LT((contact.pairForce(0, 1) - onFirst).norm(), 1e-12 * scale);
     EXPECT_LT(contact.closest().ratio, 1.0);
     // The velocities kicked: the power of the same forces at the new velocities.
@@ -181,6 +188,29 @@ TEST(BodyContact, EveryPairWithinReachGetsTheLawAndItsOpposite) {
       EXPECT_LT((again[i] - fExp[1][i]).norm(), 1e-12 * scale / pairs);
   }
   omp_set_num_threads(before);
+
+  // Two bodies only: the friction power reuses compute()'s candidates instead of collecting
+  // them again (computeFrictionPower); at kicked velocities, against the brute-force sum.
+  BodyContact two(zeta, mu);
+  for (std::size_t a = 0; a < 2; ++a)
+    two.add({"b" + std::to_string(a), &c[a].x, &c[a].v, &c[a].m, &c[a].g, c[a].r, c[a].k});
+  two.compute(dt);
+  for (std::size_t a = 0; a < 2; ++a) std::swap(c[a].v, kicked[a]);
+  Real expected = 0.0, total = 0.0;
+  for (std::size_t i = 0; i < c[0].x.size(); ++i)
+    for (std::size_t j = 0; j < c[1].x.size(); ++j)
+      expected -= pairLaw(c[0].x[i], kicked[0][i], c[0].m[i], c[0].g[i], c[0].r, c[0].k,
+                          c[1].x[j], kicked[1][j], c[1].m[j], c[1].g[j], c[1].r, c[1].k, zeta, mu,
+                          dt).friction.dot(c[0].v[i] - c[1].v[j]);  // kicked[] holds the old v
+  EXPECT_NEAR(two.computeFrictionPower(dt), expected, 1e-12 * kickedScale);
+  for (std::size_t a = 0; a < 2; ++a) {
+    std::vector<Real> p(c[a].x.size(), 7.0);
+    two.frictionPowerTo(static_cast<int>(a), p);
+    for (Real pi : p) total += pi;
+  }
+  EXPECT_NEAR(total, expected, 1e-12 * kickedScale);
+  EXPECT_NE(expected, 0.0);
+  for (std::size_t a = 0; a < 2; ++a) std::swap(c[a].v, kicked[a]);
 }
 
 // Two blocks of different materials and sizes, off-centre and oblique, collide under friction

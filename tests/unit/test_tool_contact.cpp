@@ -62,8 +62,10 @@ struct Expected {
   Real power = 0.0;  // of the friction at v
   bool touches = false;
 };
-Expected contactLaw(const Tool& tool, const Vec3& x, const Vec3& v, Real m, Real dt, Real k,
-                    Real radius, Real zeta) {
+// g: the particle's internal force (the friction acts against the velocity the step would end
+// with under it).
+Expected contactLaw(const Tool& tool, const Vec3& x, const Vec3& v, Real m, const Vec3& g, Real dt,
+                    Real k, Real radius, Real zeta) {
   Expected e;
   Vec3 n;
   const Real delta = radius - tool.signedDistance(x, n);
@@ -72,7 +74,8 @@ Expected contactLaw(const Tool& tool, const Vec3& x, const Vec3& v, Real m, Real
   const Vec3 w = v - tool.velocity();
   const Real approach = -w.dot(n);  // > 0 towards the tool
   const Real fn = k * delta + (approach > 0.0 ? 2.0 * zeta * std::sqrt(k * m) * approach : 0.0);
-  const Vec3 wt = w - w.dot(n) * n;
+  const Vec3 trial = w + dt * g / m;
+  const Vec3 wt = trial - trial.dot(n) * n;
   const Real slip = wt.norm();
   Real ft = 0.0;
   if (slip > 0.0 && tool.friction() != 0.0) {
@@ -81,13 +84,14 @@ Expected contactLaw(const Tool& tool, const Vec3& x, const Vec3& v, Real m, Real
   }
   e.friction = -(slip > 0.0 ? ft / slip : 0.0) * wt;
   e.f = fn * n + e.friction;
-  e.power = ft * slip;
+  e.power = -e.friction.dot(w);
   return e;
 }
 
 // Requirement: compute() gives every particle the sum over the tools of the contact law, its
-// friction part and power (at the velocity of the compute, f_t |v_t|; at another velocity
-// that of the same forces), each tool the sum of its forces, and counts the contacts, on any number of
+// friction part (against the trial velocity, with random internal forces) and its power at the
+// velocity of the compute and at another, each tool the sum of its forces, and counts the
+// contacts, on any number of
 // threads; the blocks of its screening (256 particles) do not show: 1000 particles (a partial
 // last block), many of them near the tools, some just inside and just outside the contact
 // radius. Tolerance: round-off (the compiler may fuse the law's multiply-adds differently
@@ -111,6 +115,8 @@ TEST(ToolContact, EveryParticleGetsTheContactLawOfEveryTool) {
   for (Vec3& vi : v) vi = Vec3(u(rng), u(rng), u(rng));
   std::vector<Real> mass(n);
   for (std::size_t i = 0; i < n; ++i) mass[i] = 1e-6 * (1.0 + 0.001 * i);
+  std::vector<Vec3> g(n);  // internal forces, changing a velocity by up to 20 m/s in a step
+  for (Vec3& gi : g) gi = 1e-6 / dt * Vec3(u(rng), u(rng), u(rng));
   // Particles just inside and just outside the contact radius of the wall.
   const Vec3 wallNormal = Vec3(0.2, 0, 1).normalized();
   for (std::size_t i = 0; i < 40; ++i) {
@@ -126,7 +132,8 @@ TEST(ToolContact, EveryParticleGetsTheContactLawOfEveryTool) {
   long contactsExpected = 0;
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t t = 0; t < tools.size(); ++t) {
-      const Expected e = contactLaw(*tools[t], x[i], v[i], mass[i], dt, k, radius, params.damping);
+      const Expected e =
+          contactLaw(*tools[t], x[i], v[i], mass[i], g[i], dt, k, radius, params.damping);
       fExpected[i] += e.f;
       frictionExpected[i] += e.friction;
       powerExpected[i] += e.power;
@@ -145,14 +152,15 @@ TEST(ToolContact, EveryParticleGetsTheContactLawOfEveryTool) {
     ToolFriction friction;
     friction.force.assign(n, Vec3::Constant(7.0));
     friction.toolPower.assign(n, 7.0);
-    const long contacts = contact.compute(tools, x, v, mass, dt, f, toolSum.data(), friction);
+    const long contacts = contact.compute(tools, x, v, mass, g, dt, f, toolSum.data(), friction);
     EXPECT_EQ(contacts, contactsExpected) << threads << " threads";
     for (std::size_t i = 0; i < n; ++i) {
       EXPECT_LE((f[i] - fExpected[i]).norm(), 1e-13 * (1.0 + fExpected[i].norm()))
           << "particle " << i << ", " << threads << " threads";
       EXPECT_LE((friction.force[i] - frictionExpected[i]).norm(),
                 1e-13 * (1.0 + frictionExpected[i].norm())) << i;
-      EXPECT_NEAR(friction.power(i, v[i]), powerExpected[i], 1e-12 * (1.0 + powerExpected[i])) << i;
+      EXPECT_NEAR(friction.power(i, v[i]), powerExpected[i],
+                  1e-12 * (1.0 + std::abs(powerExpected[i]))) << i;
       EXPECT_NEAR(friction.power(i, later), powerLater[i], 1e-12 * (1.0 + std::abs(powerLater[i])))
           << i;
     }
@@ -201,6 +209,7 @@ TEST(ToolContact, ScreeningMissesNoContactWithinItsMargin) {
       x.emplace_back(1e-5 * i, 0.0, radius + (i % 2 ? 1e-9 : -1e-9) * spacing);
     const std::vector<Vec3> v(x.size(), Vec3(1.0, 0.0, -2.0));
     const std::vector<Real> mass(x.size(), 1e-6);
+    const std::vector<Vec3> g(x.size(), Vec3(-50.0, 20.0, 0.0));
     for (Real bias : {0.0, 1e-7 * spacing, 1e-5 * spacing}) {
       std::vector<std::unique_ptr<Tool>> tools;
       tools.push_back(std::make_unique<BiasedPlane>(bias));
@@ -208,15 +217,15 @@ TEST(ToolContact, ScreeningMissesNoContactWithinItsMargin) {
       std::vector<Real> toolSum(3);
       ToolFriction friction;
       friction.resize(x.size());
-      const long contacts = contact.compute(tools, x, v, mass, dt, f, toolSum.data(), friction);
+      const long contacts = contact.compute(tools, x, v, mass, g, dt, f, toolSum.data(), friction);
       long expected = 0;
       for (std::size_t i = 0; i < x.size(); ++i) {
-        const Expected e = contactLaw(*tools[0], x[i], v[i], mass[i], dt, k, radius, 0.0);
+        const Expected e = contactLaw(*tools[0], x[i], v[i], mass[i], g[i], dt, k, radius, 0.0);
         expected += e.touches;
         if (bias < 1e-6 * spacing) {
           EXPECT_LE((f[i] - e.f).norm(), 1e-13 * (1.0 + e.f.norm()))
               << "gap " << gap << ", bias " << bias << ", particle " << i;
-          EXPECT_NEAR(friction.power(i, v[i]), e.power, 1e-12 * (1.0 + e.power))
+          EXPECT_NEAR(friction.power(i, v[i]), e.power, 1e-12 * (1.0 + std::abs(e.power)))
               << gap << " " << bias << " " << i;
         }
       }
@@ -237,7 +246,8 @@ TEST(ToolContact, NoToolsNoForces) {
   const std::vector<Real> mass(300, 1e-6);
   std::vector<Vec3> f(300, Vec3::Constant(1.0));
   ToolFriction noFriction;
-  EXPECT_EQ(contact.compute(none, x, v, mass, 1e-8, f, nullptr, noFriction), 0);
+  const std::vector<Vec3> internal(300, Vec3(4, 5, 6));
+  EXPECT_EQ(contact.compute(none, x, v, mass, internal, 1e-8, f, nullptr, noFriction), 0);
   for (std::size_t i = 0; i < x.size(); ++i) EXPECT_EQ(f[i], Vec3::Zero()) << i;
 }
 

@@ -4,9 +4,9 @@
 // stored in the block is bounded: below 1 % of that work here), so the heat that enters the
 // block must be `partition` times that work. The reference is the die's tangential work,
 // measured independently of the exchange from the reaction force on the die.
-// Then the conservation of energy between the mechanics and the heat, exactly: on a die and
-// between two bodies, a block slides to rest, and the heat is the contact forces' work less
-// the energy the penalty springs hold (HeatIsTheWorkFrictionAbsorbs*).
+// Then the conservation of energy between the mechanics and the heat: on a die and between two
+// bodies, a block slides to rest, and the heat is the contact forces' work less the energy the
+// penalty springs hold (HeatIsTheWorkFrictionAbsorbs*).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -97,8 +97,9 @@ TEST(CouplingFriction, HeatEqualsPartitionTimesFrictionWork) {
 namespace {
 
 // The heat against the work friction absorbs, relative: the midpoint form of the work (the
-// heat) and the trapezoidal one (the account) differ by the changes of dt from step to step,
-// and the springs' work is not exactly their energy in a step where a contact starts or ends.
+// heat) and the trapezoidal one (the account) differ by the changes of dt from step to step
+// and by half a step's power at the ends of the run (none here: the block ends at rest), and
+// the springs' work is not exactly their energy in a step where a contact starts or ends.
 // Measured 1.1e-5 on the die and 3.9e-6 between the bodies; the power at the half-step
 // velocity (before session 25) was 9.1e-3 and 5.8e-3 off.
 constexpr Real kTolerance = 1e-4;
@@ -138,8 +139,8 @@ Real heatContent(const Scene& scene) {
   return heat;
 }
 
-// Runs the case; checks that the heat is the contact work less the springs' energy, and that
-// the energy account's friction term is the exchange's heat. Returns the heat.
+// Runs the case; checks that the heat is the contact work less the springs' energy. Returns the
+// heat.
 Real checkFrictionHeatIsFrictionWork(const std::string& c, const std::string& name,
                                      const std::function<Real(const Scene&)>& springEnergy) {
   Simulation sim(Input::loadString(c, name + ".yaml"));
@@ -156,6 +157,8 @@ Real checkFrictionHeatIsFrictionWork(const std::string& c, const std::string& na
               e["balance_error"].get<Real>());
   EXPECT_GT(heat, 0.5 * kinetic0) << "the sliding's energy goes into friction";
   EXPECT_NEAR(heat, contact - springs, kTolerance * heat);
+  // Bookkeeping (the same powers summed twice), not verification: the account's friction term
+  // and the exchange's total are the heat the bodies hold.
   EXPECT_NEAR(e["friction_dissipation_J"].get<Real>(), heat, 1e-9 * heat);
   EXPECT_NEAR(summary["coupling"]["friction_heat_J"].get<Real>(), heat, 1e-9 * heat);
   return heat;

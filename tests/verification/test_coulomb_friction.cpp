@@ -1,0 +1,146 @@
+// Coulomb's law of friction at the penalty contacts (contact_law.hpp), against the law itself:
+// a contact that slides carries mu times its normal force, and one whose tangential force stays
+// below that does not slide. A steel block (elastic, 4 x 4 x 2 mm at 0.5 mm spacing) is held at
+// its top layer while what is under it, a rigid die or a second block, moves sideways and
+// presses up at 0.02 m/s. The friction's trial velocity includes the particles' internal
+// forces; without them (before session 25) the friction was capped at the particles' momentum
+// m |v| / dt: measured ratios of 0.02 for 0.3 at 0.05 m/s on the die, 0.01 for 0.3 between
+// the bodies, and a block that should stick slid.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "framework/simulation.hpp"
+#include "history_column.hpp"
+#include "run_quietly.hpp"
+#include "scratch_path.hpp"
+
+using namespace tlsph;
+
+namespace {
+
+const std::string kHeldBlock =
+    "materials:\n"
+    "  - name: steel\n"
+    "    density: 7850\n"
+    "    elastic: {youngs_modulus: 200.0e+9, poisson_ratio: 0.3}\n"
+    "bodies:\n"
+    "  - name: block\n"
+    "    material: steel\n"
+    "    geometry: {type: box, min: [0, 0, 0], max: [4.0e-3, 4.0e-3, 2.0e-3]}\n"
+    "    spacing: 0.5e-3\n"
+    "    sets:\n"
+    "      - {name: top, region: {type: box, min: [-1, -1, 1.75e-3], max: [1, 1, 1]}}\n"
+    "      - {name: bottom, region: {type: box, min: [-1, -1, -1], max: [1, 1, 0.25e-3]}}\n";
+const std::string kRun =
+    "time: {end: 1.0e-4}\n"
+    "output: {frames: false, checkpoint: false, history_every_steps: 20}\n";
+
+// A plane die under the held block, moving at (vx, 0, 0.02) m/s with friction mu.
+std::string dieCase(double vx, double mu) {
+  return kHeldBlock +
+         "tools:\n"
+         "  - {type: plane, name: die, point: [0, 0, 0], normal: [0, 0, 1],\n"
+         "     velocity: [" + std::to_string(vx) + ", 0, 0.02], friction: " +
+         std::to_string(mu) + "}\n"
+         "modules:\n"
+         "  mechanics:\n"
+         "    boundary_conditions: [{body: block, set: top, fixed: true}]\n" +
+         kRun;
+}
+
+// A run and its history's ratio of the force columns x / z from the second quarter of the
+// run on (by then the normal force has grown to 1 kN or more).
+struct FrictionRun {
+  std::unique_ptr<Simulation> sim;
+  std::vector<double> ratio;
+};
+FrictionRun forceRatios(const std::string& c, const std::string& name, const std::string& column) {
+  FrictionRun run{std::make_unique<Simulation>(Input::loadString(c, name + ".yaml")), {}};
+  tlsph::testing::runQuietly(*run.sim, name);
+  const auto out = tlsph::testing::scratchPath("test_" + name);
+  const auto fx = tlsph::testing::historyColumn(out, column + "_force_x [N]");
+  const auto fz = tlsph::testing::historyColumn(out, column + "_force_z [N]");
+  for (std::size_t r = fx.size() / 4; r < fx.size(); ++r) run.ratio.push_back(fx[r] / fz[r]);
+  return run;
+}
+
+// The smallest and largest |ratio|.
+std::pair<double, double> range(const std::vector<double>& ratio) {
+  double lo = 1e9, hi = -1e9;
+  for (double r : ratio) lo = std::min(lo, std::abs(r)), hi = std::max(hi, std::abs(r));
+  return {lo, hi};
+}
+
+}  // namespace
+
+// Requirement: a die sliding under the block drags it with mu times the normal force, however
+// slowly it slides: 1 m/s and 0.05 m/s (the particles' momentum m v / dt at 0.05 m/s is 1/20
+// of mu f_n by the end). Coulomb's law bounds the ratio by mu; sliding all over the face it
+// reaches it. Tolerance 1 %: the face's trailing edge, where the particles stick for a while
+// (measured 0.3 % below mu at 0.05 m/s, 1e-5 at 1 m/s).
+TEST(CoulombFriction, SlidingDieDragsWithMuTimesTheNormalForce) {
+  const double mu = 0.3;
+  for (double vx : {1.0, 0.05}) {
+    const FrictionRun run = forceRatios(dieCase(vx, mu), "coulomb_die", "die");
+    ASSERT_GT(run.ratio.size(), 10u);
+    const auto [lo, hi] = range(run.ratio);
+    std::printf("die at %.2f m/s: |F_x| / F_z from %.5f to %.5f (mu %.2f)\n", vx, lo, hi, mu);
+    EXPECT_LE(hi, mu * (1.0 + 1e-9)) << vx << " m/s: above Coulomb's bound";
+    EXPECT_GE(lo, 0.99 * mu) << vx << " m/s";
+  }
+}
+
+// Requirement: below the friction limit the contact sticks. The die moves sideways at 0.01 m/s
+// with friction 1.0: the shear the held block puts up stays near 0.2 of the normal force, so
+// the block's bottom layer must move with the die, 1 um by the end, to round-off of the
+// penalty's normal compliance (no tangential slip).
+TEST(CoulombFriction, DieBelowTheFrictionLimitCarriesTheBlockWithIt) {
+  const FrictionRun run = forceRatios(dieCase(0.01, 1.0), "coulomb_stick", "die");
+  const double hi = range(run.ratio).second;
+  const Body& b = *run.sim->scene().bodies[0];
+  const Real dieShift = 0.01 * 1e-4;
+  Real slipMax = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < b.size(); ++i)
+    if (b.X()[i].z() < 0.3e-3) {
+      slipMax = std::max(slipMax, std::abs(b.x()[i].x() - b.X()[i].x() - dieShift));
+      ++n;
+    }
+  std::printf("stick: |F_x| / F_z at most %.4f (mu 1), bottom layer (%d particles) slips at "
+              "most %.3g m against the die's %.3g m\n", hi, n, slipMax, dieShift);
+  ASSERT_EQ(n, 64);
+  EXPECT_LT(hi, 0.5) << "the test needs the tangential force well below the limit";
+  EXPECT_LT(slipMax, 1e-3 * dieShift);
+}
+
+// Requirement: the same law between two bodies: the held block over a second block whose
+// bottom layer moves at (0.05, 0, 0.02) m/s, body_friction 0.3. The pair forces are between
+// particles, so the face is a lattice sliding over a lattice; in the 2.5 um it slides the
+// bumps tilt the pair normals by a few tenths of a degree. Tolerance 3 % (measured 0.292 to
+// 0.299).
+TEST(CoulombFriction, SlidingBodyDragsWithMuTimesTheNormalForce) {
+  const std::string c =
+      kHeldBlock +
+      "  - name: base\n"
+      "    material: steel\n"
+      "    geometry: {type: box, min: [0, 0, -2.0e-3], max: [4.0e-3, 4.0e-3, 0]}\n"
+      "    spacing: 0.5e-3\n"
+      "    sets: [{name: feet, region: {type: box, min: [-1, -1, -1], max: [1, 1, -1.75e-3]}}]\n"
+      "modules:\n"
+      "  mechanics:\n"
+      "    body_friction: 0.3\n"
+      "    boundary_conditions:\n"
+      "      - {body: block, set: top, fixed: true}\n"
+      "      - {body: base, set: feet, velocity: [0.05, 0, 0.02]}\n" +
+      kRun;
+  const auto [lo, hi] = range(forceRatios(c, "coulomb_bodies", "contact_block_base").ratio);
+  std::printf("bodies: |F_x| / F_z from %.5f to %.5f (mu 0.3)\n", lo, hi);
+  EXPECT_LE(hi, 0.3 * 1.03);
+  EXPECT_GE(lo, 0.3 * 0.97);
+}
