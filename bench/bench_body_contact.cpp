@@ -30,7 +30,7 @@ Input yaml(const std::string& text) {
 }
 
 struct Rods {
-  std::vector<Vec3> x[2], v[2], f[2];  // f: internal forces (zero), for the friction's trial
+  std::vector<Vec3> x[2], v[2], trial[2];  // trial: the friction's trial velocities (= v)
   std::vector<Real> m[2];
 };
 
@@ -53,7 +53,7 @@ const Rods& rods(int spacingMicrons) {
       r->x[k][i].z() += (k == 0 ? -0.025 : 0.025) * dr;  // 5 % of dr into the other
       r->v[k].push_back(Vec3(u(gen), u(gen), (k == 0 ? -221.0 : 221.0) + u(gen)));
       r->m[k].push_back(7870.0 * cloud.V[i]);
-      r->f[k].push_back(Vec3::Zero());
+      r->trial[k].push_back(r->v[k].back());
     }
   }
   return *r;
@@ -66,7 +66,7 @@ void bodyContactStep(benchmark::State& state, Real mu) {
   const Real dr = state.range(0) * 1e-6, k = 207e9 * dr;
   BodyContact contact(0.0, mu);
   for (int s = 0; s < 2; ++s)
-    contact.add({s ? "mirror" : "rod", &r.x[s], &r.v[s], &r.m[s], &r.f[s], 0.5 * dr, k});
+    contact.add({s ? "mirror" : "rod", &r.x[s], &r.v[s], &r.m[s], &r.trial[s], 0.5 * dr, k});
   long touching = 0;
   for (auto _ : state) {
     touching = contact.compute(1e-8);

@@ -33,7 +33,7 @@ int BodyContact::add(Side side) {
   b.cand.reserve(n);
   b.force.assign(n, Vec3::Zero());
   b.power.assign(n, 0.0);
-  if (friction_ != 0.0) b.vHalf.assign(n, Vec3::Zero()), b.vTrial.assign(n, Vec3::Zero());
+  if (friction_ != 0.0) b.vHalf.assign(n, Vec3::Zero()), b.pairs.assign(n, 1);
   b.mark.assign(n, 0);
   b.listed.reserve(n);
   sides_.push_back(std::move(side));
@@ -119,7 +119,7 @@ void BodyContact::contactPair(int a, int b, Real dt, bool power) {
       // Outside the region, or not finite (the state check names it after the step; a NaN
       // would make a meaningless cell key).
       if (!((x[i].array() >= lo.array()).all() && (x[i].array() <= hi.array()).all())) continue;
-      if (keepVelocity) buf.vHalf[i] = (*side(k).v)[i], buf.vTrial[i] = trial(k, i, dt);
+      if (keepVelocity) buf.vHalf[i] = (*side(k).v)[i];
       const Vec3 c = ((x[i] - origin_) / cell_).array().floor();
       cand.emplace_back(pack(static_cast<std::int64_t>(c.x()), static_cast<std::int64_t>(c.y()),
                              static_cast<std::int64_t>(c.z())),
@@ -130,6 +130,7 @@ void BodyContact::contactPair(int a, int b, Real dt, bool power) {
   };
   if (!collect(a, loB - slack, hiB + slack) || !collect(b, loA - slack, hiA + slack)) return;
   lastCollected_ = static_cast<int>(pairIndex(a, b));
+  if (friction_ != 0.0) countPass(a, b), countPass(b, a);
   if (power) {
     powerPass(a, b, dt);
     powerPass(b, a, dt);
@@ -172,7 +173,8 @@ void BodyContact::pass(int from, int to, Real dt, Vec3& sum, long& touching, Clo
   const Side& me = side(from);
   const Side& other = side(to);
   Buffers& mine = buf_[static_cast<std::size_t>(from)];
-  const std::vector<std::pair<Key, Index>>& theirs = buf_[static_cast<std::size_t>(to)].cand;
+  const Buffers& yours = buf_[static_cast<std::size_t>(to)];
+  const std::vector<std::pair<Key, Index>>& theirs = yours.cand;
   const Real reach = me.radius + other.radius, reach2 = reach * reach;
   const Real k = me.stiffness * other.stiffness / (me.stiffness + other.stiffness);
   const std::vector<Vec3>&x = *me.x, &v = *me.v, &xo = *other.x, &vo = *other.v;
@@ -195,9 +197,17 @@ void BodyContact::pass(int from, int to, Real dt, Vec3& sum, long& touching, Clo
         if (dist / reach < best.ratio) best = {dist / reach, from, to, i, j, reach};
         if (!(dist > 0.0)) return;  // coincident centres: no normal (checkState stops)
         const Real reduced = m[i] * mo[j] / (m[i] + mo[j]);
+        const Vec3 w = v[i] - vo[j];
         Vec3 friction;
-        f += penaltyContactForce(k, damping_, reduced, reach - dist, d / dist, v[i] - vo[j],
-                                 trial(from, i, dt) - trial(to, j, dt), friction_, dt, friction);
+        if (friction_ == 0.0) {
+          f += penaltyContactForce(k, damping_, reduced, reduced, reach - dist, d / dist, w, w,
+                                   0.0, dt, friction);
+        } else {
+          const Real si = m[i] / mine.pairs[i], sj = mo[j] / yours.pairs[j];
+          f += penaltyContactForce(k, damping_, reduced, si * sj / (si + sj), reach - dist,
+                                   d / dist, w, (*me.trial)[i] - (*other.trial)[j], friction_,
+                                   dt, friction);
+        }
         touched = true;
       });
       if (!touched) continue;
@@ -212,6 +222,22 @@ void BodyContact::pass(int from, int to, Real dt, Vec3& sum, long& touching, Clo
     if (mine.mark[i] == 1) mine.listed.push_back(i), mine.mark[i] = 2;
   sum += Vec3(sx, sy, sz);
   touching += count;
+}
+
+void BodyContact::countPass(int from, int to) {
+  Buffers& mine = buf_[static_cast<std::size_t>(from)];
+  const Buffers& yours = buf_[static_cast<std::size_t>(to)];
+  const Real reach = side(from).radius + side(to).radius;
+  const std::vector<Vec3>&x = *side(from).x, &xo = *side(to).x;
+  const Index n = static_cast<Index>(mine.cand.size());
+#pragma omp parallel for schedule(static)
+  for (Index c = 0; c < n; ++c) {
+    const auto& [key, i] = mine.cand[static_cast<std::size_t>(c)];
+    std::uint32_t pairs = 0;
+    forEachWithin(key, x[i], yours.cand, xo, reach * reach,
+                  [&](Index, const Vec3&, Real r2) { pairs += r2 > 0.0; });
+    mine.pairs[i] = std::max<std::uint32_t>(pairs, 1);
+  }
 }
 
 void BodyContact::powerPass(int from, int to, Real dt) {
@@ -234,9 +260,10 @@ void BodyContact::powerPass(int from, int to, Real dt) {
       const Real dist = std::sqrt(r2);
       if (!(dist > 0.0)) return;
       const Real reduced = m[i] * mo[j] / (m[i] + mo[j]);
+      const Real si = m[i] / mine.pairs[i], sj = mo[j] / yours.pairs[j];
       Vec3 friction;  // the force pass's, from the same positions and velocities
-      penaltyContactForce(k, damping_, reduced, reach - dist, d / dist,
-                          mine.vHalf[i] - yours.vHalf[j], mine.vTrial[i] - yours.vTrial[j],
+      penaltyContactForce(k, damping_, reduced, si * sj / (si + sj), reach - dist, d / dist,
+                          mine.vHalf[i] - yours.vHalf[j], (*me.trial)[i] - (*other.trial)[j],
                           friction_, dt, friction);
       power -= 0.5 * friction.dot(v[i] - vo[j]);
     });

@@ -5,8 +5,10 @@
 // closer than R = r_i + r_j, r = gap * spacing of its body (the contact radius of
 // tool_contact.hpp); they then feel the law of contact_law.hpp with
 //   pen = R - |x_i - x_j|,  n = (x_i - x_j) / |x_i - x_j|,  vrel = v_i - v_j,
-//   vtrial = (v_i + dt f_i / m_i) - (v_j + dt f_j / m_j)  (f: the internal forces, the
-//            friction's trial velocity),
+//   vtrial = trial_i - trial_j  (each particle's trial velocity, v + dt f / m with the internal
+//            forces and its prescribed components, contact_law.hpp),
+//   ms = (m_i / n_i) (m_j / n_j) / (m_i / n_i + m_j / n_j)  (the stick mass; n_i: the pairs
+//            particle i has with the other body),
 //   k = k_i k_j / (k_i + k_j)  (the two particles' springs k = penalty E spacing in series),
 //   m = m_i m_j / (m_i + m_j)  (the reduced mass, for the damping and the friction cap).
 // So a body pressed against its mirror image feels what it feels against a rigid plane at the
@@ -42,7 +44,7 @@ class BodyContact {
     const std::vector<Vec3>* x = nullptr;
     const std::vector<Vec3>* v = nullptr;
     const std::vector<Real>* mass = nullptr;
-    const std::vector<Vec3>* force = nullptr;
+    const std::vector<Vec3>* trial = nullptr;  // trial velocities (needed with friction)
     Real radius = 0.0, stiffness = 0.0;
   };
   // The touching pair whose centres are closest relative to their contact distance R.
@@ -97,15 +99,13 @@ class BodyContact {
     std::vector<std::pair<Key, Index>> cand;  // candidates, sorted by cell
     std::vector<Vec3> force;                  // per particle (zero outside `listed`)
     std::vector<Real> power;
-    std::vector<Vec3> vHalf, vTrial;          // compute()'s velocities (with friction)
+    std::vector<Vec3> vHalf;                  // compute()'s velocities (with friction)
+    std::vector<std::uint32_t> pairs;         // touching pairs with the current other side
     std::vector<std::uint8_t> mark;           // 0 untouched, 1 touched in this pass, 2 listed
     std::vector<Index> listed;                // the particles with a force
   };
-  // Particle i of side k's trial velocity v + dt f / m (the same bits from either side).
-  Vec3 trial(int k, Index i, Real dt) const {
-    const Side& s = side(k);
-    return (*s.v)[i] + (dt / (*s.mass)[i]) * (*s.force)[i];
-  }
+  // The pairs' number of side `from`'s candidates with side `to`'s (friction's stick mass).
+  void countPass(int from, int to);
   std::size_t pairIndex(int a, int b) const {
     return static_cast<std::size_t>(a) * sides_.size() + static_cast<std::size_t>(b);
   }

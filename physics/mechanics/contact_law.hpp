@@ -6,10 +6,16 @@
 //   f_t = min(mu f_n, m |vt| / dt)  (mu < 0: sticking, f_t = m |vt| / dt always),
 // where vn = vrel . n, m is the mass the force acts on (a particle's against a rigid tool, the
 // reduced mass of two particles), and vt the tangential part of the trial velocity vtrial: the
-// relative velocity the step would end with under the other forces alone, vrel + dt (f_i / m_i
-// - f_j / m_j) with the internal forces f. So m |vt| / dt is the friction force that makes the
-// contact stick, and Coulomb's law is exact: stick while that is within mu f_n, else slide
-// with mu f_n. (A trial from vrel alone, without the other forces, capped the friction at the
+// relative velocity the step would end with under the internal forces alone (each particle's
+// v + dt f / m with its prescribed velocity components imposed). The cap uses the stick mass
+// ms: m for a single contact; a particle with n pairs to another body lends each pair m / n,
+// so that together the pairs at most stop it (with its whole mass in each, n pairs stopped the
+// sliding n times over: it reversed, and grew, for n >= 3). A particle at two tools, or at a
+// tool and a body, is not shared: the two stop it twice over, which reverses the sliding
+// without growth; at three sticking tools at once it would grow (not seen in the cases: die
+// corners touch two). So ms |vt| / dt is the friction
+// force that makes the contact stick: stick while that is within mu f_n, else slide with
+// mu f_n. (A trial from vrel alone, without the internal forces, capped the friction at the
 // particles' momentum m |vrel| / dt: a die sliding at 0.05 m/s under a block held at its top
 // gave a friction coefficient of 0.02 for 0.3.) `friction`
 // receives the friction part of f, -f_t vt / |vt| (N; zero without sliding or friction).
@@ -26,9 +32,9 @@
 
 namespace tlsph {
 
-inline Vec3 penaltyContactForce(Real k, Real damping, Real m, Real pen, const Vec3& normal,
-                                const Vec3& vrel, const Vec3& vtrial, Real mu, Real dt,
-                                Vec3& friction) {
+inline Vec3 penaltyContactForce(Real k, Real damping, Real m, Real ms, Real pen,
+                                const Vec3& normal, const Vec3& vrel, const Vec3& vtrial, Real mu,
+                                Real dt, Vec3& friction) {
   const Real vn = vrel.dot(normal);
   Real fn = k * pen;
   if (damping > 0.0 && vn < 0.0) fn -= 2.0 * damping * std::sqrt(k * m) * vn;
@@ -37,7 +43,7 @@ inline Vec3 penaltyContactForce(Real k, Real damping, Real m, Real pen, const Ve
   const Vec3 vt = vtrial - vtrial.dot(normal) * normal;
   const Real vtNorm = vt.norm();
   if (vtNorm > 0.0 && mu != 0.0) {
-    const Real stop = m * vtNorm / dt;
+    const Real stop = ms * vtNorm / dt;
     const Real ft = mu < 0.0 ? stop : std::min(mu * fn, stop);
     friction = -(ft / vtNorm) * vt;
     f += friction;  // the same bits as f -= (ft / vtNorm) vt

@@ -19,6 +19,7 @@ struct MechanicsModule::BodyState {
   InternalForce internal;
   ToolContact contact;
   ToolFriction toolFriction;  // the tools' friction forces (empty when no tool has friction)
+  std::vector<Vec3> trial;    // friction's trial velocities (contact_law.hpp; empty without)
   int contactSide = -1;  // its side of the body contact: its index in bodies_ (-1: none)
   VelocityConstraints constraints;
 
@@ -304,6 +305,9 @@ MechanicsModule::MechanicsModule(const Input& in, Scene& scene)
   }
   for (const auto& [body, e] : constraints) stateOf(body).constraints.add(*body, e);
   bodyFriction_ = in.real("body_friction");
+  for (auto& b : bodies_)
+    if (!b->toolFriction.empty() || bodyFriction_ != 0.0)
+      b->trial.assign(b->body->size(), Vec3::Zero());
   for (const auto& body : scene.bodies)
     if (std::find(selected.begin(), selected.end(), body.get()) == selected.end())
       outsideContact_.push_back(body->name());
@@ -353,7 +357,7 @@ void MechanicsModule::initialize(Scene& scene) {
   byproductsFresh_ = false;
   const Real dt0 = stableStep(scene);
   energy_ = EnergyAccount{};
-  for (auto& bp : bodies_) internalForces(*bp, nullptr);
+  for (auto& bp : bodies_) internalForces(*bp, dt0, nullptr);
   if (bodyContact_) {
     bodyContact_->compute(dt0);
     closestRatioMin_ = bodyContact_->closest().ratio;
@@ -382,16 +386,27 @@ void MechanicsModule::initialize(Scene& scene) {
   energy_.updateMaxInput();
 }
 
-void MechanicsModule::internalForces(BodyState& b, ThreadBusy* busy) {
+void MechanicsModule::internalForces(BodyState& b, Real dt, ThreadBusy* busy) {
   const Body& body = *b.body;
   b.internal.compute(body,
                      ForceState{body.x(), *b.v, *b.F, b.B, b.mass, b.c, b.rho,
                                 b.hourglassModulus, b.uniformMass},
                      b.forces, busy);
+  if (b.trial.empty()) return;
+  // The velocity the step would end with under the internal forces, with the prescribed
+  // components imposed, for the friction (contact_law.hpp).
+  const std::vector<Vec3>& v = *b.v;
+  const Index n = static_cast<Index>(v.size());
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    Vec3 t = v[i] + (dt / b.mass[i]) * b.forces.total[i];
+    if (!b.constraints.empty()) b.constraints.impose(i, t);
+    b.trial[i] = t;
+  }
 }
 
 void MechanicsModule::contactForces(BodyState& b, const Scene& scene, Real dt) {
-  b.contact.compute(scene.tools, b.body->x(), *b.v, b.mass, b.forces.total, dt, b.contactForce,
+  b.contact.compute(scene.tools, b.body->x(), *b.v, b.mass, b.trial, dt, b.contactForce,
                     b.toolSum.data(), b.toolFriction, &b.deepestInTool);
   if (bodyContact_) bodyContact_->addTo(b.contactSide, b.contactForce);
 }
@@ -693,7 +708,7 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
     // Every body's internal forces, then the contact between bodies (from v^{n+1/2}, and the
     // internal forces for the friction's trial velocity), before the loop kicks the first body.
     const SectionTimer::Scope timedForces(phases_, forceSlot_);
-    for (auto& bp : bodies_) internalForces(*bp, &forceBusy_);
+    for (auto& bp : bodies_) internalForces(*bp, dt, &forceBusy_);
     if (bodyContact_) {
       bodyContact_->compute(dt);
       closestRatioMin_ = std::min(closestRatioMin_, bodyContact_->closest().ratio);
@@ -880,8 +895,7 @@ void MechanicsModule::startBodyContact(const Input& in) {
   bodyContact_ = std::make_unique<BodyContact>(contact_.damping, bodyFriction_);
   for (auto& b : bodies_) {
     b->contactSide = bodyContact_->add({b->body->name(), &b->body->x(), b->v, &b->mass,
-                                        &b->forces.total, b->contact.radius(),
-                                        b->contact.stiffness()});
+                                        &b->trial, b->contact.radius(), b->contact.stiffness()});
     b->body->fields.setOutput(field::kBodyFrictionPower, bodyFriction_ != 0.0);
   }
   // Bodies that overlap at the start would be thrown apart by the first step's contact.

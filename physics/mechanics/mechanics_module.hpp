@@ -101,9 +101,10 @@ class MechanicsModule : public Module {
     const BodyState* body = nullptr;
   };
   ToolLimit toolStepLimit(const Scene& scene) const;
-  // The internal forces of a body (stress, hourglass, viscosity); `busy` gets the threads'
-  // time in the pair loop (the time loop's calls, not set-up's).
-  void internalForces(BodyState& b, ThreadBusy* busy);
+  // The internal forces of a body (stress, hourglass, viscosity), and with friction the trial
+  // velocities; `busy` gets the threads' time in the pair loop (the time loop's calls, not
+  // set-up's).
+  void internalForces(BodyState& b, Real dt, ThreadBusy* busy);
   // Its contact forces, after every body's internal forces (the friction's trial velocity
   // reads them) and the contact between bodies' compute; computeForces adds the total and the
   // force norm.

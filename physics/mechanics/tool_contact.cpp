@@ -15,19 +15,18 @@ constexpr Index kScreenBlock = 256;
 }  // namespace
 
 bool ToolContact::forceOn(const Tool& tool, const Vec3& x, const Vec3& v, Real m,
-                          const Vec3& fOther, Real dt, Vec3& f, Vec3& friction) const {
+                          const Vec3& trial, Real dt, Vec3& f, Vec3& friction) const {
   Vec3 normal;
   const Real pen = radius_ - tool.signedDistance(x, normal);
   if (!(pen > 0.0)) return false;
-  const Vec3 vrel = v - tool.velocity();
-  f = penaltyContactForce(k_, p_.damping, m, pen, normal, vrel, vrel + (dt / m) * fOther,
-                          tool.friction(), dt, friction);
+  f = penaltyContactForce(k_, p_.damping, m, m, pen, normal, v - tool.velocity(),
+                          trial - tool.velocity(), tool.friction(), dt, friction);
   return true;
 }
 
 long ToolContact::compute(const std::vector<std::unique_ptr<Tool>>& tools,
                           const std::vector<Vec3>& x, const std::vector<Vec3>& v,
-                          const std::vector<Real>& mass, const std::vector<Vec3>& fOther,
+                          const std::vector<Real>& mass, const std::vector<Vec3>& trial,
                           Real dt, std::vector<Vec3>& fContact,
                           Real* toolSum, ToolFriction& friction, Real* deepest) const {
   const Index n = static_cast<Index>(x.size());
@@ -61,7 +60,7 @@ long ToolContact::compute(const std::vector<std::unique_ptr<Tool>>& tools,
           lowest = std::min(lowest, d[i - i0]);
           Vec3 fc, ft;
           if (!(d[i - i0] < screen_) ||
-              !forceOn(tool, x[i], v[i], mass[i], fOther[i], dt, fc, ft))
+              !forceOn(tool, x[i], v[i], mass[i], trial.empty() ? v[i] : trial[i], dt, fc, ft))
             continue;
           ++touching;
           fContact[i] += fc;

@@ -9,7 +9,7 @@
 // penalty ~ 1, so the penalty is stable at the explicit step. Under a contact pressure p the
 // penetration is p/(penalty E) spacing, below 1 % of the spacing for metals up to ~2 GPa.
 // Tangential: Coulomb friction against the tangential velocity relative to the tool that the
-// step would end with under the particle's other forces (contact_law.hpp), capped by the force
+// step would end with under the particle's internal forces (contact_law.hpp), capped by the force
 // that stops that sliding within the step: the particle sticks while that force is within
 // mu f_n; sticking (friction -1) applies it always, holding the tangential velocity at the
 // tool's.
@@ -54,11 +54,11 @@ class ToolContact {
   // friction-heating exchange). `deepest`, if given, receives the smallest signed distance of
   // a particle centre to a tool (m; negative inside; +infinity without tools), for the state
   // check that catches a body the contact failed to stop (MechanicsModule::checkState).
-  // fOther: each particle's other forces of this step (its internal forces, N), for the
-  // friction's trial velocity.
+  // trial: each particle's trial velocity for the friction (contact_law.hpp; m/s), or empty
+  // when no tool has friction.
   long compute(const std::vector<std::unique_ptr<Tool>>& tools, const std::vector<Vec3>& x,
                const std::vector<Vec3>& v, const std::vector<Real>& mass,
-               const std::vector<Vec3>& fOther, Real dt,
+               const std::vector<Vec3>& trial, Real dt,
                std::vector<Vec3>& fContact, Real* toolSum, ToolFriction& friction,
                Real* deepest = nullptr) const;
 
@@ -71,10 +71,10 @@ class ToolContact {
   // the contact radius plus this many spacings gets the exact test, enough for coordinates
   // up to ~10^9 spacings from the origin. In spacings, not radii: the gap may be zero.
   static constexpr Real kScreenSlack = 1e-6;
-  // The force f of one tool on one particle at x with velocity v, mass m and other forces
-  // fOther, and its friction part; false (f, friction untouched) when the particle does not
+  // The force f of one tool on one particle at x with velocity v, mass m and trial velocity
+  // `trial`, and its friction part; false (f, friction untouched) when the particle does not
   // touch the tool.
-  bool forceOn(const Tool& tool, const Vec3& x, const Vec3& v, Real m, const Vec3& fOther,
+  bool forceOn(const Tool& tool, const Vec3& x, const Vec3& v, Real m, const Vec3& trial,
                Real dt, Vec3& f, Vec3& friction) const;
 
   ContactParameters p_;

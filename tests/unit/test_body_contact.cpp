@@ -23,17 +23,17 @@ namespace {
 
 using namespace tlsph::testing;
 
-// The law of body_contact.hpp for particle i (x, v, m, internal force g, r, k) against j,
-// written out from the header: force on i, its friction part and the whole pair's friction
-// power at vi - vj.
+// The law of body_contact.hpp for particle i (x, v, m, trial velocity g, pairs n with the other
+// body, r, k) against j, written out from the header: force on i, its friction part and the
+// whole pair's friction power at vi - vj.
 struct PairLaw {
   Vec3 f = Vec3::Zero(), friction = Vec3::Zero();
   Real power = 0.0;
   bool touches = false;
 };
-PairLaw pairLaw(const Vec3& xi, const Vec3& vi, Real mi, const Vec3& gi, Real ri, Real ki,
-                const Vec3& xj, const Vec3& vj, Real mj, const Vec3& gj, Real rj, Real kj,
-                Real zeta, Real mu, Real dt) {
+PairLaw pairLaw(const Vec3& xi, const Vec3& vi, Real mi, const Vec3& gi, int ni, Real ri,
+                Real ki, const Vec3& xj, const Vec3& vj, Real mj, const Vec3& gj, int nj, Real rj,
+                Real kj, Real zeta, Real mu, Real dt) {
   PairLaw e;
   const Real reach = ri + rj, dist = (xi - xj).norm();
   if (!(dist < reach)) return e;
@@ -44,10 +44,11 @@ PairLaw pairLaw(const Vec3& xi, const Vec3& vi, Real mi, const Vec3& gi, Real ri
   const Real approach = -w.dot(n);
   const Real fn =
       k * (reach - dist) + (approach > 0.0 ? 2.0 * zeta * std::sqrt(k * m) * approach : 0.0);
-  const Vec3 trial = w + dt * (gi / mi - gj / mj);  // the velocity the step ends with, unfrictioned
+  const Vec3 trial = gi - gj;
   const Vec3 wt = trial - trial.dot(n) * n;
   const Real slip = wt.norm();
-  const Real ft = slip > 0.0 ? std::min(mu * fn, m * slip / dt) : 0.0;
+  const Real ms = 1.0 / (ni / mi + nj / mj);  // each particle's mass shared by its pairs
+  const Real ft = slip > 0.0 ? std::min(mu * fn, ms * slip / dt) : 0.0;
   e.friction = -(slip > 0.0 ? ft / slip : 0.0) * wt;
   e.f = fn * n + e.friction;
   e.power = -e.friction.dot(w);  // at the velocities of the compute
@@ -70,12 +71,12 @@ void expectError(F&& f, const char* what, std::initializer_list<const char*> par
 }
 
 struct Cloud {
-  std::vector<Vec3> x, v, g;  // g: internal forces
+  std::vector<Vec3> x, v, g;  // g: trial velocities
   std::vector<Real> m;
   Real r, k;
 };
-// n points in [lo, hi] with random velocities, internal forces (that change a velocity by up
-// to about 30 m/s in a step of 1e-8 s) and masses.
+// n points in [lo, hi] with random velocities, trial velocities (v changed by up to 30 m/s by
+// the internal forces) and masses.
 Cloud cloud(std::size_t n, const Vec3& lo, const Vec3& hi, Real r, Real k, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<Real> u(0.0, 1.0), s(-30.0, 30.0);
@@ -83,7 +84,7 @@ Cloud cloud(std::size_t n, const Vec3& lo, const Vec3& hi, Real r, Real k, unsig
   for (std::size_t i = 0; i < n; ++i) {
     c.x.push_back(lo + (hi - lo).cwiseProduct(Vec3(u(rng), u(rng), u(rng))));
     c.v.push_back(Vec3(s(rng), s(rng), s(rng)));
-    c.g.push_back(1e-6 / 1e-8 * Vec3(s(rng), s(rng), s(rng)));
+    c.g.push_back(c.v.back() + Vec3(s(rng), s(rng), s(rng)));
     c.m.push_back(1e-6 * (1.0 + u(rng)));
   }
   return c;
@@ -104,7 +105,17 @@ TEST(BodyContact, EveryPairWithinReachGetsTheLawAndItsOpposite) {
   c.push_back(cloud(500, Vec3(0, 0, -0.1e-3), Vec3(4e-3, 4e-3, 0.1e-3), 0.3e-3, 1e8, 3));
   c[2].x.push_back(Vec3(5e3, 0, 0));  // a far end: 10^7 contact distances along x
   c[2].v.push_back(Vec3::Zero());
+  c[2].g.push_back(Vec3::Zero());
   c[2].m.push_back(1e-6);
+  // The pairs of particle i of body a with body b (the friction's stick mass shares m_i).
+  auto pairsWith = [&](std::size_t a, std::size_t i, std::size_t b) {
+    int n = 0;
+    for (const Vec3& xj : c[b].x) {
+      const Real d = (c[a].x[i] - xj).norm();
+      n += d < c[a].r + c[b].r && d > 0.0;
+    }
+    return std::max(n, 1);
+  };
 
   // The velocities after a kick, for the power at the forces' time.
   std::vector<std::vector<Vec3>> kicked(c.size());
@@ -121,9 +132,11 @@ TEST(BodyContact, EveryPairWithinReachGetsTheLawAndItsOpposite) {
     for (std::size_t b = 0; b < c.size(); ++b)
       for (std::size_t i = 0; i < c[a].x.size() && a != b; ++i)
         for (std::size_t j = 0; j < c[b].x.size(); ++j) {
-          const PairLaw e =
-              pairLaw(c[a].x[i], c[a].v[i], c[a].m[i], c[a].g[i], c[a].r, c[a].k, c[b].x[j],
-                      c[b].v[j], c[b].m[j], c[b].g[j], c[b].r, c[b].k, zeta, mu, dt);
+          if (!((c[a].x[i] - c[b].x[j]).norm() < c[a].r + c[b].r)) continue;
+          const PairLaw e = pairLaw(c[a].x[i], c[a].v[i], c[a].m[i], c[a].g[i],
+                                    pairsWith(a, i, b), c[a].r, c[a].k, c[b].x[j], c[b].v[j],
+                                    c[b].m[j], c[b].g[j], pairsWith(b, j, a), c[b].r, c[b].k,
+                                    zeta, mu, dt);
           fExp[a][i] += e.f;
           pExp[a][i] += 0.5 * e.power;
           powerTotal += 0.5 * e.power;
@@ -165,9 +178,11 @@ TEST(BodyContact, EveryPairWithinReachGetsTheLawAndItsOpposite) {
     Vec3 onFirst = Vec3::Zero();
     for (std::size_t i = 0; i < c[0].x.size(); ++i)
       for (std::size_t j = 0; j < c[1].x.size(); ++j)
-        onFirst += pairLaw(c[0].x[i], c[0].v[i], c[0].m[i], c[0].g[i], c[0].r, c[0].k, c[1].x[j],
-                           c[1].v[j], c[1].m[j], c[1].g[j], c[1].r, c[1].k, zeta, mu, dt)
-                       .f;
+        if ((c[0].x[i] - c[1].x[j]).norm() < c[0].r + c[1].r)
+          onFirst += pairLaw(c[0].x[i], c[0].v[i], c[0].m[i], c[0].g[i], pairsWith(0, i, 1),
+                             c[0].r, c[0].k, c[1].x[j], c[1].v[j], c[1].m[j], c[1].g[j],
+                             pairsWith(1, j, 0), c[1].r, c[1].k, zeta, mu, dt)
+                         .f;
     EXPECT_LT((contact.pairForce(0, 1) - onFirst).norm(), 1e-12 * scale);
     EXPECT_LT(contact.closest().ratio, 1.0);
     // The velocities kicked: the power of the same forces at the new velocities.
@@ -199,9 +214,11 @@ TEST(BodyContact, EveryPairWithinReachGetsTheLawAndItsOpposite) {
   Real expected = 0.0, total = 0.0;
   for (std::size_t i = 0; i < c[0].x.size(); ++i)
     for (std::size_t j = 0; j < c[1].x.size(); ++j)
-      expected -= pairLaw(c[0].x[i], kicked[0][i], c[0].m[i], c[0].g[i], c[0].r, c[0].k,
-                          c[1].x[j], kicked[1][j], c[1].m[j], c[1].g[j], c[1].r, c[1].k, zeta, mu,
-                          dt).friction.dot(c[0].v[i] - c[1].v[j]);  // kicked[] holds the old v
+      if ((c[0].x[i] - c[1].x[j]).norm() < c[0].r + c[1].r)
+        expected -= pairLaw(c[0].x[i], kicked[0][i], c[0].m[i], c[0].g[i], pairsWith(0, i, 1),
+                            c[0].r, c[0].k, c[1].x[j], kicked[1][j], c[1].m[j], c[1].g[j],
+                            pairsWith(1, j, 0), c[1].r, c[1].k, zeta, mu, dt)
+                        .friction.dot(c[0].v[i] - c[1].v[j]);  // kicked[] holds the old v
   EXPECT_NEAR(two.computeFrictionPower(dt), expected, 1e-12 * kickedScale);
   for (std::size_t a = 0; a < 2; ++a) {
     std::vector<Real> p(c[a].x.size(), 7.0);

@@ -62,10 +62,10 @@ struct Expected {
   Real power = 0.0;  // of the friction at v
   bool touches = false;
 };
-// g: the particle's internal force (the friction acts against the velocity the step would end
-// with under it).
-Expected contactLaw(const Tool& tool, const Vec3& x, const Vec3& v, Real m, const Vec3& g, Real dt,
-                    Real k, Real radius, Real zeta) {
+// trial: the particle's trial velocity (the friction acts against its part relative to the
+// tool).
+Expected contactLaw(const Tool& tool, const Vec3& x, const Vec3& v, Real m, const Vec3& trial,
+                    Real dt, Real k, Real radius, Real zeta) {
   Expected e;
   Vec3 n;
   const Real delta = radius - tool.signedDistance(x, n);
@@ -74,8 +74,8 @@ Expected contactLaw(const Tool& tool, const Vec3& x, const Vec3& v, Real m, cons
   const Vec3 w = v - tool.velocity();
   const Real approach = -w.dot(n);  // > 0 towards the tool
   const Real fn = k * delta + (approach > 0.0 ? 2.0 * zeta * std::sqrt(k * m) * approach : 0.0);
-  const Vec3 trial = w + dt * g / m;
-  const Vec3 wt = trial - trial.dot(n) * n;
+  const Vec3 wTrial = trial - tool.velocity();
+  const Vec3 wt = wTrial - wTrial.dot(n) * n;
   const Real slip = wt.norm();
   Real ft = 0.0;
   if (slip > 0.0 && tool.friction() != 0.0) {
@@ -115,8 +115,8 @@ TEST(ToolContact, EveryParticleGetsTheContactLawOfEveryTool) {
   for (Vec3& vi : v) vi = Vec3(u(rng), u(rng), u(rng));
   std::vector<Real> mass(n);
   for (std::size_t i = 0; i < n; ++i) mass[i] = 1e-6 * (1.0 + 0.001 * i);
-  std::vector<Vec3> g(n);  // internal forces, changing a velocity by up to 20 m/s in a step
-  for (Vec3& gi : g) gi = 1e-6 / dt * Vec3(u(rng), u(rng), u(rng));
+  std::vector<Vec3> g(n);  // trial velocities: v changed by up to 20 m/s by internal forces
+  for (std::size_t i = 0; i < n; ++i) g[i] = v[i] + Vec3(u(rng), u(rng), u(rng));
   // Particles just inside and just outside the contact radius of the wall.
   const Vec3 wallNormal = Vec3(0.2, 0, 1).normalized();
   for (std::size_t i = 0; i < 40; ++i) {
@@ -209,7 +209,7 @@ TEST(ToolContact, ScreeningMissesNoContactWithinItsMargin) {
       x.emplace_back(1e-5 * i, 0.0, radius + (i % 2 ? 1e-9 : -1e-9) * spacing);
     const std::vector<Vec3> v(x.size(), Vec3(1.0, 0.0, -2.0));
     const std::vector<Real> mass(x.size(), 1e-6);
-    const std::vector<Vec3> g(x.size(), Vec3(-50.0, 20.0, 0.0));
+    const std::vector<Vec3> g(x.size(), Vec3(-49.0, 20.0, -2.0));  // trial velocities
     for (Real bias : {0.0, 1e-7 * spacing, 1e-5 * spacing}) {
       std::vector<std::unique_ptr<Tool>> tools;
       tools.push_back(std::make_unique<BiasedPlane>(bias));

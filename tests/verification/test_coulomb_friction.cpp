@@ -5,7 +5,8 @@
 // presses up at 0.02 m/s. The friction's trial velocity includes the particles' internal
 // forces; without them (before session 25) the friction was capped at the particles' momentum
 // m |v| / dt: measured ratios of 0.02 for 0.3 at 0.05 m/s on the die, 0.01 for 0.3 between
-// the bodies, and a block that should stick slid.
+// the bodies, and a block that should stick slid. Then the trial's prescribed components, and
+// particles with several pairs.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -36,13 +37,16 @@ const std::string kHeldBlock =
     "    spacing: 0.5e-3\n"
     "    sets:\n"
     "      - {name: top, region: {type: box, min: [-1, -1, 1.75e-3], max: [1, 1, 1]}}\n"
-    "      - {name: bottom, region: {type: box, min: [-1, -1, -1], max: [1, 1, 0.25e-3]}}\n";
+    "      - {name: bottom, region: {type: box, min: [-1, -1, -1], max: [1, 1, 0.25e-3]}}\n"
+    "      - {name: y0, region: {type: box, min: [-1, -1, -1], max: [1, 0.25e-3, 1]}}\n"
+    "      - {name: y1, region: {type: box, min: [-1, 3.75e-3, -1], max: [1, 1, 1]}}\n";
 const std::string kRun =
     "time: {end: 1.0e-4}\n"
     "output: {frames: false, checkpoint: false, history_every_steps: 20}\n";
 
-// A plane die under the held block, moving at (vx, 0, 0.02) m/s with friction mu.
-std::string dieCase(double vx, double mu) {
+// A plane die under the held block, moving at (vx, 0, 0.02) m/s with friction mu; `more`: more
+// boundary conditions.
+std::string dieCase(double vx, double mu, const std::string& more = "") {
   return kHeldBlock +
          "tools:\n"
          "  - {type: plane, name: die, point: [0, 0, 0], normal: [0, 0, 1],\n"
@@ -50,8 +54,9 @@ std::string dieCase(double vx, double mu) {
          std::to_string(mu) + "}\n"
          "modules:\n"
          "  mechanics:\n"
-         "    boundary_conditions: [{body: block, set: top, fixed: true}]\n" +
-         kRun;
+         "    boundary_conditions:\n"
+         "      - {body: block, set: top, fixed: true}\n" +
+         more + kRun;
 }
 
 // A run and its history's ratio of the force columns x / z from the second quarter of the
@@ -98,8 +103,9 @@ TEST(CoulombFriction, SlidingDieDragsWithMuTimesTheNormalForce) {
 
 // Requirement: below the friction limit the contact sticks. The die moves sideways at 0.01 m/s
 // with friction 1.0: the shear the held block puts up stays near 0.2 of the normal force, so
-// the block's bottom layer must move with the die, 1 um by the end, to round-off of the
-// penalty's normal compliance (no tangential slip).
+// the block's bottom layer must move with the die, 1 um by the end. Measured slip: 7e-4 of
+// that, in the first steps while the normal force is still building up; asserted below 1 %
+// (the old law let the face slide, with the force ratio falling to 0.004).
 TEST(CoulombFriction, DieBelowTheFrictionLimitCarriesTheBlockWithIt) {
   const FrictionRun run = forceRatios(dieCase(0.01, 1.0), "coulomb_stick", "die");
   const double hi = range(run.ratio).second;
@@ -116,7 +122,7 @@ TEST(CoulombFriction, DieBelowTheFrictionLimitCarriesTheBlockWithIt) {
               "most %.3g m against the die's %.3g m\n", hi, n, slipMax, dieShift);
   ASSERT_EQ(n, 64);
   EXPECT_LT(hi, 0.5) << "the test needs the tangential force well below the limit";
-  EXPECT_LT(slipMax, 1e-3 * dieShift);
+  EXPECT_LT(slipMax, 1e-2 * dieShift);
 }
 
 // Requirement: the same law between two bodies: the held block over a second block whose
@@ -143,4 +149,53 @@ TEST(CoulombFriction, SlidingBodyDragsWithMuTimesTheNormalForce) {
   std::printf("bodies: |F_x| / F_z from %.5f to %.5f (mu 0.3)\n", lo, hi);
   EXPECT_LE(hi, 0.3 * 1.03);
   EXPECT_GE(lo, 0.3 * 0.97);
+}
+
+// Requirement: prescribed velocity components do not bend the friction. With vy = 0 on the
+// block's two y faces (symmetry planes across the sliding), those particles' internal forces
+// in y are reactions that the kick overrides; the friction's trial velocity has the same
+// components imposed. Before the constraints entered the trial, the ratio was 0.265-0.277 at
+// 0.05 m/s.
+TEST(CoulombFriction, PrescribedComponentsLeaveTheFrictionAtMu) {
+  const std::string planes = "      - {body: block, set: y0, vy: 0}\n"
+                             "      - {body: block, set: y1, vy: 0}\n";
+  const auto [lo, hi] =
+      range(forceRatios(dieCase(0.05, 0.3, planes), "coulomb_planes", "die").ratio);
+  std::printf("die at 0.05 m/s, vy = 0 on the y faces: |F_x| / F_z from %.5f to %.5f\n", lo, hi);
+  EXPECT_LE(hi, 0.3 * (1.0 + 1e-9));
+  EXPECT_GE(lo, 0.99 * 0.3);
+}
+
+// Requirement: friction only dissipates, also where a particle has several pairs. A block at
+// 0.5 mm over a base at 0.25 mm, staggered, so that each of the block's face particles touches
+// four of the base's, with body_friction 1 (the base dragged at 0.01 m/s and pressed at
+// 0.05 m/s): the friction dissipation must never fall. With each pair given the particle's
+// whole mass for its stick force, the four pairs stopped the sliding about three times over:
+// it reversed and grew, and the dissipation fell to -7.1e-4 J.
+TEST(CoulombFriction, FrictionOnlyDissipatesWithSeveralPairsPerParticle) {
+  const std::string c =
+      kHeldBlock +
+      "  - name: base\n"
+      "    material: steel\n"
+      "    geometry: {type: box, min: [0, 0, -0.9595e-3], max: [4.0e-3, 4.0e-3, 0.0405e-3]}\n"
+      "    spacing: 0.25e-3\n"
+      "    sets: [{name: feet, region: {type: box, min: [-1, -1, -1], max: [1, 1, -0.7595e-3]}}]\n"
+      "modules:\n"
+      "  mechanics:\n"
+      "    body_friction: 1.0\n"
+      "    boundary_conditions:\n"
+      "      - {body: block, set: top, fixed: true}\n"
+      "      - {body: base, set: feet, velocity: [0.01, 0, 0.05]}\n" +
+      kRun;
+  Simulation sim(Input::loadString(c, "coulomb_several.yaml"));
+  tlsph::testing::runQuietly(sim, "coulomb_several");
+  const auto out = tlsph::testing::scratchPath("test_coulomb_several");
+  const auto d = tlsph::testing::historyColumn(out, "friction_dissipation [J]");
+  ASSERT_GT(d.size(), 10u);
+  double fall = 0.0;
+  for (std::size_t r = 1; r < d.size(); ++r) fall = std::max(fall, d[r - 1] - d[r]);
+  std::printf("several pairs: friction dissipation %.4g J at the end, largest fall %.3g J\n",
+              d.back(), fall);
+  EXPECT_GT(d.back(), 0.0);
+  EXPECT_LE(fall, 1e-9 * d.back());
 }

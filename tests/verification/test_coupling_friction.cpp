@@ -100,8 +100,8 @@ namespace {
 // heat) and the trapezoidal one (the account) differ by the changes of dt from step to step
 // and by half a step's power at the ends of the run (none here: the block ends at rest), and
 // the springs' work is not exactly their energy in a step where a contact starts or ends.
-// Measured 1.1e-5 on the die and 3.9e-6 between the bodies; the power at the half-step
-// velocity (before session 25) was 9.1e-3 and 5.8e-3 off.
+// Measured 6.1e-7 on the die and 2.5e-7 between the bodies; the power at the half-step
+// velocity (before session 25, and the friction law of then) was 9.1e-3 and 5.8e-3 off.
 constexpr Real kTolerance = 1e-4;
 
 // A steel block 4 x 4 x 2 mm at 0.5 mm spacing, sliding at 1 m/s along x over `below` (a die or
