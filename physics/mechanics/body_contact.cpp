@@ -203,8 +203,7 @@ void BodyContact::pass(int from, int to, Real dt, Vec3& sum, long& touching, Clo
           f += penaltyContactForce(k, damping_, reduced, reduced, reach - dist, d / dist, w, w,
                                    0.0, dt, friction);
         } else {
-          const Real si = m[i] / mine.pairs[i], sj = mo[j] / yours.pairs[j];
-          f += penaltyContactForce(k, damping_, reduced, si * sj / (si + sj), reach - dist,
+          f += penaltyContactForce(k, damping_, reduced, stickMass(from, i, to, j), reach - dist,
                                    d / dist, w, (*me.trial)[i] - (*other.trial)[j], friction_,
                                    dt, friction);
         }
@@ -260,9 +259,8 @@ void BodyContact::powerPass(int from, int to, Real dt) {
       const Real dist = std::sqrt(r2);
       if (!(dist > 0.0)) return;
       const Real reduced = m[i] * mo[j] / (m[i] + mo[j]);
-      const Real si = m[i] / mine.pairs[i], sj = mo[j] / yours.pairs[j];
       Vec3 friction;  // the force pass's, from the same positions and velocities
-      penaltyContactForce(k, damping_, reduced, si * sj / (si + sj), reach - dist, d / dist,
+      penaltyContactForce(k, damping_, reduced, stickMass(from, i, to, j), reach - dist, d / dist,
                           mine.vHalf[i] - yours.vHalf[j], (*me.trial)[i] - (*other.trial)[j],
                           friction_, dt, friction);
       power -= 0.5 * friction.dot(v[i] - vo[j]);

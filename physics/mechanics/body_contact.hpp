@@ -7,10 +7,11 @@
 //   pen = R - |x_i - x_j|,  n = (x_i - x_j) / |x_i - x_j|,  vrel = v_i - v_j,
 //   vtrial = trial_i - trial_j  (each particle's trial velocity, v + dt f / m with the internal
 //            forces and its prescribed components, contact_law.hpp),
-//   ms = (m_i / n_i) (m_j / n_j) / (m_i / n_i + m_j / n_j)  (the stick mass; n_i: the pairs
-//            particle i has with the other body),
+//   ms = 1 / (n_i / m_i + n_j / m_j)  (the stick mass: n_i the pairs particle i has with the
+//            other body; a particle whose velocity is prescribed in full drops out, since the
+//            friction cannot move it),
 //   k = k_i k_j / (k_i + k_j)  (the two particles' springs k = penalty E spacing in series),
-//   m = m_i m_j / (m_i + m_j)  (the reduced mass, for the damping and the friction cap).
+//   m = m_i m_j / (m_i + m_j)  (the reduced mass, for the damping).
 // So a body pressed against its mirror image feels what it feels against a rigid plane at the
 // mirror plane: the pair's penetration is twice a particle's at the wall, and k half the
 // wall's. Every pair force is evaluated from both sides with the operands swapped, which
@@ -36,9 +37,10 @@ namespace tlsph {
 
 class BodyContact {
  public:
-  // One body's part: its name (for messages), positions, velocities, inertial masses and
-  // internal forces of the step (read at each compute), contact radius r (m) and particle
-  // spring k (N/m).
+  // One body's part: its name (for messages), positions, velocities, inertial masses and the
+  // friction's trial velocities (read at each compute), the particles whose velocity is
+  // prescribed in every component (1; null: none), contact radius r (m) and particle spring
+  // k (N/m).
   struct Side {
     std::string name;
     const std::vector<Vec3>* x = nullptr;
@@ -46,6 +48,7 @@ class BodyContact {
     const std::vector<Real>* mass = nullptr;
     const std::vector<Vec3>* trial = nullptr;  // trial velocities (needed with friction)
     Real radius = 0.0, stiffness = 0.0;
+    const std::vector<std::uint8_t>* prescribed = nullptr;
   };
   // The touching pair whose centres are closest relative to their contact distance R.
   struct Closest {
@@ -106,6 +109,19 @@ class BodyContact {
   };
   // The pairs' number of side `from`'s candidates with side `to`'s (friction's stick mass).
   void countPass(int from, int to);
+  // The stick mass of particle i of side a and j of side b (the header's ms): the same bits
+  // from either side.
+  Real stickMass(int a, Index i, int b, Index j) const {
+    auto share = [this](int k, Index p) {
+      const Side& s = side(k);
+      if (s.prescribed && (*s.prescribed)[p]) return 0.0;
+      return buf_[static_cast<std::size_t>(k)].pairs[p] / (*s.mass)[p];
+    };
+    const Real inverse = share(a, i) + share(b, j);
+    if (inverse > 0.0) return 1.0 / inverse;
+    const Real mi = (*side(a).mass)[i], mj = (*side(b).mass)[j];  // both prescribed: any
+    return mi * mj / (mi + mj);
+  }
   std::size_t pairIndex(int a, int b) const {
     return static_cast<std::size_t>(a) * sides_.size() + static_cast<std::size_t>(b);
   }

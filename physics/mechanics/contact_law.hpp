@@ -3,21 +3,21 @@
 // bodies (body_contact.hpp), for a penetration pen > 0 along the unit normal n (pointing away
 // from the other side) with the velocity vrel relative to the other side:
 //   f = f_n n - f_t vt / |vt|,   f_n = k pen (+ 2 zeta sqrt(k m) |vn| while approaching),
-//   f_t = min(mu f_n, m |vt| / dt)  (mu < 0: sticking, f_t = m |vt| / dt always),
+//   f_t = min(mu f_n, ms |vt| / dt)  (mu < 0: sticking, f_t = ms |vt| / dt always),
 // where vn = vrel . n, m is the mass the force acts on (a particle's against a rigid tool, the
 // reduced mass of two particles), and vt the tangential part of the trial velocity vtrial: the
 // relative velocity the step would end with under the internal forces alone (each particle's
-// v + dt f / m with its prescribed velocity components imposed). The cap uses the stick mass
-// ms: m for a single contact; a particle with n pairs to another body lends each pair m / n,
-// so that together the pairs at most stop it (with its whole mass in each, n pairs stopped the
-// sliding n times over: it reversed, and grew, for n >= 3). A particle at two tools, or at a
-// tool and a body, is not shared: the two stop it twice over, which reverses the sliding
-// without growth; at three sticking tools at once it would grow (not seen in the cases: die
-// corners touch two). So ms |vt| / dt is the friction
-// force that makes the contact stick: stick while that is within mu f_n, else slide with
-// mu f_n. (A trial from vrel alone, without the internal forces, capped the friction at the
-// particles' momentum m |vrel| / dt: a die sliding at 0.05 m/s under a block held at its top
-// gave a friction coefficient of 0.02 for 0.3.) `friction`
+// v + dt f / m with its prescribed velocity components imposed). ms is the stick mass: m at a
+// tool; between bodies a particle with n pairs to the other body lends each pair m / n, so
+// that together the pairs at most stop it (with its whole mass in each, n pairs stopped the
+// sliding n times over: it reversed, and grew, for n >= 3), and a particle whose velocity is
+// prescribed in full lends none (body_contact.hpp). Not shared: a particle at two tools, at a
+// tool and a body, or at two other bodies; the two stop it twice over, which reverses the
+// sliding without growth (three at once would grow; die corners touch two). So ms |vt| / dt
+// is the friction force that makes the contact stick: stick while that is within mu f_n, else
+// slide with mu f_n. (A trial from vrel alone, without the internal forces, capped the friction
+// at the particles' momentum m |vrel| / dt: a die sliding at 0.05 m/s under a block held at its
+// top gave a friction coefficient of 0.02 for 0.3.) `friction`
 // receives the friction part of f, -f_t vt / |vt| (N; zero without sliding or friction).
 // Its power is not f_t |vt|: the callers take it with the velocities at the force's time,
 // -friction . vrel(t) (ToolFriction::power, BodyContact::computeFrictionPower), the rate of

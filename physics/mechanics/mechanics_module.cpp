@@ -20,6 +20,7 @@ struct MechanicsModule::BodyState {
   ToolContact contact;
   ToolFriction toolFriction;  // the tools' friction forces (empty when no tool has friction)
   std::vector<Vec3> trial;    // friction's trial velocities (contact_law.hpp; empty without)
+  std::vector<std::uint8_t> prescribed;  // 1: velocity prescribed in full (with body friction)
   int contactSide = -1;  // its side of the body contact: its index in bodies_ (-1: none)
   VelocityConstraints constraints;
 
@@ -305,9 +306,13 @@ MechanicsModule::MechanicsModule(const Input& in, Scene& scene)
   }
   for (const auto& [body, e] : constraints) stateOf(body).constraints.add(*body, e);
   bodyFriction_ = in.real("body_friction");
-  for (auto& b : bodies_)
-    if (!b->toolFriction.empty() || bodyFriction_ != 0.0)
-      b->trial.assign(b->body->size(), Vec3::Zero());
+  for (auto& b : bodies_) {  // the friction's trial velocities and wholly prescribed particles
+    const Index n = static_cast<Index>(b->body->size());
+    if (!b->toolFriction.empty() || bodyFriction_ != 0.0) b->trial.assign(n, Vec3::Zero());
+    if (bodyFriction_ == 0.0 || b->constraints.empty()) continue;
+    b->prescribed.assign(n, 0);
+    for (Index i = 0; i < n; ++i) b->prescribed[i] = b->constraints.mask(i) == 0b111;
+  }
   for (const auto& body : scene.bodies)
     if (std::find(selected.begin(), selected.end(), body.get()) == selected.end())
       outsideContact_.push_back(body->name());
@@ -705,8 +710,8 @@ void MechanicsModule::advance(Scene& scene, Real t, Real dt) {
   for (auto& s : toolNow) s.setZero();
   Real ke = 0.0, friction = 0.0;
   {
-    // Every body's internal forces, then the contact between bodies (from v^{n+1/2}, and the
-    // internal forces for the friction's trial velocity), before the loop kicks the first body.
+    // Every body's internal forces and trial velocities, then the contact between bodies (from
+    // v^{n+1/2} and the trial velocities), before the loop kicks the first body.
     const SectionTimer::Scope timedForces(phases_, forceSlot_);
     for (auto& bp : bodies_) internalForces(*bp, dt, &forceBusy_);
     if (bodyContact_) {
@@ -894,8 +899,9 @@ void MechanicsModule::startBodyContact(const Input& in) {
     }
   bodyContact_ = std::make_unique<BodyContact>(contact_.damping, bodyFriction_);
   for (auto& b : bodies_) {
-    b->contactSide = bodyContact_->add({b->body->name(), &b->body->x(), b->v, &b->mass,
-                                        &b->trial, b->contact.radius(), b->contact.stiffness()});
+    b->contactSide = bodyContact_->add({b->body->name(), &b->body->x(), b->v, &b->mass, &b->trial,
+                                        b->contact.radius(), b->contact.stiffness(),
+                                        b->prescribed.empty() ? nullptr : &b->prescribed});
     b->body->fields.setOutput(field::kBodyFrictionPower, bodyFriction_ != 0.0);
   }
   // Bodies that overlap at the start would be thrown apart by the first step's contact.

@@ -40,6 +40,12 @@ const std::string kHeldBlock =
     "      - {name: bottom, region: {type: box, min: [-1, -1, -1], max: [1, 1, 0.25e-3]}}\n"
     "      - {name: y0, region: {type: box, min: [-1, -1, -1], max: [1, 0.25e-3, 1]}}\n"
     "      - {name: y1, region: {type: box, min: [-1, 3.75e-3, -1], max: [1, 1, 1]}}\n";
+// A second block under the held one, exactly touching it (its sets follow in each test).
+const std::string kBase =
+    "  - name: base\n"
+    "    material: steel\n"
+    "    geometry: {type: box, min: [0, 0, -2.0e-3], max: [4.0e-3, 4.0e-3, 0]}\n"
+    "    spacing: 0.5e-3\n";
 const std::string kRun =
     "time: {end: 1.0e-4}\n"
     "output: {frames: false, checkpoint: false, history_every_steps: 20}\n";
@@ -73,6 +79,19 @@ FrictionRun forceRatios(const std::string& c, const std::string& name, const std
   const auto fz = tlsph::testing::historyColumn(out, column + "_force_z [N]");
   for (std::size_t r = fx.size() / 4; r < fx.size(); ++r) run.ratio.push_back(fx[r] / fz[r]);
   return run;
+}
+
+// The largest x-slip of the block's bottom layer against a surface that moved by `shift` along
+// x, and the layer's particle count.
+std::pair<Real, int> bottomSlip(const Body& b, Real shift) {
+  Real slip = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < b.size(); ++i)
+    if (b.X()[i].z() < 0.3e-3) {
+      slip = std::max(slip, std::abs(b.x()[i].x() - b.X()[i].x() - shift));
+      ++n;
+    }
+  return {slip, n};
 }
 
 // The smallest and largest |ratio|.
@@ -109,15 +128,8 @@ TEST(CoulombFriction, SlidingDieDragsWithMuTimesTheNormalForce) {
 TEST(CoulombFriction, DieBelowTheFrictionLimitCarriesTheBlockWithIt) {
   const FrictionRun run = forceRatios(dieCase(0.01, 1.0), "coulomb_stick", "die");
   const double hi = range(run.ratio).second;
-  const Body& b = *run.sim->scene().bodies[0];
   const Real dieShift = 0.01 * 1e-4;
-  Real slipMax = 0.0;
-  int n = 0;
-  for (std::size_t i = 0; i < b.size(); ++i)
-    if (b.X()[i].z() < 0.3e-3) {
-      slipMax = std::max(slipMax, std::abs(b.x()[i].x() - b.X()[i].x() - dieShift));
-      ++n;
-    }
+  const auto [slipMax, n] = bottomSlip(*run.sim->scene().bodies[0], dieShift);
   std::printf("stick: |F_x| / F_z at most %.4f (mu 1), bottom layer (%d particles) slips at "
               "most %.3g m against the die's %.3g m\n", hi, n, slipMax, dieShift);
   ASSERT_EQ(n, 64);
@@ -132,11 +144,7 @@ TEST(CoulombFriction, DieBelowTheFrictionLimitCarriesTheBlockWithIt) {
 // 0.299).
 TEST(CoulombFriction, SlidingBodyDragsWithMuTimesTheNormalForce) {
   const std::string c =
-      kHeldBlock +
-      "  - name: base\n"
-      "    material: steel\n"
-      "    geometry: {type: box, min: [0, 0, -2.0e-3], max: [4.0e-3, 4.0e-3, 0]}\n"
-      "    spacing: 0.5e-3\n"
+      kHeldBlock + kBase +
       "    sets: [{name: feet, region: {type: box, min: [-1, -1, -1], max: [1, 1, -1.75e-3]}}]\n"
       "modules:\n"
       "  mechanics:\n"
@@ -198,4 +206,30 @@ TEST(CoulombFriction, FrictionOnlyDissipatesWithSeveralPairsPerParticle) {
               d.back(), fall);
   EXPECT_GT(d.back(), 0.0);
   EXPECT_LE(fall, 1e-9 * d.back());
+}
+
+// Requirement: a body whose contact particles have their velocity prescribed in full drags like
+// a tool: the held block over a base moving as a whole at (0.01, 0, 0.02) m/s, body_friction 1,
+// sticks, as on the die of DieBelowTheFrictionLimitCarriesTheBlockWithIt. The friction cannot
+// move a prescribed particle, so the force that stops the sliding takes only the free one's
+// mass; with the reduced mass of both it was half that, and the face slid: its bottom layer
+// moved 0.012 um of the base's 1 um.
+TEST(CoulombFriction, BodyWithAPrescribedFaceCarriesTheBlockWithIt) {
+  const std::string c =
+      kHeldBlock + kBase +
+      "modules:\n"
+      "  mechanics:\n"
+      "    body_friction: 1.0\n"
+      "    boundary_conditions:\n"
+      "      - {body: block, set: top, fixed: true}\n"
+      "      - {body: base, set: all, velocity: [0.01, 0, 0.02]}\n" +
+      kRun;
+  const FrictionRun run = forceRatios(c, "coulomb_prescribed", "contact_block_base");
+  const Real shift = 0.01 * 1e-4;
+  const auto [slipMax, n] = bottomSlip(*run.sim->scene().bodies[0], shift);
+  ASSERT_EQ(n, 64);
+  std::printf("prescribed base: |F_x| / F_z at most %.4f (mu 1), bottom layer slips at most "
+              "%.3g m against the base's %.3g m\n", range(run.ratio).second, slipMax, shift);
+  EXPECT_LT(range(run.ratio).second, 0.5);
+  EXPECT_LT(slipMax, 1e-2 * shift);
 }
