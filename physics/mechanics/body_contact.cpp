@@ -87,7 +87,8 @@ Real BodyContact::computeFrictionPower(Real dt) {
   // cost of a pair's candidates is the pass over the positions); with more, later pairs have
   // replaced them, and they are collected again.
   if (sides() == 2) {
-    if (lastCollected_ == static_cast<int>(pairIndex(0, 1))) powerPass(0, 1, dt), powerPass(1, 0, dt);
+    if (lastCollected_ == static_cast<int>(pairIndex(0, 1)))
+      powerPass(0, 1, dt), powerPass(1, 0, dt);
     return frictionPower_;
   }
   for (int a = 0; a < sides(); ++a)
@@ -148,7 +149,8 @@ void BodyContact::contactPair(int a, int b, Real dt, bool power) {
 // centre xo[j] is closer to xi than sqrt(reach2), d = xi - xo[j], r2 = |d|^2: the lookup of the
 // 27 cells around xi's cell `key`.
 template <class Visit>
-void forEachWithin(std::uint64_t key, const Vec3& xi, const std::vector<std::pair<std::uint64_t, Index>>& theirs,
+void forEachWithin(std::uint64_t key, const Vec3& xi,
+                   const std::vector<std::pair<std::uint64_t, Index>>& theirs,
                    const std::vector<Vec3>& xo, Real reach2, Visit&& visit) {
   const std::int64_t cx = static_cast<std::int64_t>(key >> (2 * kBits));
   const std::int64_t cy = static_cast<std::int64_t>((key >> kBits) & kMask);
@@ -169,6 +171,18 @@ void forEachWithin(std::uint64_t key, const Vec3& xi, const std::vector<std::pai
       }
 }
 
+Vec3 BodyContact::pairLaw(int from, Index i, int to, Index j, const Vec3& d, Real dist,
+                          Real reach, Real k, const Vec3& w, Real dt, Vec3& friction) const {
+  const Real mi = (*side(from).mass)[i], mj = (*side(to).mass)[j];
+  const Real reduced = mi * mj / (mi + mj);
+  if (friction_ == 0.0)
+    return penaltyContactForce(k, damping_, reduced, reduced, reach - dist, d / dist, w, w, 0.0,
+                               dt, friction);
+  return penaltyContactForce(k, damping_, reduced, stickMass(from, i, to, j), reach - dist,
+                             d / dist, w, (*side(from).trial)[i] - (*side(to).trial)[j],
+                             friction_, dt, friction);
+}
+
 void BodyContact::pass(int from, int to, Real dt, Vec3& sum, long& touching, Closest& closest) {
   const Side& me = side(from);
   const Side& other = side(to);
@@ -178,7 +192,6 @@ void BodyContact::pass(int from, int to, Real dt, Vec3& sum, long& touching, Clo
   const Real reach = me.radius + other.radius, reach2 = reach * reach;
   const Real k = me.stiffness * other.stiffness / (me.stiffness + other.stiffness);
   const std::vector<Vec3>&x = *me.x, &v = *me.v, &xo = *other.x, &vo = *other.v;
-  const std::vector<Real>&m = *me.mass, &mo = *other.mass;
   const Index n = static_cast<Index>(mine.cand.size());
   Real sx = 0.0, sy = 0.0, sz = 0.0;
   long count = 0;
@@ -188,7 +201,7 @@ void BodyContact::pass(int from, int to, Real dt, Vec3& sum, long& touching, Clo
 #pragma omp for schedule(static) nowait
     for (Index c = 0; c < n; ++c) {
       const Key key = mine.cand[static_cast<std::size_t>(c)].first;
-    const Index i = mine.cand[static_cast<std::size_t>(c)].second;
+      const Index i = mine.cand[static_cast<std::size_t>(c)].second;
       Vec3 f = Vec3::Zero();
       bool touched = false;
       forEachWithin(key, x[i], theirs, xo, reach2, [&](Index j, const Vec3& d, Real r2) {
@@ -196,17 +209,8 @@ void BodyContact::pass(int from, int to, Real dt, Vec3& sum, long& touching, Clo
         ++count;
         if (dist / reach < best.ratio) best = {dist / reach, from, to, i, j, reach};
         if (!(dist > 0.0)) return;  // coincident centres: no normal (checkState stops)
-        const Real reduced = m[i] * mo[j] / (m[i] + mo[j]);
-        const Vec3 w = v[i] - vo[j];
         Vec3 friction;
-        if (friction_ == 0.0) {
-          f += penaltyContactForce(k, damping_, reduced, reduced, reach - dist, d / dist, w, w,
-                                   0.0, dt, friction);
-        } else {
-          f += penaltyContactForce(k, damping_, reduced, stickMass(from, i, to, j), reach - dist,
-                                   d / dist, w, (*me.trial)[i] - (*other.trial)[j], friction_,
-                                   dt, friction);
-        }
+        f += pairLaw(from, i, to, j, d, dist, reach, k, v[i] - vo[j], dt, friction);
         touched = true;
       });
       if (!touched) continue;
@@ -247,7 +251,6 @@ void BodyContact::powerPass(int from, int to, Real dt) {
   const Real reach = me.radius + other.radius, reach2 = reach * reach;
   const Real k = me.stiffness * other.stiffness / (me.stiffness + other.stiffness);
   const std::vector<Vec3>&x = *me.x, &v = *me.v, &xo = *other.x, &vo = *other.v;
-  const std::vector<Real>&m = *me.mass, &mo = *other.mass;
   const Index n = static_cast<Index>(mine.cand.size());
   Real total = 0.0;
 #pragma omp parallel for schedule(static) reduction(+ : total)
@@ -258,11 +261,8 @@ void BodyContact::powerPass(int from, int to, Real dt) {
     forEachWithin(key, x[i], yours.cand, xo, reach2, [&](Index j, const Vec3& d, Real r2) {
       const Real dist = std::sqrt(r2);
       if (!(dist > 0.0)) return;
-      const Real reduced = m[i] * mo[j] / (m[i] + mo[j]);
       Vec3 friction;  // the force pass's, from the same positions and velocities
-      penaltyContactForce(k, damping_, reduced, stickMass(from, i, to, j), reach - dist, d / dist,
-                          mine.vHalf[i] - yours.vHalf[j], (*me.trial)[i] - (*other.trial)[j],
-                          friction_, dt, friction);
+      pairLaw(from, i, to, j, d, dist, reach, k, mine.vHalf[i] - yours.vHalf[j], dt, friction);
       power -= 0.5 * friction.dot(v[i] - vo[j]);
     });
     mine.power[i] += power;
@@ -272,7 +272,8 @@ void BodyContact::powerPass(int from, int to, Real dt) {
 }
 
 void BodyContact::addTo(int k, std::vector<Vec3>& force) const {
-  for (Index i : buf_[static_cast<std::size_t>(k)].listed) force[i] += buf_[static_cast<std::size_t>(k)].force[i];
+  const Buffers& b = buf_[static_cast<std::size_t>(k)];
+  for (Index i : b.listed) force[i] += b.force[i];
 }
 
 void BodyContact::frictionPowerTo(int k, std::vector<Real>& power) const {

@@ -107,6 +107,10 @@ class BodyContact {
     std::vector<std::uint8_t> mark;           // 0 untouched, 1 touched in this pass, 2 listed
     std::vector<Index> listed;                // the particles with a force
   };
+  // The law (contact_law.hpp) on particle i of side `from` against j of side `to`, at
+  // d = x_i - x_j (|d| = dist > 0, their reach R and spring k) with relative velocity w.
+  Vec3 pairLaw(int from, Index i, int to, Index j, const Vec3& d, Real dist, Real reach, Real k,
+               const Vec3& w, Real dt, Vec3& friction) const;
   // The pairs' number of side `from`'s candidates with side `to`'s (friction's stick mass).
   void countPass(int from, int to);
   // The stick mass of particle i of side a and j of side b (the header's ms): the same bits
