@@ -41,6 +41,28 @@ Schema ThermalBoundaryCondition::schema(const std::string& type) {
         .optional();
     s.string("set", "particle set that is heated").defaultValue("all");
     s.real("value", "W/m^3", "power density, positive heats");
+  } else if (type == "body_contact") {
+    s = Schema("thermal-bc-body_contact",
+               "Contact conductance between two thermal bodies (Abaqus's gap conductance): "
+               "facing surface particles of the two sets exchange a (T_other - T) / (1/h + "
+               "r_i + r_j), a their share of the contact area and r the conduction "
+               "resistances of half a particle, symmetric and conserving the heat. The pairs "
+               "and their areas are found from the current configuration at every coupling "
+               "window. One entry per pair of bodies.");
+    s.string("type", "kind of boundary condition").oneOf(types());
+    s.string("body", "one of the two bodies");
+    s.string("set", "particle set of `body`; only its surface particles conduct")
+        .defaultValue("surface");
+    s.string("other_body", "the other body (a different body with thermal properties)");
+    s.string("other_set", "particle set of `other_body`; only its surface particles conduct")
+        .defaultValue("surface");
+    s.real("conductance", "W/(m^2 K)", "contact (gap) conductance").nonNegative();
+    s.real("gap", "m",
+           "largest distance between the two particles' surfaces (each lies half its body's "
+           "spacing out from its centre) at which the contact conducts, beyond a slack of 2 % "
+           "of the touching distance; 0: while they touch, as the mechanics' contact does at "
+           "contact_gap 0.5")
+        .defaultValue(0.0).nonNegative();
   } else {
     s = Schema("thermal-bc-contact",
                "Contact conductance to a rigid tool: h (T_tool - T) through the surface "

@@ -7,6 +7,9 @@
 //  convection   q = h (ambient - T) through the surface particles of the set;
 //  contact      q = conductance (T_tool - T) through the surface particles of the set that are
 //               within `gap` of the tool's surface (signed distance, current configuration);
+//  body_contact q = conductance (T_other - T) across the contact with another thermal body,
+//               between the facing surface particles of the set and of `other_set` that are
+//               within `gap` of each other (body_conductance.hpp: symmetric, conservative);
 //  source       a volumetric heat source of `value` W/m^3 (per unit reference volume) at every
 //               particle of the set (not only its surface), e.g. induction or laser heating.
 // The set "surface" (the default of the surface conditions) is the body's automatically
@@ -19,7 +22,7 @@
 namespace tlsph {
 
 struct ThermalBoundaryCondition {
-  enum class Kind { Temperature, Flux, Convection, Contact, Source };
+  enum class Kind { Temperature, Flux, Convection, Contact, Source, BodyContact };
   Kind kind = Kind::Temperature;
   std::string type;            // as written in the case file
   std::size_t body = 0;        // index into the thermal module's bodies
@@ -27,12 +30,15 @@ struct ThermalBoundaryCondition {
   Real value = 0.0;            // K (temperature), W/m^2 (flux), W/m^3 (source)
   Real h = 0.0;                // W/(m^2 K) (convection, contact)
   Real ambient = 0.0;          // K (convection)
-  Real gap = 0.0;              // m (contact)
+  Real gap = 0.0;              // m (contact, body_contact)
   const Tool* tool = nullptr;  // (contact)
+  std::size_t other = 0;       // (body_contact) the other body, index like `body`
+  std::vector<Index> otherParticles;  // (body_contact) its surface particles of other_set
+  std::size_t pair = 0;        // (body_contact) index of its pairs in the thermal module
 
   static Schema schema(const std::string& type);
   static std::vector<std::string> types() {
-    return {"temperature", "flux", "convection", "contact", "source"};
+    return {"temperature", "flux", "convection", "contact", "source", "body_contact"};
   }
 };
 

@@ -42,7 +42,8 @@ Schema ThermalModule::schema() {
          "as unstable; 0 allows no overshoot")
       .defaultValue(0.05).nonNegative();
   s.sectionList("boundary_conditions",
-                "list of {type: temperature | flux | convection | contact, body, set, ...}")
+                "list of {type: temperature | flux | convection | contact | source | "
+                "body_contact, body, set, ...}")
       .defaultValue("[]").documentedBy("thermal-bc-temperature");
   return s;
 }
@@ -82,14 +83,17 @@ ThermalModule::ThermalModule(const Input& in, Scene& scene)
     Input bc = raw.validated(ThermalBoundaryCondition::schema(type));
     ThermalBoundaryCondition c;
     c.type = type;
-    if (bc.has("body")) {
-      Body& body = scene.body(bc.string("body"), bc, "body");
+    auto thermalBody = [&](const std::string& key) {
+      Body& body = scene.body(bc.string(key), bc, key);
       auto it = std::find_if(bodies_.begin(), bodies_.end(),
                              [&](const ThermalBody& t) { return t.body == &body; });
       if (it == bodies_.end())
-        bc.fail("body", "'" + body.name() + "' (its material has no thermal: section)",
+        bc.fail(key, "'" + body.name() + "' (its material has no thermal: section)",
                 "a body with thermal properties");
-      c.body = static_cast<std::size_t>(it - bodies_.begin());
+      return static_cast<std::size_t>(it - bodies_.begin());
+    };
+    if (bc.has("body")) {
+      c.body = thermalBody("body");
     } else if (bodies_.size() != 1) {
       bc.fail("body", "nothing", "the name of a body (the scene has several thermal bodies)");
     }
@@ -106,6 +110,22 @@ ThermalModule::ThermalModule(const Input& in, Scene& scene)
       c.kind = ThermalBoundaryCondition::Kind::Convection;
       c.h = bc.real("h");
       c.ambient = bc.real("ambient");
+    } else if (type == "body_contact") {
+      c.kind = ThermalBoundaryCondition::Kind::BodyContact;
+      c.h = bc.real("conductance");
+      c.gap = bc.real("gap");
+      c.other = thermalBody("other_body");
+      const std::string name = bodies_[c.other].body->name();
+      if (c.other == c.body)
+        bc.fail("other_body", "'" + name + "', the same body as `body`",
+                "a different body (a body's contact with itself is not modelled)");
+      for (const ThermalBoundaryCondition& e : bcs_)
+        if (e.kind == c.kind && std::minmax(e.body, e.other) == std::minmax(c.body, c.other))
+          bc.fail("other_body", "'" + name + "', whose contact with '" +
+                                    bodies_[c.body].body->name() + "' an earlier entry sets",
+                  "one body_contact entry per pair of bodies");
+      c.pair = contacts_.size();
+      contacts_.emplace_back(c.h, c.gap);
     } else {
       c.kind = ThermalBoundaryCondition::Kind::Contact;
       c.h = bc.real("conductance");
@@ -177,16 +197,36 @@ void ThermalModule::initialize(Scene& scene) {
       }
       continue;
     }
-    if (set == "surface") {  // built in (a body set may not take the name)
-      bc.particles = tb.surface.indices;
-    } else {
-      for (Index i : tb.body->set(set, in, "set"))
-        if (tb.surface.isSurface[i]) bc.particles.push_back(i);
-    }
-    if (bc.particles.empty())
-      in.fail("set", "'" + set + "' (none of its particles is on the surface of body '" +
+    // The surface particles of the set named by `key` on body tb.
+    auto surfaceOf = [&](const ThermalBody& tb, const std::string& key) {
+      const std::string name = in.string(key);
+      std::vector<Index> particles;
+      if (name == "surface") {  // built in (a body set may not take the name)
+        particles = tb.surface.indices;
+      } else {
+        for (Index i : tb.body->set(name, in, key))
+          if (tb.surface.isSurface[i]) particles.push_back(i);
+      }
+      if (particles.empty())
+        in.fail(key, "'" + name + "' (none of its particles is on the surface of body '" +
                          tb.body->name() + "')",
-              "a set that contains surface particles");
+                "a set that contains surface particles");
+      return particles;
+    };
+    bc.particles = surfaceOf(tb, "set");
+    if (bc.kind == ThermalBoundaryCondition::Kind::BodyContact) {
+      bc.otherParticles = surfaceOf(bodies_[bc.other], "other_set");
+      for (ThermalBody* side : {&tb, &bodies_[bc.other]}) {
+        const std::size_t n = side->body->size();
+        side->normalNow.assign(n, Vec3::Zero());
+        side->patch.assign(n, 0.0);
+        side->resistance.assign(n, 0.0);
+        side->coupling.assign(n, 0.0);
+        side->faces.assign(n, 0.0);
+        for (Index i : side->surface.indices)
+          side->faces[i] = side->surface.area[i] / std::pow(side->body->V()[i], 2.0 / 3.0);
+      }
+    }
   }
   for (ThermalBody& tb : bodies_) {
     tb.conduction.build(*tb.body, tb.prescribed);
@@ -204,27 +244,48 @@ void ThermalModule::updateConduction(ThermalBody& tb) { tb.conduction.update(*tb
 void ThermalModule::updateBoundaryTerms(const Scene&) {
   for (ThermalBody& tb : bodies_) {
     const Body& body = *tb.body;
-    // Current surface areas by Nanson's formula a = J |F^-T N| A.
+    const bool contact = !tb.patch.empty();
+    // Current surface areas by Nanson's formula a = J |F^-T N| A, and for a body contact the
+    // current normals F^-T N / |F^-T N| and patches V^(2/3) J |F^-T N| (body_conductance.hpp).
     for (Index i : tb.surface.indices) {
       Real a = tb.surface.area[i];
+      Vec3 n = tb.surface.normal[i];
+      Real stretch = 1.0;
       if (tb.F) {
         const Mat3& F = (*tb.F)[i];
-        a *= F.determinant() * (F.inverse().transpose() * tb.surface.normal[i]).norm();
+        const Vec3 m = F.inverse().transpose() * n;
+        stretch = F.determinant() * m.norm();
+        a *= stretch;
+        n = m.normalized();
       }
       (*tb.surfaceArea)[i] = a;
+      if (contact) {
+        const Real J = tb.F ? (*tb.F)[i].determinant() : 1.0;
+        tb.normalNow[i] = n;
+        tb.patch[i] = std::pow(body.V()[i], 2.0 / 3.0) * stretch;
+        tb.resistance[i] = J * body.V()[i] / tb.patch[i] /
+                           (2.0 * tb.material.conductivity((*tb.temperature)[i]));
+      }
     }
     std::fill(tb.linearCoefficient.begin(), tb.linearCoefficient.end(), 0.0);
     std::fill(tb.linearTarget.begin(), tb.linearTarget.end(), 0.0);
     std::fill(tb.flux.begin(), tb.flux.end(), 0.0);
-    (void)body;
   }
   for (const ThermalBoundaryCondition& bc : bcs_) {
     ThermalBody& tb = bodies_[bc.body];
+    if (bc.kind == ThermalBoundaryCondition::Kind::BodyContact) {
+      ThermalBody& other = bodies_[bc.other];
+      BodyConductance& pairs = contacts_[bc.pair];
+      pairs.update(conductanceSide(tb, bc.particles), conductanceSide(other, bc.otherParticles));
+      pairs.addDiagonal(tb.linearCoefficient.data(), other.linearCoefficient.data());
+      continue;
+    }
     const auto& area = *tb.surfaceArea;
     const auto& x = tb.body->x();
     for (Index i : bc.particles) {
       switch (bc.kind) {
-        case ThermalBoundaryCondition::Kind::Temperature: break;
+        case ThermalBoundaryCondition::Kind::Temperature:
+        case ThermalBoundaryCondition::Kind::BodyContact: break;
         case ThermalBoundaryCondition::Kind::Flux: tb.flux[i] += bc.value * area[i]; break;
         case ThermalBoundaryCondition::Kind::Source: tb.flux[i] += bc.value * tb.body->V()[i]; break;
         case ThermalBoundaryCondition::Kind::Convection:
@@ -339,7 +400,33 @@ void ThermalModule::updatePhysicalRange(Real window) {
   range_.drop += window * down;
 }
 
+BodyConductance::Side ThermalModule::conductanceSide(const ThermalBody& tb,
+                                                     const std::vector<Index>& particles) {
+  BodyConductance::Side s;
+  s.x = &tb.body->x();
+  s.normal = &tb.normalNow;
+  s.patch = &tb.patch;
+  s.particles = &particles;
+  s.faces = &tb.faces;
+  s.resistance = &tb.resistance;
+  s.spacing = tb.body->spacing();
+  s.size = tb.body->size();
+  return s;
+}
+
+void ThermalModule::couple(const Real* T, bool masked) {
+  if (contacts_.empty()) return;
+  for (ThermalBody& tb : bodies_) std::fill(tb.coupling.begin(), tb.coupling.end(), 0.0);
+  auto values = [&](const ThermalBody& tb) { return masked ? tb.v.data() : T + tb.offset; };
+  for (const ThermalBoundaryCondition& bc : bcs_) {
+    if (bc.kind != ThermalBoundaryCondition::Kind::BodyContact) continue;
+    ThermalBody &a = bodies_[bc.body], &b = bodies_[bc.other];
+    contacts_[bc.pair].addCoupling(values(a), values(b), a.coupling.data(), b.coupling.data());
+  }
+}
+
 void ThermalModule::evaluate(const Real* T, Real* dTdt, int parts) {
+  if (parts & kImplicit) couple(T, false);
   for (ThermalBody& tb : bodies_) {
     const Body& body = *tb.body;
     const Index n = static_cast<Index>(body.size());
@@ -348,6 +435,7 @@ void ThermalModule::evaluate(const Real* T, Real* dTdt, int parts) {
     const auto& V = body.V();
     const auto& m = body.m();
     const auto& source = *tb.heatSource;
+    const Real* coupling = tb.coupling.empty() ? nullptr : tb.coupling.data();
     if (parts & kImplicit) {
       conductivities(tb.material, Tb, n, tb.k);
       tb.conduction.apply(Tb, tb.k.data(), tb.Q.data());
@@ -359,7 +447,10 @@ void ThermalModule::evaluate(const Real* T, Real* dTdt, int parts) {
         continue;
       }
       Real q = 0.0;  // W
-      if (parts & kImplicit) q += tb.Q[i] + tb.linearTarget[i] - tb.linearCoefficient[i] * Tb[i];
+      if (parts & kImplicit) {
+        q += tb.Q[i] + tb.linearTarget[i] - tb.linearCoefficient[i] * Tb[i];
+        if (coupling) q += coupling[i];
+      }
       if (parts & kExplicit) q += V[i] * source[i] + tb.flux[i];
       out[i] = q / (m[i] * tb.material.specificHeat(Tb[i]));
     }
@@ -374,27 +465,35 @@ void ThermalModule::rhsExplicit(Real, const Real* T, Real* dTdt) {
   evaluate(T, dTdt, kExplicit);
 }
 
-// J v = C^-1 (-A v - h a v) with the conductivities frozen at T. Columns of prescribed
-// particles are dropped (their v is 0 in every Newton update): with A symmetric this keeps J
-// symmetric in the C inner product.
+// J v = C^-1 (-A v - h a v + G v) with the conductivities frozen at T, G the couplings of the
+// body contacts. Columns of prescribed particles are dropped (their v is 0 in every Newton
+// update): with A and the contacts' Laplacian symmetric this keeps J symmetric in the C inner
+// product.
 void ThermalModule::jacobianTimes(Real, const Real* T, const Real* v, Real* Jv) {
   for (ThermalBody& tb : bodies_) {
-    const Body& body = *tb.body;
-    const Index n = static_cast<Index>(body.size());
+    const Index n = static_cast<Index>(tb.body->size());
     const Real* Tb = T + tb.offset;
     const Real* vb = v + tb.offset;
-    Real* out = Jv + tb.offset;
-    const auto& m = body.m();
 #pragma omp parallel for schedule(static)
     for (Index i = 0; i < n; ++i) {
       tb.k[i] = tb.material.conductivity(Tb[i]);
       tb.v[i] = tb.prescribed[i] ? 0.0 : vb[i];
     }
+  }
+  couple(v, true);  // from the masked vectors of every body
+  for (ThermalBody& tb : bodies_) {
+    const Body& body = *tb.body;
+    const Index n = static_cast<Index>(body.size());
+    const Real* Tb = T + tb.offset;
+    Real* out = Jv + tb.offset;
+    const auto& m = body.m();
+    const Real* coupling = tb.coupling.empty() ? nullptr : tb.coupling.data();
     tb.conduction.apply(tb.v.data(), tb.k.data(), tb.Q.data());
 #pragma omp parallel for schedule(static)
     for (Index i = 0; i < n; ++i)
       out[i] = tb.prescribed[i] ? 0.0
-                                : (tb.Q[i] - tb.linearCoefficient[i] * tb.v[i]) /
+                                : (tb.Q[i] - tb.linearCoefficient[i] * tb.v[i] +
+                                   (coupling ? coupling[i] : 0.0)) /
                                       (m[i] * tb.material.specificHeat(Tb[i]));
   }
 }
@@ -690,6 +789,16 @@ void ThermalModule::recordHistory(const Scene&, HistoryRow& row) const {
     row.set("T_max_" + tb.body->name(), "K", *hi);
   }
   row.set("thermal_heat_content", "J", heatContent());
+  for (const ThermalBoundaryCondition& bc : bcs_) {
+    if (bc.kind != ThermalBoundaryCondition::Kind::BodyContact) continue;
+    const ThermalBody &a = bodies_[bc.body], &b = bodies_[bc.other];
+    const BodyConductance& pairs = contacts_[bc.pair];
+    const std::string names = a.body->name() + "_" + b.body->name();
+    // At the pairs of the last window (the contact's state while the window ran).
+    row.set("contact_area_" + names, "m^2", pairs.area());
+    row.set("contact_heat_rate_" + names, "W",
+            pairs.heatRate(a.temperature->data(), b.temperature->data()));
+  }
 }
 
 void ThermalModule::saveState(ModuleArrays& state) const {
@@ -699,6 +808,8 @@ void ThermalModule::saveState(ModuleArrays& state) const {
   w.put("last_window", lastWindow_);
   w.put("range", std::vector<Real>{range_.set ? 1.0 : 0.0, range_.dataLow, range_.dataHigh,
                                    range_.rise, range_.drop, maxRatio_, initialHeat_});
+  for (std::size_t c = 0; c < contacts_.size(); ++c)
+    contacts_[c].save(state["body_contact." + std::to_string(c)]);
   ModuleArrays own;
   integrator_->saveState(own);
   for (auto& [name, values] : own) state["integrator." + name] = std::move(values);
@@ -715,6 +826,10 @@ void ThermalModule::restoreState(const ModuleArrays& state) {
   maxRatio_ = range[5];
   initialHeat_ = range[6];
   integrator_->restoreState(withPrefix(state, "integrator."));
+  // The body contacts' pairs of the window the checkpoint fell in (the next window finds its
+  // own from the positions): the history reports them until then.
+  for (std::size_t c = 0; c < contacts_.size(); ++c)
+    contacts_[c].restore(r.array("body_contact." + std::to_string(c)));
 }
 
 void ThermalModule::writeSummary(nlohmann::json& summary) const {
@@ -741,6 +856,17 @@ void ThermalModule::writeSummary(nlohmann::json& summary) const {
     b["conduction_stabilisation"] = tb.conduction.stabilisation();
     b["dirichlet_corrected_rows"] = tb.conduction.correctedRows();
     b["dirichlet_uncorrected_rows"] = tb.conduction.weakRows();
+  }
+  for (const ThermalBoundaryCondition& bc : bcs_) {
+    if (bc.kind != ThermalBoundaryCondition::Kind::BodyContact) continue;
+    const ThermalBody &a = bodies_[bc.body], &b = bodies_[bc.other];
+    const BodyConductance& pairs = contacts_[bc.pair];
+    j["body_contacts"].push_back(
+        {{"bodies", {a.body->name(), b.body->name()}},
+         {"pairs", pairs.pairs().size()},
+         {"area_m2", pairs.area()},
+         {"conductance_W_per_K", pairs.conductance()},
+         {"heat_rate_W", pairs.heatRate(a.temperature->data(), b.temperature->data())}});
   }
 }
 

@@ -12,13 +12,19 @@
 //
 // Energy balance per particle: m_i c(T_i) dT_i/dt = Q_i(T) + V_i heat_source_i + (surface
 // terms), Q the symmetric conservative conduction operator of conduction_operator.hpp;
-// prescribed-temperature particles have dT/dt = 0.
+// prescribed-temperature particles have dT/dt = 0. A body contact (thermal_boundary.hpp,
+// body_conductance.hpp) couples two bodies' surface particles: its diagonal part is in the
+// linear coefficients with the tools' and convection's, its coupling in rhsImplicit and
+// jacobianTimes. pairwiseOperator (the factorised preconditioners' A1) leaves the coupling out:
+// A1 stays block-diagonal by body, whose pattern is fixed, and only the preconditioner is
+// approximate.
 #include <memory>
 #include <optional>
 #include <vector>
 
 #include "framework/module.hpp"
 #include "framework/surface.hpp"
+#include "physics/thermal/body_conductance.hpp"
 #include "physics/thermal/conduction_operator.hpp"
 #include "physics/thermal/thermal_boundary.hpp"
 #include "physics/thermal/thermal_integrator.hpp"
@@ -95,11 +101,21 @@ class ThermalModule : public Module, public ThermalRhs {
     std::vector<Real> k;                  // conductivity at the current evaluation (scratch)
     std::vector<Real> Q, v;               // conduction heat rates, masked vector (scratch)
     std::vector<std::ptrdiff_t> pairwiseEntry;  // pairwiseOperator: value index of pair p
+    // Only in a body contact: the current outward normals and contact patches of the surface
+    // particles (body_conductance.hpp), and the coupling heat rates sum g T_other (W, scratch).
+    std::vector<Vec3> normalNow;
+    std::vector<Real> patch, faces, resistance;
+    std::vector<Real> coupling;
   };
   enum Part : int { kImplicit = 1, kExplicit = 2, kAll = 3 };
   void evaluate(const Real* T, Real* dTdt, int parts);
   void updateBoundaryTerms(const Scene& scene);
   void updateConduction(ThermalBody& tb);
+  static BodyConductance::Side conductanceSide(const ThermalBody& tb,
+                                               const std::vector<Index>& particles);
+  // Every body's coupling = the body contacts' sum g T_other, with T the ODE vector, or (masked)
+  // each body's masked vector tb.v.
+  void couple(const Real* T, bool masked);
   void gather(std::vector<Real>& T) const;
   void scatter(const std::vector<Real>& T);
   Real paperStableStep() const;
@@ -139,6 +155,8 @@ class ThermalModule : public Module, public ThermalRhs {
   std::vector<ThermalBody> bodies_;
   std::vector<Input> bcInputs_;
   std::vector<ThermalBoundaryCondition> bcs_;
+  // The body contacts' pairs (ThermalBoundaryCondition::pair).
+  std::vector<BodyConductance> contacts_;
   std::unique_ptr<ThermalIntegrator> integrator_;
   std::size_t size_ = 0;
   bool linear_ = true;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
@@ -427,6 +428,60 @@ TEST(CaseErrors, ConflictingTemperatureConditionsOnOverlappingSets) {
               {"thermal_bc_conflict.yaml:14:", "boundary_conditions[1].value",
                "found 400 K at particle", "the temperature condition on set 'left' holds at 300 K",
                "agree where their sets overlap"});
+}
+
+// Two copper blocks, one on the other, and a steel one without thermal properties, with the
+// thermal module's boundary conditions `bcs`.
+std::string bodyContactCase(const std::string& bcs) {
+  return "materials:\n"
+         "  - {name: copper, density: 8960, thermal: {conductivity: 401.0, specific_heat: 385.0}}\n"
+         "  - {name: steel, density: 7800}\n"
+         "bodies:\n"
+         "  - {name: lower, material: copper, spacing: 0.5e-3,\n"
+         "     geometry: {type: box, min: [0, 0, 0], max: [2.0e-3, 2.0e-3, 1.0e-3]}}\n"
+         "  - {name: upper, material: copper, spacing: 0.5e-3,\n"
+         "     geometry: {type: box, min: [0, 0, 1.0e-3], max: [2.0e-3, 2.0e-3, 2.0e-3]}}\n"
+         "  - {name: anvil, material: steel, spacing: 0.5e-3,\n"
+         "     geometry: {type: box, min: [0, 0, -1.0e-3], max: [2.0e-3, 2.0e-3, 0]}}\n"
+         "modules:\n"
+         "  thermal:\n"
+         "    boundary_conditions:\n" + bcs +
+         "coupling: {window: 1.0e-3}\n"
+         "time: {end: 1.0e-3}\n";
+}
+
+// A body contact names two different thermal bodies, once per pair: a body's contact with
+// itself is not modelled, a second entry would double the conductance silently, and a body
+// without thermal properties has no temperature to exchange.
+TEST(CaseErrors, BodyContactNamesTwoThermalBodiesOnce) {
+  auto entry = [](const std::string& body, const std::string& other, const std::string& h) {
+    return "      - {type: body_contact, body: " + body + ", other_body: " + other +
+           ", conductance: " + h + "}\n";
+  };
+  expectError(runCase("contact_self", bodyContactCase(entry("upper", "upper", "1e4"))),
+              {"contact_self.yaml:14:", "boundary_conditions[0].other_body",
+               "found 'upper', the same body as `body`", "a different body"});
+  expectError(
+      runCase("contact_twice", bodyContactCase(entry("upper", "lower", "1e4") +
+                                               entry("lower", "upper", "1e3"))),
+      {"contact_twice.yaml:15:", "boundary_conditions[1].other_body",
+       "whose contact with 'lower' an earlier entry sets", "one body_contact entry per pair"});
+  expectError(runCase("contact_cold", bodyContactCase(entry("lower", "anvil", "1e4"))),
+              {"contact_cold.yaml:14:", "boundary_conditions[0].other_body",
+               "found 'anvil' (its material has no thermal: section)",
+               "a body with thermal properties"});
+}
+
+// The valid contact runs and reports its area: the blocks' 2 x 2 mm face.
+TEST(CaseErrors, BodyContactRunsAndReportsItsArea) {
+  const auto r = runCase("contact_ok", bodyContactCase(
+      "      - {type: body_contact, body: upper, other_body: lower, conductance: 1e4}\n"));
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  std::ifstream in(scratch() / "contact_ok_out" / "summary.json");
+  const auto summary = nlohmann::json::parse(in);
+  const auto& contact = summary["thermal"]["body_contacts"][0];
+  EXPECT_EQ(contact["bodies"][0], "upper");
+  EXPECT_NEAR(contact["area_m2"].get<double>(), 4e-6, 0.01 * 4e-6);
 }
 
 // An ARKODE failure is an instability like the others: it names the run's step, the particle

@@ -37,6 +37,7 @@
 #include <nlohmann/json.hpp>
 
 #include "coupling/coupling_manager.hpp"
+#include "history_column.hpp"
 #include "framework/errors.hpp"
 #include "framework/output/checkpoint.hpp"
 #include "framework/simulation.hpp"
@@ -239,32 +240,59 @@ TEST(Restart, MechanicsWithAdiabaticHeatingIsBitExact) {
 }
 
 // Two blocks in contact (physics/mechanics/body_contact.hpp): the upper one slides obliquely
-// onto the lower one with friction, heated by friction between the bodies and by plasticity
-// (adiabatic); they touch from about step 170 to 250, so the checkpoint at step 200 falls in
-// the middle of the contact, whose closest approach over the run is restart state.
+// onto the lower one with friction, heated by friction between the bodies and by plasticity;
+// they touch from about step 170 to 250, so the checkpoint at step 200 falls in the middle of
+// the contact, whose closest approach over the run is restart state. `thermal`: the lines of a
+// thermal module (empty: adiabatic), `upper`: the upper block's initial temperature (K).
+std::string blocksCase(const std::string& thermal = "", const std::string& upper = "293") {
+  return "materials:\n"
+         "  - name: iron\n"
+         "    density: 7870\n"
+         "    elastic: {youngs_modulus: 207.0e9, poisson_ratio: 0.29}\n"
+         "    flow_stress: {type: johnson-cook, A: 175.0e6, B: 380.0e6, n: 0.32, C: 0, m: 0.55, "
+         "reference_temperature: 293, melt_temperature: 1811}\n"
+         "    thermal: {conductivity: 80.0, specific_heat: 452, taylor_quinney: 0.9}\n"
+         "bodies:\n"
+         "  - {name: lower, material: iron, spacing: 0.0005,\n"
+         "     geometry: {type: box, min: [0, 0, 0], max: [0.004, 0.004, 0.002]}}\n"
+         "  - {name: upper, material: iron, spacing: 0.0005, initial_velocity: [40, 0, -60],\n"
+         "     initial_temperature: " + upper + ",\n"
+         "     geometry: {type: box, min: [0.001, 0, 0.00235], max: [0.003, 0.004, 0.00435]}}\n"
+         "modules:\n"
+         "  mechanics: {body_friction: 0.3, contact_damping: 0.1}\n" + thermal +
+         "coupling: {" + (thermal.empty() ? "" : "thermal_every_steps: 7, ") +
+         "exchanges: [{type: plastic-heating}, {type: friction-heating}]}\n"
+         "time: {end: 1.2e-5}\n"
+         "output: {frames_every_steps: 50, history_every_steps: 10}\n";
+}
+
 TEST(Restart, ContactBetweenBodiesIsBitExact) {
   Scratch s;
-  const std::string c =
-      "materials:\n"
-      "  - name: iron\n"
-      "    density: 7870\n"
-      "    elastic: {youngs_modulus: 207.0e9, poisson_ratio: 0.29}\n"
-      "    flow_stress: {type: johnson-cook, A: 175.0e6, B: 380.0e6, n: 0.32, C: 0, m: 0.55, "
-      "reference_temperature: 293, melt_temperature: 1811}\n"
-      "    thermal: {conductivity: 80.0, specific_heat: 452, taylor_quinney: 0.9}\n"
-      "bodies:\n"
-      "  - {name: lower, material: iron, spacing: 0.0005,\n"
-      "     geometry: {type: box, min: [0, 0, 0], max: [0.004, 0.004, 0.002]}}\n"
-      "  - {name: upper, material: iron, spacing: 0.0005, initial_velocity: [40, 0, -60],\n"
-      "     geometry: {type: box, min: [0.001, 0, 0.00235], max: [0.003, 0.004, 0.00435]}}\n"
-      "modules: {mechanics: {body_friction: 0.3, contact_damping: 0.1}}\n"
-      "coupling: {exchanges: [{type: plastic-heating}, {type: friction-heating}]}\n"
-      "time: {end: 1.2e-5}\n"
-      "output: {frames_every_steps: 50, history_every_steps: 10}\n";
-  const auto r = runAndRestart(s, writeCase(s, "blocks", c), 200);
+  const auto r = runAndRestart(s, writeCase(s, "blocks", blocksCase()), 200);
   ASSERT_GT(r.full["steps"].get<long>(), 300);
   ASSERT_GT(r.full["coupling"]["friction_heat_J"].get<double>(), 0.0);
   ASSERT_LT(r.full["mechanics"]["body_contact"]["closest_distance_ratio_min"].get<double>(), 1.0);
+  expectBitExactRestart(r, 200);
+}
+
+// The same blocks 300 K apart with heat conduction across their contact
+// (physics/thermal/body_conductance.hpp): the checkpoint at step 200 falls inside a window of
+// 7 steps while they touch, so the restart must go on with that window's pairs (restart state:
+// recomputed from the checkpoint's positions they reported another area until the next window).
+TEST(Restart, HeatConductionBetweenBodiesIsBitExact) {
+  Scratch s;
+  const std::string thermal =
+      "  thermal:\n"
+      "    integrator: {type: forward-euler}\n"
+      "    boundary_conditions:\n"
+      "      - {type: body_contact, body: upper, other_body: lower, conductance: 1.0e7,\n"
+      "         gap: 1.0e-4}\n";
+  const auto r = runAndRestart(s, writeCase(s, "blocks", blocksCase(thermal, "593")), 200);
+  ASSERT_GT(r.full["steps"].get<long>(), 300);
+  // The contact conducted at the checkpoint's window.
+  const std::vector<double> area =
+      tlsph::testing::historyColumn(r.fullDir, "contact_area_upper_lower [m^2]");
+  ASSERT_GT(area.at(20), 0.0);
   expectBitExactRestart(r, 200);
 }
 

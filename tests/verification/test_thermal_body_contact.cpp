@@ -1,0 +1,188 @@
+// Verification: heat conduction across the contact between two thermal bodies (thermal
+// boundary condition body_contact, physics/thermal/body_conductance.hpp), against
+// - the lumped solution of two blocks exchanging heat through a contact conductance h: the
+//   difference of their mean temperatures decays as exp(-h A (1/C_1 + 1/C_2) t), valid at small
+//   Biot number (Incropera, §5.2, with two capacities);
+// - the exact solution of two semi-infinite solids brought into perfect contact: the interface
+//   takes T_s = (e_1 T_1 + e_2 T_2) / (e_1 + e_2) at once, e = sqrt(k rho c) the effusivity,
+//   and each side is T_s + (T_k - T_s) erf(|x| / (2 sqrt(alpha_k t))) (Carslaw and Jaeger,
+//   §2.15; Incropera, eq. 5.63);
+// - the conservation of heat: the exchange moves heat between the bodies and makes none.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "framework/body.hpp"
+#include "framework/geometry.hpp"
+#include "framework/scene.hpp"
+#include "physics/thermal/thermal_module.hpp"
+
+namespace tlsph {
+namespace {
+
+Input yaml(const std::string& text, const std::string& path = "test") {
+  return Input(YAML::Load(text), std::make_shared<InputSource>(InputSource{"<test>", {}, {}}),
+               path);
+}
+
+struct Solid {
+  Real rho, c, k;
+  std::string yaml(const std::string& name) const {
+    char s[200];
+    std::snprintf(s, sizeof s,
+                  "{name: %s, density: %.17g, thermal: {conductivity: %.17g, specific_heat: "
+                  "%.17g}}",
+                  name.c_str(), rho, k, c);
+    return s;
+  }
+};
+
+// A box body [lo, hi] (m) at spacing dr and temperature T0.
+void addBlock(Scene& scene, const std::string& name, const Solid& solid, const Vec3& lo,
+              const Vec3& hi, Real dr, Real T0) {
+  std::ostringstream g;
+  g.precision(17);
+  g << "{type: box, min: [" << lo.x() << ", " << lo.y() << ", " << lo.z() << "], max: ["
+    << hi.x() << ", " << hi.y() << ", " << hi.z() << "]}";
+  auto geometry = GeometryRegistry::instance().create(yaml(g.str()));
+  Input material = yaml(solid.yaml(name), "material").validated(Body::materialSchema());
+  scene.bodies.push_back(std::make_unique<Body>(name, geometry->fill(dr), dr, 1.2,
+                                                KernelType::WendlandC2, material, T0));
+  scene.bodies.back()->buildReference();
+}
+
+const std::vector<Real>& temperature(const Scene& scene, std::size_t b) {
+  return *scene.bodies[b]->fields.find<Real>("temperature");
+}
+
+// Mass-weighted mean temperature of body b (K).
+Real meanTemperature(const Scene& scene, std::size_t b) {
+  const auto& T = temperature(scene, b);
+  const auto& m = scene.bodies[b]->m();
+  Real mT = 0.0, M = 0.0;
+  for (std::size_t i = 0; i < T.size(); ++i) mT += m[i] * T[i], M += m[i];
+  return mT / M;
+}
+
+std::unique_ptr<ThermalModule> thermalModule(Scene& scene, const std::string& contact) {
+  auto thermal = std::make_unique<ThermalModule>(
+      yaml("{integrator: {type: arkode-dirk, rtol: 1e-8, atol: 1e-8}, boundary_conditions: [" +
+               contact + "]}",
+           "modules.thermal")
+          .validated(ThermalModule::schema()),
+      scene);
+  thermal->initialize(scene);
+  return thermal;
+}
+
+const Solid kCopper{8900.0, 385.0, 400.0};
+const Solid kSteel{7800.0, 460.0, 50.0};
+
+// Requirement: a 2 mm copper cube resting on a wider, finer copper plate (4 x 4 x 1 mm) at 100 K
+// less exchanges heat as the lumped model says, through the contact area of the cube's face,
+// to 1 % of the temperature difference over 0.9 time constants.
+// Bi = h L / k = 2000 * 2e-3 / 400 = 0.01 (cube) and 0.005 (plate), so the lumped rate is within
+// about Bi/3 of the exact first mode's (0.3 %). The lattices do not match (0.25 mm on 0.125 mm)
+// and the plate reaches beyond the face: the area of the pairs (body_conductance.hpp) must be
+// the face's, 4 mm^2, to 0.5 %. Measured: area 0.34 % low (the rims of the cube's face), the
+// difference within 0.79 % of the lumped one; the heat content drifts by 2e-13.
+TEST(ThermalBodyContact, LumpedBlocksExchangeHeatThroughTheConductance) {
+  const Real h = 2000.0, T1 = 400.0, T2 = 300.0;
+  Scene scene;
+  addBlock(scene, "cube", kCopper, Vec3(0, 0, 0), Vec3(2e-3, 2e-3, 2e-3), 0.25e-3, T1);
+  addBlock(scene, "plate", kCopper, Vec3(-1e-3, -1e-3, -1e-3), Vec3(3e-3, 3e-3, 0), 0.125e-3, T2);
+  auto thermal = thermalModule(
+      scene, "{type: body_contact, body: cube, other_body: plate, conductance: 2000}");
+  nlohmann::json summary;
+  thermal->writeSummary(summary);
+  const auto& contact = summary["thermal"]["body_contacts"][0];
+  const Real area = contact["area_m2"];
+  std::printf("contact: %d pairs, area %.6e m^2 (face 4e-6)\n", int(contact["pairs"]), area);
+  EXPECT_NEAR(area, 4e-6, 0.005 * 4e-6);
+
+  Real C1 = 0.0, C2 = 0.0;  // J/K
+  for (Real m : scene.bodies[0]->m()) C1 += m * kCopper.c;
+  for (Real m : scene.bodies[1]->m()) C2 += m * kCopper.c;
+  const Real rate = h * 4e-6 * (1.0 / C1 + 1.0 / C2);  // 1/s, with the face's exact area
+  const Real heat0 = thermal->heatContent();
+  const int windows = 10;
+  const Real end = 0.9 / rate, window = end / windows;
+  Real worst = 0.0, worstHeat = 0.0;
+  for (int w = 0; w < windows; ++w) {
+    thermal->advance(scene, w * window, window);
+    const Real t = (w + 1) * window;
+    const Real dT = meanTemperature(scene, 0) - meanTemperature(scene, 1);
+    const Real lumped = (T1 - T2) * std::exp(-rate * t);
+    worst = std::max(worst, std::abs(dT - lumped) / lumped);
+    worstHeat = std::max(worstHeat, std::abs(thermal->heatContent() - heat0) / heat0);
+    std::printf("t %.4f s: difference %.5f K, lumped %.5f K\n", t, dT, lumped);
+  }
+  std::printf("largest deviation from the lumped solution %.3e of it; heat content drift %.2e\n",
+              worst, worstHeat);
+  EXPECT_LT(worst, 0.01);
+  // Conservation: sum m c T moves only by the integrator's error (rtol 1e-8 of 1e4 J).
+  EXPECT_LT(worstHeat, 1e-9);
+}
+
+// Requirement: a steel bar and a copper bar, end to end, 100 K apart, with a conductance far
+// above the bars' own (h = 1e8 W/(m^2 K) against k / sqrt(alpha t), about 1e4): the layers
+// next to the interface follow the exact profile through the effusivity-weighted temperature
+// to 1 % of the difference at 0.25 mm and 0.5 % at 0.125 mm, and the whole bars to 2.5 % and
+// 1.3 %, the error falling at least 1.5x with the spacing.
+// Measured: next to the interface 0.73 % and 0.35 %; overall 1.96 % and 1.02 %, in the second
+// steel layer from the interface. That is the first-order error of a conduction operator cut by
+// a free surface, which the contact inherits: a single continuous steel bar with the same kind
+// of step (no surface at x = 0) misses its erf profile by 0.15 %, two steel bars in this contact
+// by 1.55 %, and a single bar heated through its end layer by a known source (no contact)
+// missed its exact profile by 2.1 % and 1.1 % of the rise at the same spacings.
+// Without the
+// half-particle resistances in series with 1/h: 2.2 % and 1.1 % next to the interface, 4.6 % and
+// 2.3 % overall. With a facing test n_i . n_j < 0, which lost the rims' and corners' pairs (all
+// but the 2 x 2 middle of a 4 x 4 end), 6.7 % overall at 0.25 mm.
+// At t = 0.2 s the copper's diffusion length is 4.8 mm and the bars are 20 mm long, so their
+// far ends are still at the initial temperatures to erfc(2.1) = 0.3 % of the difference.
+TEST(ThermalBodyContact, BarsInPerfectContactMeetAtTheEffusivityWeightedTemperature) {
+  const Real T1 = 500.0, T2 = 400.0, end = 0.2, L = 20e-3, w = 1e-3;
+  const Real e1 = std::sqrt(kSteel.k * kSteel.rho * kSteel.c);
+  const Real e2 = std::sqrt(kCopper.k * kCopper.rho * kCopper.c);
+  const Real Ts = (e1 * T1 + e2 * T2) / (e1 + e2);
+  const Real a1 = kSteel.k / (kSteel.rho * kSteel.c), a2 = kCopper.k / (kCopper.rho * kCopper.c);
+  Real previous = 0.0;
+  for (const Real dr : {0.25e-3, 0.125e-3}) {
+    Scene scene;
+    addBlock(scene, "steel", kSteel, Vec3(-L, 0, 0), Vec3(0, w, w), dr, T1);
+    addBlock(scene, "copper", kCopper, Vec3(0, 0, 0), Vec3(L, w, w), dr, T2);
+    auto thermal = thermalModule(
+        scene, "{type: body_contact, body: steel, other_body: copper, conductance: 1e8}");
+    const Real heat0 = thermal->heatContent();
+    const int windows = 20;
+    for (int k = 0; k < windows; ++k) thermal->advance(scene, k * end / windows, end / windows);
+    Real worst = 0.0, worstX = 0.0, interface = 0.0;  // interface: the layers next to it
+    for (std::size_t b = 0; b < 2; ++b) {
+      const Real T0 = b == 0 ? T1 : T2, alpha = b == 0 ? a1 : a2;
+      const auto& T = temperature(scene, b);
+      const auto& X = scene.bodies[b]->X();
+      for (std::size_t i = 0; i < T.size(); ++i) {
+        const Real exact =
+            Ts + (T0 - Ts) * std::erf(std::abs(X[i].x()) / (2 * std::sqrt(alpha * end)));
+        const Real e = std::abs(T[i] - exact) / (T1 - T2);
+        if (e > worst) worst = e, worstX = X[i].x();
+        if (std::abs(X[i].x()) < dr) interface = std::max(interface, e);
+      }
+    }
+    std::printf("spacing %.3f mm: largest error %.3e of the difference (at x = %.3f mm), "
+                "%.3e next to the interface (%.3f K); heat drift %.2e\n",
+                dr * 1e3, worst, worstX * 1e3, interface, Ts,
+                std::abs(thermal->heatContent() - heat0) / heat0);
+    EXPECT_LT(interface, dr > 0.2e-3 ? 0.01 : 0.005) << "spacing " << dr;
+    EXPECT_LT(worst, dr > 0.2e-3 ? 0.025 : 0.013) << "spacing " << dr;
+    if (previous > 0.0) EXPECT_LT(worst, previous / 1.5) << "the error must fall with the spacing";
+    previous = worst;
+    EXPECT_LT(std::abs(thermal->heatContent() - heat0) / heat0, 1e-9);
+  }
+}
+
+}  // namespace
+}  // namespace tlsph
