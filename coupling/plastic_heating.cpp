@@ -73,7 +73,9 @@ class PlasticHeating : public Exchange {
         std::vector<Real>& heat = heat_.heat(k);
 #pragma omp parallel for reduction(+ : total)
         for (Index i = 0; i < n; ++i) {
-          const Real q = l.beta * J[i] * sy[i] * dep[i];
+          // An elastic particle makes no heat; an elastic-only material (flow_stress none) has
+          // sigma_y = inf, and inf * 0 put NaN into the heat source of a deformable die.
+          const Real q = dep[i] == 0.0 ? 0.0 : l.beta * J[i] * sy[i] * dep[i];
           heat[i] += q;
           total += q * l.body->V()[i];
         }

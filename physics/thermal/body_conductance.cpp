@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <string>
+
+#include "framework/errors.hpp"
 
 namespace tlsph {
 namespace {
@@ -52,7 +55,7 @@ void BodyConductance::update(const Side& a, const Side& b) {
   for (Index i : *a.particles) rhoA = std::max(rhoA, (*a.patch)[i]);
   for (Index j : *b.particles) rhoB = std::max(rhoB, (*b.patch)[j]);
   rhoA = std::sqrt(rhoA / kPi), rhoB = std::sqrt(rhoB / kPi);
-  const Real normalReach = 0.5 * (a.spacing + b.spacing) + gap_;
+  const Real normalReach = (1.0 + kTouching) * 0.5 * (a.spacing + b.spacing) + gap_;
   const Real reach = std::hypot(normalReach, rhoA + rhoB);
   // B's particles by cell, cells of edge >= reach, over B's box widened by the reach.
   constexpr Real inf = std::numeric_limits<Real>::infinity();
@@ -158,12 +161,22 @@ void BodyConductance::save(std::vector<Real>& out) const {
   }
 }
 
-void BodyConductance::restore(const std::vector<Real>& in) {
+void BodyConductance::restore(const std::vector<Real>& in, std::size_t sizeA, std::size_t sizeB,
+                              const std::string& what) {
+  if (in.size() < 2 || (in.size() - 2) % 3 != 0)
+    throw InputError("checkpoint: " + what + " has " + std::to_string(in.size()) +
+                     " values; expected 2 + 3 per pair");
   pairs_.clear();
-  area_ = in.at(0);
-  conductance_ = in.at(1);
-  for (std::size_t k = 2; k + 2 < in.size(); k += 3)
+  area_ = in[0];
+  conductance_ = in[1];
+  for (std::size_t k = 2; k < in.size(); k += 3) {
+    if (!(in[k] >= 0 && in[k] < sizeA && in[k + 1] >= 0 && in[k + 1] < sizeB))
+      throw InputError("checkpoint: " + what + " names particles " + std::to_string(in[k]) +
+                       " and " + std::to_string(in[k + 1]) + "; expected indices below the " +
+                       "bodies' sizes " + std::to_string(sizeA) + " and " + std::to_string(sizeB) +
+                       " (was it written for another case?)");
     pairs_.push_back({static_cast<Index>(in[k]), static_cast<Index>(in[k + 1]), in[k + 2]});
+  }
 }
 
 Real BodyConductance::heatRate(const Real* TA, const Real* TB) const {

@@ -25,7 +25,9 @@
 //   where the mechanics' penalty lets the surfaces overlap), and their patches overlap by w_p,
 //   the area of the lens of the two disks at the centres' offset across e;
 // - the pair conducts when -(s_i + s_j)/2 <= delta <= gap + 2 % of (s_i + s_j)/2 (the slack
-//   takes the few hundredths by which normals next to a rim tilt) and w_p > 0;
+//   takes the few hundredths by which normals next to a rim tilt) and w_p > 0; pairs offset
+//   sideways by a spacing measure their gap along such a tilted e, so faces lifted apart by
+//   2-4 % of (s_i + s_j)/2 may keep a few of them (measured in review: up to 3.95 %);
 // - each particle shares its patch among its pairs in proportion to w_p, and the pair's area is
 //   the smaller of the two shares, a_p = min(P_i w_p / W_i, P_j w_p / W_j) (W_i the sum of w
 //   over i's pairs). So no particle conducts through more than its patch, and a patch that
@@ -37,11 +39,15 @@
 // worked out in the plane) the contact area sum_p a_p is the face's area exactly for matched,
 // shifted and nested (2:1) lattices on a wider base, and within 2.2 % on the other lattices
 // tried with spacings at most 2 apart (test_body_conductance; on blocks, with their rims,
-// test_thermal_body_contact: 0.34 % low). The mechanics' contact between bodies allows no more
+// test_thermal_contact: 0.34 % low). The mechanics' contact between bodies allows no more
 // (BodyContact::kSpacingRatio); beyond it the area falls short, by 7 % at 4:1.
 // Each contact shares a particle's patch among its own pairs: a particle touching two other
 // bodies (two entries) may conduct through up to twice its patch.
+// Where a body overhangs the other's edge by less than about two spacings, rim particles face
+// rims: the mean of their normals tilts e by 45 degrees, and the overlap's area comes out
+// wrong (review: none below half a spacing, 1.43x at 0.7, 1.11-1.15x at 0.9-1.5, exact from 2).
 #include <cstdint>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -85,8 +91,10 @@ class BodyConductance {
   void addCoupling(const Real* TA, const Real* TB, Real* qA, Real* qB) const;
   // The pairs and totals as numbers (area, conductance, then i, j, g per pair), for a
   // checkpoint: a restart inside a window must go on with the window's pairs.
+  // restore checks the array against the two bodies' sizes (InputError naming `what`).
   void save(std::vector<Real>& out) const;
-  void restore(const std::vector<Real>& in);
+  void restore(const std::vector<Real>& in, std::size_t sizeA, std::size_t sizeB,
+               const std::string& what);
   // The heat flowing from A into B, sum_p g_p (T_i - T_j) (W).
   Real heatRate(const Real* TA, const Real* TB) const;
 

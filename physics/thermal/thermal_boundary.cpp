@@ -65,8 +65,10 @@ Schema ThermalBoundaryCondition::schema(const std::string& type) {
         .defaultValue(0.0).nonNegative();
   } else {
     s = Schema("thermal-bc-contact",
-               "Contact conductance to a rigid tool: h (T_tool - T) through the surface "
-               "particles of a set that are within `gap` of the tool surface.");
+               "Contact conductance to a rigid tool: the surface particles of a set that are "
+               "within `gap` of the tool surface take P (T_tool - T) / (1/h + r), P the "
+               "particle's contact patch (one cube face, however many it exposes) and r the "
+               "conduction resistance of half the particle.");
     s.string("type", "kind of boundary condition").oneOf(types());
     s.string("body", "the body it acts on (may be left out when the scene has one body)")
         .optional();

@@ -5,8 +5,12 @@
 //  temperature  T = value at the particles of the set (at their centres);
 //  flux         q = value (W/m^2, > 0 into the body) through the surface particles of the set;
 //  convection   q = h (ambient - T) through the surface particles of the set;
-//  contact      q = conductance (T_tool - T) through the surface particles of the set that are
-//               within `gap` of the tool's surface (signed distance, current configuration);
+//  contact      heat P (T_tool - T) / (1/conductance + r) into the surface particles of the set
+//               that are within `gap` of the tool's surface (signed distance, current
+//               configuration): P the particle's contact patch, one cube face V^(2/3) J |F^-T N|
+//               (not all its exposed faces: a rim particle touches the tool with one), r the
+//               conduction resistance of half the particle (body_conductance.hpp), so that a
+//               large conductance holds the face, not the particle's centre, at T_tool;
 //  body_contact q = conductance (T_other - T) across the contact with another thermal body,
 //               between the facing surface particles of the set and of `other_set` that are
 //               within `gap` of each other (body_conductance.hpp: symmetric, conservative);

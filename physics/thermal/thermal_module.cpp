@@ -214,13 +214,18 @@ void ThermalModule::initialize(Scene& scene) {
       return particles;
     };
     bc.particles = surfaceOf(tb, "set");
+    auto contactArrays = [](ThermalBody& side) {
+      const std::size_t n = side.body->size();
+      side.normalNow.assign(n, Vec3::Zero());
+      side.patch.assign(n, 0.0);
+      side.resistance.assign(n, 0.0);
+    };
+    if (bc.kind == ThermalBoundaryCondition::Kind::Contact) contactArrays(tb);
     if (bc.kind == ThermalBoundaryCondition::Kind::BodyContact) {
       bc.otherParticles = surfaceOf(bodies_[bc.other], "other_set");
       for (ThermalBody* side : {&tb, &bodies_[bc.other]}) {
         const std::size_t n = side->body->size();
-        side->normalNow.assign(n, Vec3::Zero());
-        side->patch.assign(n, 0.0);
-        side->resistance.assign(n, 0.0);
+        contactArrays(*side);
         side->coupling.assign(n, 0.0);
         side->faces.assign(n, 0.0);
         for (Index i : side->surface.indices)
@@ -245,8 +250,9 @@ void ThermalModule::updateBoundaryTerms(const Scene&) {
   for (ThermalBody& tb : bodies_) {
     const Body& body = *tb.body;
     const bool contact = !tb.patch.empty();
-    // Current surface areas by Nanson's formula a = J |F^-T N| A, and for a body contact the
-    // current normals F^-T N / |F^-T N| and patches V^(2/3) J |F^-T N| (body_conductance.hpp).
+    // Current surface areas by Nanson's formula a = J |F^-T N| A, and for a contact the
+    // current normals F^-T N / |F^-T N|, patches V^(2/3) J |F^-T N| and resistances
+    // (J V / P) / (2 k) (body_conductance.hpp).
     for (Index i : tb.surface.indices) {
       Real a = tb.surface.area[i];
       Vec3 n = tb.surface.normal[i];
@@ -295,8 +301,9 @@ void ThermalModule::updateBoundaryTerms(const Scene&) {
         case ThermalBoundaryCondition::Kind::Contact: {
           Vec3 normal;
           if (bc.tool->signedDistance(x[i], normal) <= bc.gap) {
-            tb.linearCoefficient[i] += bc.h * area[i];
-            tb.linearTarget[i] += bc.h * area[i] * bc.tool->temperature();
+            const Real g = patchConductance(tb, i, bc.h);
+            tb.linearCoefficient[i] += g;
+            tb.linearTarget[i] += g * bc.tool->temperature();
           }
           break;
         }
@@ -808,8 +815,15 @@ void ThermalModule::saveState(ModuleArrays& state) const {
   w.put("last_window", lastWindow_);
   w.put("range", std::vector<Real>{range_.set ? 1.0 : 0.0, range_.dataLow, range_.dataHigh,
                                    range_.rise, range_.drop, maxRatio_, initialHeat_});
-  for (std::size_t c = 0; c < contacts_.size(); ++c)
-    contacts_[c].save(state["body_contact." + std::to_string(c)]);
+  for (const ThermalBody& tb : bodies_) {
+    const std::string name = tb.body->name();
+    w.put("linear_coefficient." + name, tb.linearCoefficient);
+    w.put("linear_target." + name, tb.linearTarget);
+    w.put("flux." + name, tb.flux);
+  }
+  for (const ThermalBoundaryCondition& bc : bcs_)
+    if (bc.kind == ThermalBoundaryCondition::Kind::BodyContact)
+      contacts_[bc.pair].save(state[contactStateName(bc)]);
   ModuleArrays own;
   integrator_->saveState(own);
   for (auto& [name, values] : own) state["integrator." + name] = std::move(values);
@@ -826,10 +840,29 @@ void ThermalModule::restoreState(const ModuleArrays& state) {
   maxRatio_ = range[5];
   initialHeat_ = range[6];
   integrator_->restoreState(withPrefix(state, "integrator."));
-  // The body contacts' pairs of the window the checkpoint fell in (the next window finds its
-  // own from the positions): the history reports them until then.
-  for (std::size_t c = 0; c < contacts_.size(); ++c)
-    contacts_[c].restore(r.array("body_contact." + std::to_string(c)));
+  // The boundary terms and the body contacts' pairs of the window the checkpoint fell in, as
+  // the uninterrupted run has them until its next advance() renews them: the history reports
+  // the pairs, and with automatic windows (coupling.thermal_every_steps 0) stableStep reads
+  // the terms at the next window's start. initialize() built them for the reference
+  // configuration and the initial temperatures: a restart on a window boundary then chose
+  // another window (found in review). So does the conduction operator, which follows F alone:
+  // renewed from the restored F, it is the one advance() left at the end of the last window.
+  for (ThermalBody& tb : bodies_) {
+    const std::string name = tb.body->name();
+    r.get("linear_coefficient." + name, tb.linearCoefficient);
+    r.get("linear_target." + name, tb.linearTarget);
+    r.get("flux." + name, tb.flux);
+    if (tb.F) updateConduction(tb);
+  }
+  for (const ThermalBoundaryCondition& bc : bcs_)
+    if (bc.kind == ThermalBoundaryCondition::Kind::BodyContact)
+      contacts_[bc.pair].restore(r.array(contactStateName(bc)), bodies_[bc.body].body->size(),
+                                 bodies_[bc.other].body->size(), "module 'thermal' array '" +
+                                                                     contactStateName(bc) + "'");
+}
+
+std::string ThermalModule::contactStateName(const ThermalBoundaryCondition& bc) const {
+  return "body_contact." + bodies_[bc.body].body->name() + "." + bodies_[bc.other].body->name();
 }
 
 void ThermalModule::writeSummary(nlohmann::json& summary) const {

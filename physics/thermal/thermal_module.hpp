@@ -101,16 +101,26 @@ class ThermalModule : public Module, public ThermalRhs {
     std::vector<Real> k;                  // conductivity at the current evaluation (scratch)
     std::vector<Real> Q, v;               // conduction heat rates, masked vector (scratch)
     std::vector<std::ptrdiff_t> pairwiseEntry;  // pairwiseOperator: value index of pair p
-    // Only in a body contact: the current outward normals and contact patches of the surface
-    // particles (body_conductance.hpp), and the coupling heat rates sum g T_other (W, scratch).
+    // Only in a contact (with a tool or a body): the current outward normals, contact patches
+    // and half-particle resistances of the surface particles (body_conductance.hpp); in a body
+    // contact also their exposed faces and the coupling heat rates sum g T_other (W, scratch).
     std::vector<Vec3> normalNow;
     std::vector<Real> patch, faces, resistance;
     std::vector<Real> coupling;
   };
   enum Part : int { kImplicit = 1, kExplicit = 2, kAll = 3 };
   void evaluate(const Real* T, Real* dTdt, int parts);
+  // The current surface areas (and the contacts' normals, patches and resistances), the body
+  // contacts' pairs, and the linear and flux terms of the boundary conditions.
   void updateBoundaryTerms(const Scene& scene);
+  // A contact's conductance at particle i of tb for h (W/(m^2 K)): its patch in series with
+  // the half-particle resistance, P / (1/h + r) (body_conductance.hpp), in W/K.
+  static Real patchConductance(const ThermalBody& tb, Index i, Real h) {
+    return h > 0.0 ? h * tb.patch[i] / (1.0 + h * tb.resistance[i]) : 0.0;
+  }
   void updateConduction(ThermalBody& tb);
+  // The checkpoint array of a body contact's pairs: body_contact.<body>.<other_body>.
+  std::string contactStateName(const ThermalBoundaryCondition& bc) const;
   static BodyConductance::Side conductanceSide(const ThermalBody& tb,
                                                const std::vector<Index>& particles);
   // Every body's coupling = the body contacts' sum g T_other, with T the ODE vector, or (masked)

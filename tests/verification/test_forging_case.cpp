@@ -145,3 +145,42 @@ TEST(ForgingCase, BlockBetweenBarsRunsStablyWithClosedBalances) {
               0.9 * s["mechanics"]["energy"]["plastic_dissipation_J"].get<double>(),
               1e-9 * s["coupling"]["plastic_heat_J"].get<double>());
 }
+
+// Requirement: the billet upset on a cold, elastic anvil (billet_on_anvil.yaml: heat conduction
+// across the billet-anvil contact, physics/thermal/body_conductance.hpp) runs to the end, and
+// - heat: the die and the free surfaces are adiabatic, so the heat content of the two bodies
+//   rises by exactly the plastic heat plus the friction heat handed over: the contact moves heat
+//   between the bodies and makes none (tolerance 1e-9 of the heat content, as for the bars);
+// - the contact did conduct: heat flowed from the billet into the anvil at every history row
+//   while they touched, and the anvil's hottest particle warmed, and the billet's coldest
+//   cooled, by more than 50 K (measured at 1 mm: 166 K and 103 K);
+// - mechanical energy: energy_balance_error below 1e-6.
+// The anvil is elastic-only (flow_stress none): before this case, plastic heating into
+// conduction turned its sigma_y = inf times zero plastic strain into NaN heat sources.
+TEST(ForgingCase, BilletOnAnvilConductsHeatAcrossTheContactWithClosedBalances) {
+  fs::path out;
+  const nlohmann::json s = runCase("billet_on_anvil", "billet_on_anvil.yaml",
+                                   " --set bodies[0].spacing=1.5e-3 --set bodies[1].spacing=1.5e-3",
+                                   out);
+  ASSERT_EQ(s["status"], "completed");
+  const auto heat = historyColumn(out, "thermal_heat_content [J]");
+  const double handed = s["coupling"]["plastic_heat_J"].get<double>() +
+                        s["coupling"]["friction_heat_J"].get<double>();
+  const auto rate = historyColumn(out, "contact_heat_rate_billet_anvil [W]");
+  const auto area = historyColumn(out, "contact_area_billet_anvil [m^2]");
+  const auto anvil = historyColumn(out, "T_max_anvil [K]");
+  const auto billet = historyColumn(out, "T_min_billet [K]");
+  ASSERT_GT(rate.size(), 10u);
+  std::printf("billet on anvil: heat content rise %.4f J, plastic + friction heat %.4f J, "
+              "contact %.3e m^2, %.1f W at the end; anvil T_max %.1f K, billet T_min %.1f K\n",
+              heat.back() - heat.front(), handed, area.back(), rate.back(), anvil.back(),
+              billet.back());
+  EXPECT_NEAR(heat.back() - heat.front(), handed, 1e-9 * heat.back());
+  for (std::size_t k = 1; k < rate.size(); ++k) {
+    EXPECT_GT(area[k], 0.9e-4) << "row " << k;  // the 10 x 10 mm foot
+    EXPECT_GT(rate[k], 0.0) << "row " << k;
+  }
+  EXPECT_GT(anvil.back() - 293.15, 50.0);
+  EXPECT_GT(673.15 - billet.back(), 50.0);
+  EXPECT_LT(s["mechanics"]["energy_balance_error"].get<double>(), 1e-6);
+}

@@ -243,15 +243,17 @@ TEST(Restart, MechanicsWithAdiabaticHeatingIsBitExact) {
 // onto the lower one with friction, heated by friction between the bodies and by plasticity;
 // they touch from about step 170 to 250, so the checkpoint at step 200 falls in the middle of
 // the contact, whose closest approach over the run is restart state. `thermal`: the lines of a
-// thermal module (empty: adiabatic), `upper`: the upper block's initial temperature (K).
-std::string blocksCase(const std::string& thermal = "", const std::string& upper = "293") {
+// thermal module (empty: adiabatic), `upper`: the upper block's initial temperature (K),
+// `k` the conductivity (W/(m K)) and `window` coupling.thermal_every_steps.
+std::string blocksCase(const std::string& thermal = "", const std::string& upper = "293",
+                       const std::string& k = "80.0", const std::string& window = "7") {
   return "materials:\n"
          "  - name: iron\n"
          "    density: 7870\n"
          "    elastic: {youngs_modulus: 207.0e9, poisson_ratio: 0.29}\n"
          "    flow_stress: {type: johnson-cook, A: 175.0e6, B: 380.0e6, n: 0.32, C: 0, m: 0.55, "
          "reference_temperature: 293, melt_temperature: 1811}\n"
-         "    thermal: {conductivity: 80.0, specific_heat: 452, taylor_quinney: 0.9}\n"
+         "    thermal: {conductivity: " + k + ", specific_heat: 452, taylor_quinney: 0.9}\n"
          "bodies:\n"
          "  - {name: lower, material: iron, spacing: 0.0005,\n"
          "     geometry: {type: box, min: [0, 0, 0], max: [0.004, 0.004, 0.002]}}\n"
@@ -260,7 +262,7 @@ std::string blocksCase(const std::string& thermal = "", const std::string& upper
          "     geometry: {type: box, min: [0.001, 0, 0.00235], max: [0.003, 0.004, 0.00435]}}\n"
          "modules:\n"
          "  mechanics: {body_friction: 0.3, contact_damping: 0.1}\n" + thermal +
-         "coupling: {" + (thermal.empty() ? "" : "thermal_every_steps: 7, ") +
+         "coupling: {" + (thermal.empty() ? "" : "thermal_every_steps: " + window + ", ") +
          "exchanges: [{type: plastic-heating}, {type: friction-heating}]}\n"
          "time: {end: 1.2e-5}\n"
          "output: {frames_every_steps: 50, history_every_steps: 10}\n";
@@ -294,6 +296,37 @@ TEST(Restart, HeatConductionBetweenBodiesIsBitExact) {
       tlsph::testing::historyColumn(r.fullDir, "contact_area_upper_lower [m^2]");
   ASSERT_GT(area.at(20), 0.0);
   expectBitExactRestart(r, 200);
+}
+
+// The same with automatic windows (thermal_every_steps 0), which follow the thermal module's
+// stable step at each window's start, with a conductivity high enough (2e6 W/(m K)) for windows
+// of a few steps, and the checkpoint on a window boundary (the first step from 200 where the
+// coupling manager's step_in_window is 0). The restart must then start from the operator and
+// boundary terms of the restored configuration, as the uninterrupted run has them:
+// initialize() built them for the reference one, and the restart chose other windows (found in
+// review, with or without the body contact).
+TEST(Restart, AutomaticThermalWindowsAreBitExactOnAWindowBoundary) {
+  Scratch s;
+  const std::string thermal =
+      "  thermal:\n"
+      "    integrator: {type: forward-euler}\n"
+      "    boundary_conditions:\n"
+      "      - {type: body_contact, body: upper, other_body: lower, conductance: 1.0e12}\n";
+  const std::string path =
+      writeCase(s, "blocks", blocksCase(thermal, "593", "2.0e6", "0"));
+  long boundary = 0;
+  for (long step = 200; step < 240 && boundary == 0; ++step) {
+    Simulation probe(Input::loadFile(path, {"time.max_steps=" + std::to_string(step)}));
+    probe.run(options(s.file("probe")));
+    ModuleArrays state;
+    probe.coupling().saveState(state);
+    if (state.at("step_in_window").at(0) == 0.0 && state.at("steps_per_window").at(0) > 1.0)
+      boundary = step;
+  }
+  ASSERT_GT(boundary, 0) << "no window boundary found in steps 200-239";
+  const auto r = runAndRestart(s, path, boundary);
+  ASSERT_GT(r.full["coupling"]["windows"].get<long>(), 20);
+  expectBitExactRestart(r, boundary);
 }
 
 TEST(Restart, CoupledForwardEulerIsBitExact) {

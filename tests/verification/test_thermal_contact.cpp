@@ -1,13 +1,15 @@
-// Verification: heat conduction across the contact between two thermal bodies (thermal
-// boundary condition body_contact, physics/thermal/body_conductance.hpp), against
-// - the lumped solution of two blocks exchanging heat through a contact conductance h: the
-//   difference of their mean temperatures decays as exp(-h A (1/C_1 + 1/C_2) t), valid at small
-//   Biot number (Incropera, §5.2, with two capacities);
+// Verification: heat conduction across contacts, between two thermal bodies (thermal boundary
+// condition body_contact, physics/thermal/body_conductance.hpp) and to a rigid tool at a fixed
+// temperature (contact), against
+// - the lumped solutions of two blocks exchanging heat through a contact conductance h (the
+//   difference of their mean temperatures decays as exp(-h A (1/C_1 + 1/C_2) t)) and of a block
+//   on a tool (T - T_tool decays as exp(-h A t / C)), valid at small Biot number (Incropera,
+//   §5.2);
 // - the exact solution of two semi-infinite solids brought into perfect contact: the interface
 //   takes T_s = (e_1 T_1 + e_2 T_2) / (e_1 + e_2) at once, e = sqrt(k rho c) the effusivity,
 //   and each side is T_s + (T_k - T_s) erf(|x| / (2 sqrt(alpha_k t))) (Carslaw and Jaeger,
-//   §2.15; Incropera, eq. 5.63);
-// - the conservation of heat: the exchange moves heat between the bodies and makes none.
+//   §2.15; Incropera, eq. 5.63), and against a tool held at T_s (the same with e_tool infinite);
+// - the conservation of heat: the exchange between bodies moves heat and makes none.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,6 +19,7 @@
 #include "framework/body.hpp"
 #include "framework/geometry.hpp"
 #include "framework/scene.hpp"
+#include "framework/tool.hpp"
 #include "physics/thermal/thermal_module.hpp"
 
 namespace tlsph {
@@ -181,6 +184,85 @@ TEST(ThermalBodyContact, BarsInPerfectContactMeetAtTheEffusivityWeightedTemperat
     if (previous > 0.0) EXPECT_LT(worst, previous / 1.5) << "the error must fall with the spacing";
     previous = worst;
     EXPECT_LT(std::abs(thermal->heatContent() - heat0) / heat0, 1e-9);
+  }
+}
+
+// A plane tool `name` at T_tool through `point` with outward normal `normal`.
+void addPlane(Scene& scene, const std::string& name, const Vec3& point, const Vec3& normal,
+              Real Ttool) {
+  std::ostringstream t;
+  t.precision(17);
+  t << "{type: plane, name: " << name << ", point: [" << point.x() << ", " << point.y() << ", "
+    << point.z() << "], normal: [" << normal.x() << ", " << normal.y() << ", " << normal.z()
+    << "], temperature: " << Ttool << "}";
+  scene.tools.push_back(ToolRegistry::instance().create(yaml(t.str(), "tools[0]")));
+}
+
+// Requirement: a 2 mm copper cube resting on a chill plate (a plane tool at 300 K) cools as the
+// lumped model says through its face's area, to 1 % of T - T_tool over 0.9 time constants
+// (Bi = 0.01 as above, so the lumped rate is within about 0.3 % of the exact one).
+// Measured: 0.28 %. The face's rim particles expose two or three cube faces each; the contact
+// takes one (their patch): with all exposed faces, as before, the area was 1.5x the face's
+// (96 of 64 particle faces) and T - T_tool missed the lumped solution by 36 %.
+TEST(ThermalToolContact, LumpedBlockCoolsOnAChillPlate) {
+  const Real h = 2000.0, T0 = 600.0, Ttool = 300.0, dr = 0.25e-3;
+  Scene scene;
+  addBlock(scene, "cube", kCopper, Vec3(0, 0, 0), Vec3(2e-3, 2e-3, 2e-3), dr, T0);
+  addPlane(scene, "chill", Vec3(0, 0, 0), Vec3(0, 0, 1), Ttool);
+  auto thermal = thermalModule(scene, "{type: contact, tool: chill, conductance: 2000, gap: " +
+                                          std::to_string(0.6 * dr) + "}");
+  Real C = 0.0;  // J/K
+  for (Real m : scene.bodies[0]->m()) C += m * kCopper.c;
+  const Real rate = h * 4e-6 / C;  // 1/s, with the face's exact area
+  const int windows = 10;
+  const Real end = 0.9 / rate, window = end / windows;
+  Real worst = 0.0;
+  for (int w = 0; w < windows; ++w) {
+    thermal->advance(scene, w * window, window);
+    const Real lumped = (T0 - Ttool) * std::exp(-rate * (w + 1) * window);
+    worst = std::max(worst, std::abs(meanTemperature(scene, 0) - Ttool - lumped) / lumped);
+  }
+  std::printf("chill plate: largest deviation from the lumped solution %.3e of it\n", worst);
+  EXPECT_LT(worst, 0.01);
+}
+
+// Requirement: a steel bar whose end touches a tool held at 400 K, with a conductance far above
+// the bar's own (h = 1e8), follows the semi-infinite solid's erf profile from T_tool at its
+// face: the layer next to the tool to 1 % of T0 - T_tool at 0.25 mm and 0.5 % at 0.125 mm, the
+// whole bar to 3.5 % and 1.8 %, the error falling at least 1.5x with the spacing.
+// Measured: next to the tool 0.56 % and 0.26 %, overall 3.10 % and 1.61 % (the surface layer's
+// first-order error of the steel-copper bars, there 1.96 % and 1.02 % of a difference of which
+// the steel took 73 %, here all of it). Before the half-particle resistance and the one-face
+// patch, with h a (T_tool - T) over all exposed faces: 4.2 % and 2.1 % next to the tool, 7.5 %
+// and 3.8 % overall.
+TEST(ThermalToolContact, BarAgainstAToolFollowsTheErfProfileFromTheFace) {
+  const Real T0 = 500.0, Ttool = 400.0, end = 0.2, L = 10e-3, w = 1e-3;
+  const Real alpha = kSteel.k / (kSteel.rho * kSteel.c);
+  Real previous = 0.0;
+  for (const Real dr : {0.25e-3, 0.125e-3}) {
+    Scene scene;
+    addBlock(scene, "bar", kSteel, Vec3(0, 0, 0), Vec3(L, w, w), dr, T0);
+    addPlane(scene, "wall", Vec3(0, 0, 0), Vec3(1, 0, 0), Ttool);
+    auto thermal = thermalModule(scene, "{type: contact, tool: wall, conductance: 1e8, gap: " +
+                                            std::to_string(0.6 * dr) + "}");
+    const int windows = 20;
+    for (int k = 0; k < windows; ++k) thermal->advance(scene, k * end / windows, end / windows);
+    const auto& T = temperature(scene, 0);
+    const auto& X = scene.bodies[0]->X();
+    Real worst = 0.0, face = 0.0;
+    for (std::size_t i = 0; i < T.size(); ++i) {
+      const Real exact =
+          Ttool + (T0 - Ttool) * std::erf(X[i].x() / (2 * std::sqrt(alpha * end)));
+      const Real e = std::abs(T[i] - exact) / (T0 - Ttool);
+      worst = std::max(worst, e);
+      if (X[i].x() < dr) face = std::max(face, e);
+    }
+    std::printf("bar on a tool, spacing %.3f mm: largest error %.3e, %.3e next to the tool\n",
+                dr * 1e3, worst, face);
+    EXPECT_LT(face, dr > 0.2e-3 ? 0.01 : 0.005) << "spacing " << dr;
+    EXPECT_LT(worst, dr > 0.2e-3 ? 0.035 : 0.018) << "spacing " << dr;
+    if (previous > 0.0) EXPECT_LT(worst, previous / 1.5) << "the error must fall with the spacing";
+    previous = worst;
   }
 }
 
