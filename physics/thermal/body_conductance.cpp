@@ -108,8 +108,7 @@ void BodyConductance::update(const Side& a, const Side& b) {
             if (d.squaredNorm() > reach * reach) continue;  // beyond the cells' guarantee
             const Real along = d.dot(e);
             // The gap along the contact plane's normal, with a slack of kTouching of the
-            // touching distance: a face particle next to a rim has a normal tilted by a few
-            // hundredths, which puts a touching pair offset across it 0.3 % of that apart.
+            // touching distance for the round-off and the normals' small tilts.
             const Real touch = 0.5 * (a.spacing + b.spacing);
             const Real delta = along - touch;
             if (delta > gap_ + kTouching * touch || delta < -touch) continue;

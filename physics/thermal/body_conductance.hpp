@@ -11,12 +11,15 @@
 // t = J V / P normal to its patch, with k at the window's start: in series with 1/h it makes
 // the exchange a finite-volume flux between the two centres, so that perfect contact (h large)
 // gives the continuous solution instead of forcing the centres, half a spacing either side of
-// the interface, to one temperature (the test's bars: 6 % of the difference without it at
-// 0.25 mm). For h t / k small, as at a tool's usual conductances, g_p = h a_p.
+// the interface, to one temperature (the test's bars: 4.6 % of the difference without it at
+// 0.25 mm, 1.96 % with). For h t / k small, as at a tool's usual conductances, g_p = h a_p.
 // The pairs and their areas, from the current configuration (found once per window):
 // - each surface particle presents a contact patch, a disk of area P = V^(2/3) J |F^-T N| (its
 //   reference cube face across its normal N, by Nanson's formula) and radius rho = sqrt(P/pi),
-//   lying half its spacing s out from its centre along its current outward normal n;
+//   lying half its spacing s out from its centre along its current outward normal n; for a
+//   particle with one exposed cube face, N is that face's axis (the thermal module's
+//   faceNormal: the kernel-gradient normals of face particles next to a rim tilt by up to
+//   0.13), for rims and corners the surface normal;
 // - the contact plane's normal e is the normal of the one of i and j with fewer exposed cube
 //   faces (at the rim of a face, where the normals tilt towards the side face, the other
 //   body's face normal), or the mean of n_i and -n_j; they face each other when n_i and -n_j
@@ -39,7 +42,7 @@
 // worked out in the plane) the contact area sum_p a_p is the face's area exactly for matched,
 // shifted and nested (2:1) lattices on a wider base, and within 2.2 % on the other lattices
 // tried with spacings at most 2 apart (test_body_conductance; on blocks, with their rims,
-// test_thermal_contact: 0.34 % low). The mechanics' contact between bodies allows no more
+// test_thermal_contact: exact). The mechanics' contact between bodies allows no more
 // (BodyContact::kSpacingRatio); beyond it the area falls short, by 7 % at 4:1.
 // Each contact shares a particle's patch among its own pairs: a particle touching two other
 // bodies (two entries) may conduct through up to twice its patch.

@@ -219,6 +219,20 @@ void ThermalModule::initialize(Scene& scene) {
       side.normalNow.assign(n, Vec3::Zero());
       side.patch.assign(n, 0.0);
       side.resistance.assign(n, 0.0);
+      // A particle with one exposed cube face (faces < 1.5 below) touches across that face:
+      // the axis of its normal's largest component, in the reference lattice. The raw normal
+      // (a kernel gradient) of a face particle next to a rim tilts by up to about 0.13 (1 mm,
+      // h 1.2 s): along it a touching pair offset across the tilt measured 6 % of the spacing
+      // apart, and a billet's foot on a shifted anvil lattice lost 13 % of its contact area.
+      // Rims and corners keep their raw normals.
+      side.faceNormal = side.surface.normal;
+      for (Index i : side.surface.indices) {
+        const Vec3& N = side.surface.normal[i];
+        if (side.surface.area[i] / std::pow(side.body->V()[i], 2.0 / 3.0) >= 1.5) continue;
+        Eigen::Index k = 0;
+        N.cwiseAbs().maxCoeff(&k);
+        side.faceNormal[i] = Vec3::Unit(k) * (N[k] > 0.0 ? 1.0 : -1.0);
+      }
     };
     if (bc.kind == ThermalBoundaryCondition::Kind::Contact) contactArrays(tb);
     if (bc.kind == ThermalBoundaryCondition::Kind::BodyContact) {
@@ -262,11 +276,17 @@ void ThermalModule::updateBoundaryTerms(const Scene&) {
         const Vec3 m = F.inverse().transpose() * n;
         stretch = F.determinant() * m.norm();
         a *= stretch;
-        n = m.normalized();
       }
       (*tb.surfaceArea)[i] = a;
       if (contact) {
+        // Across the particle's contact face (faceNormal): its current normal and patch.
+        n = tb.faceNormal[i];
         const Real J = tb.F ? (*tb.F)[i].determinant() : 1.0;
+        if (tb.F) {
+          const Vec3 m = (*tb.F)[i].inverse().transpose() * n;
+          stretch = J * m.norm();
+          n = m.normalized();
+        }
         tb.normalNow[i] = n;
         tb.patch[i] = std::pow(body.V()[i], 2.0 / 3.0) * stretch;
         tb.resistance[i] = J * body.V()[i] / tb.patch[i] /
@@ -845,8 +865,11 @@ void ThermalModule::restoreState(const ModuleArrays& state) {
   // the pairs, and with automatic windows (coupling.thermal_every_steps 0) stableStep reads
   // the terms at the next window's start. initialize() built them for the reference
   // configuration and the initial temperatures: a restart on a window boundary then chose
-  // another window (found in review). So does the conduction operator, which follows F alone:
-  // renewed from the restored F, it is the one advance() left at the end of the last window.
+  // another window (found in review). The conduction operator follows F alone: renewed from
+  // the restored F, it is on a window boundary the one advance() left at the end of the last
+  // window; inside a window it differs from the uninterrupted run's, but nothing reads it
+  // before the next advance() renews it (only a run that stops inside the window reports the
+  // summary's stabilisation counts of the later F).
   for (ThermalBody& tb : bodies_) {
     const std::string name = tb.body->name();
     r.get("linear_coefficient." + name, tb.linearCoefficient);

@@ -104,7 +104,7 @@ class ThermalModule : public Module, public ThermalRhs {
     // Only in a contact (with a tool or a body): the current outward normals, contact patches
     // and half-particle resistances of the surface particles (body_conductance.hpp); in a body
     // contact also their exposed faces and the coupling heat rates sum g T_other (W, scratch).
-    std::vector<Vec3> normalNow;
+    std::vector<Vec3> normalNow, faceNormal;  // faceNormal: reference, see initialize()
     std::vector<Real> patch, faces, resistance;
     std::vector<Real> coupling;
   };

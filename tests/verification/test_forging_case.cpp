@@ -152,8 +152,10 @@ TEST(ForgingCase, BlockBetweenBarsRunsStablyWithClosedBalances) {
 //   rises by exactly the plastic heat plus the friction heat handed over: the contact moves heat
 //   between the bodies and makes none (tolerance 1e-9 of the heat content, as for the bars);
 // - the contact did conduct: heat flowed from the billet into the anvil at every history row
-//   while they touched, and the anvil's hottest particle warmed, and the billet's coldest
-//   cooled, by more than 50 K (measured at 1 mm: 166 K and 103 K);
+//   after the first window, through at least 98 % of the billet's foot at every row (measured:
+//   98.95 % at least, in light contact at the start; 107.8 % at the end, the foot barrelled),
+//   and the anvil's hottest particle warmed, and the billet's coldest cooled, by more than
+//   50 K (measured at 1.5 mm: 147 K and 115 K; at the case's 1 mm: 157 K and 110 K);
 // - mechanical energy: energy_balance_error below 1e-6.
 // The anvil is elastic-only (flow_stress none): before this case, plastic heating into
 // conduction turned its sigma_y = inf times zero plastic strain into NaN heat sources.
@@ -176,10 +178,15 @@ TEST(ForgingCase, BilletOnAnvilConductsHeatAcrossTheContactWithClosedBalances) {
               heat.back() - heat.front(), handed, area.back(), rate.back(), anvil.back(),
               billet.back());
   EXPECT_NEAR(heat.back() - heat.front(), handed, 1e-9 * heat.back());
-  for (std::size_t k = 1; k < rate.size(); ++k) {
-    EXPECT_GT(area[k], 0.9e-4) << "row " << k;  // the 10 x 10 mm foot
-    EXPECT_GT(rate[k], 0.0) << "row " << k;
+  // The foot's 10 x 10 mm: the fill fits 7 x 7 particles to the box (1.43 mm apart in x, y).
+  const double foot = 1e-4;
+  double least = foot;
+  for (std::size_t k = 0; k < rate.size(); ++k) {
+    least = std::min(least, area[k]);
+    if (k > 0) EXPECT_GT(rate[k], 0.0) << "row " << k;
   }
+  std::printf("billet on anvil: smallest contact area %.4e m^2 of the foot's %.4e\n", least, foot);
+  EXPECT_GT(least, 0.98 * foot);
   EXPECT_GT(anvil.back() - 293.15, 50.0);
   EXPECT_GT(673.15 - billet.back(), 50.0);
   EXPECT_LT(s["mechanics"]["energy_balance_error"].get<double>(), 1e-6);

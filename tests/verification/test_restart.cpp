@@ -301,7 +301,8 @@ TEST(Restart, HeatConductionBetweenBodiesIsBitExact) {
 // The same with automatic windows (thermal_every_steps 0), which follow the thermal module's
 // stable step at each window's start, with a conductivity high enough (2e6 W/(m K)) for windows
 // of a few steps, and the checkpoint on a window boundary (the first step from 200 where the
-// coupling manager's step_in_window is 0). The restart must then start from the operator and
+// coupling manager's step_in_window is 0; history every step and no frames, so that the
+// continued outputs are byte for byte the uninterrupted run's wherever it falls). The restart must then start from the operator and
 // boundary terms of the restored configuration, as the uninterrupted run has them:
 // initialize() built them for the reference one, and the restart chose other windows (found in
 // review, with or without the body contact).
@@ -312,8 +313,10 @@ TEST(Restart, AutomaticThermalWindowsAreBitExactOnAWindowBoundary) {
       "    integrator: {type: forward-euler}\n"
       "    boundary_conditions:\n"
       "      - {type: body_contact, body: upper, other_body: lower, conductance: 1.0e12}\n";
-  const std::string path =
-      writeCase(s, "blocks", blocksCase(thermal, "593", "2.0e6", "0"));
+  std::string text = blocksCase(thermal, "593", "2.0e6", "0");
+  const std::string output = "{frames_every_steps: 50, history_every_steps: 10}";
+  text.replace(text.find(output), output.size(), "{frames: false, history_every_steps: 1}");
+  const std::string path = writeCase(s, "blocks", text);
   long boundary = 0;
   for (long step = 200; step < 240 && boundary == 0; ++step) {
     Simulation probe(Input::loadFile(path, {"time.max_steps=" + std::to_string(step)}));

@@ -89,8 +89,10 @@ const Solid kSteel{7800.0, 460.0, 50.0};
 // Bi = h L / k = 2000 * 2e-3 / 400 = 0.01 (cube) and 0.005 (plate), so the lumped rate is within
 // about Bi/3 of the exact first mode's (0.3 %). The lattices do not match (0.25 mm on 0.125 mm)
 // and the plate reaches beyond the face: the area of the pairs (body_conductance.hpp) must be
-// the face's, 4 mm^2, to 0.5 %. Measured: area 0.34 % low (the rims of the cube's face), the
-// difference within 0.79 % of the lumped one; the heat content drifts by 2e-13.
+// the face's, 4 mm^2, to 0.5 %. Measured: the area is the face's to 1e-15, the difference within
+// 0.48 % of the lumped one; the heat content drifts by 2e-13. (With the raw kernel-gradient
+// normals of the face particles next to the rims, tilted by a few hundredths, instead of their
+// cube face's, the area was 0.34 % low and the difference 0.79 % off.)
 TEST(ThermalBodyContact, LumpedBlocksExchangeHeatThroughTheConductance) {
   const Real h = 2000.0, T1 = 400.0, T2 = 300.0;
   Scene scene;
