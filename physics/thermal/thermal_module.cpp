@@ -219,19 +219,41 @@ void ThermalModule::initialize(Scene& scene) {
       side.normalNow.assign(n, Vec3::Zero());
       side.patch.assign(n, 0.0);
       side.resistance.assign(n, 0.0);
-      // A particle with one exposed cube face (faces < 1.5 below) touches across that face:
-      // the axis of its normal's largest component, in the reference lattice. The raw normal
-      // (a kernel gradient) of a face particle next to a rim tilts by up to about 0.13 (1 mm,
-      // h 1.2 s): along it a touching pair offset across the tilt measured 6 % of the spacing
-      // apart, and a billet's foot on a shifted anvil lattice lost 13 % of its contact area.
-      // Rims and corners keep their raw normals.
+      // The exposed cube faces and the contact face of each surface particle, from its
+      // lattice neighbours: `missing`, minus the sum of the unit vectors to its neighbours
+      // within 1.2 times its nearest distance, is the sum of the directions of its missing
+      // nearest neighbours, whatever the lattice's orientation (a cylinder's fill follows its
+      // axis), so |missing|^2 counts them (1 face, 2 edge, 3 corner) and a face particle
+      // touches across missing / |missing|. The surface normal (a kernel gradient) of a face
+      // particle next to a rim tilts by up to about 0.13 (1 mm, h 1.2 s): along it a touching
+      // pair offset across the tilt measured 6 % of the spacing apart, and a billet's foot on a
+      // shifted anvil lattice lost 13 % of its contact area. Counting by the coordinate axes, as
+      // SurfaceParticles does for the areas, was wrong on tilted lattices: a cylinder tilted
+      // 20 degrees kept conducting when lifted 8 % of a spacing. Where the count is not within
+      // 0.25 of 1, 2 or 3 or `missing` points away from the surface normal (no lattice),
+      // SurfaceParticles' count and the surface normal are kept.
       side.faceNormal = side.surface.normal;
+      side.faces.assign(n, 0.0);
+      const NeighbourGraph& graph = side.body->graph();
+      const auto& X = side.body->X();
       for (Index i : side.surface.indices) {
         const Vec3& N = side.surface.normal[i];
-        if (side.surface.area[i] / std::pow(side.body->V()[i], 2.0 / 3.0) >= 1.5) continue;
-        Eigen::Index k = 0;
-        N.cwiseAbs().maxCoeff(&k);
-        side.faceNormal[i] = Vec3::Unit(k) * (N[k] > 0.0 ? 1.0 : -1.0);
+        side.faces[i] = side.surface.area[i] / std::pow(side.body->V()[i], 2.0 / 3.0);
+        Real nearest = std::numeric_limits<Real>::infinity();
+        for (Offset p = graph.begin(i); p < graph.end(i); ++p)
+          nearest = std::min(nearest, (X[graph.neighbours[p]] - X[i]).norm());
+        Vec3 missing = Vec3::Zero();
+        for (Offset p = graph.begin(i); p < graph.end(i); ++p) {
+          const Vec3 d = X[graph.neighbours[p]] - X[i];
+          if (d.norm() < 1.2 * nearest) missing -= d.normalized();
+        }
+        const Real count = missing.squaredNorm(), length = std::sqrt(count);
+        const Real whole = std::round(count);
+        if (whole < 1.0 || whole > 3.0 || std::abs(count - whole) > 0.25 ||
+            !(missing.dot(N) > 0.5 * length))
+          continue;
+        side.faces[i] = whole;
+        if (whole == 1.0) side.faceNormal[i] = missing / length;
       }
     };
     if (bc.kind == ThermalBoundaryCondition::Kind::Contact) contactArrays(tb);
@@ -241,9 +263,6 @@ void ThermalModule::initialize(Scene& scene) {
         const std::size_t n = side->body->size();
         contactArrays(*side);
         side->coupling.assign(n, 0.0);
-        side->faces.assign(n, 0.0);
-        for (Index i : side->surface.indices)
-          side->faces[i] = side->surface.area[i] / std::pow(side->body->V()[i], 2.0 / 3.0);
       }
     }
   }

@@ -42,18 +42,27 @@ struct Solid {
   }
 };
 
-// A box body [lo, hi] (m) at spacing dr and temperature T0.
-void addBlock(Scene& scene, const std::string& name, const Solid& solid, const Vec3& lo,
-              const Vec3& hi, Real dr, Real T0) {
-  std::ostringstream g;
-  g.precision(17);
-  g << "{type: box, min: [" << lo.x() << ", " << lo.y() << ", " << lo.z() << "], max: ["
-    << hi.x() << ", " << hi.y() << ", " << hi.z() << "]}";
-  auto geometry = GeometryRegistry::instance().create(yaml(g.str()));
+// A body of the geometry `g` (a YAML map) at spacing dr and temperature T0.
+void addBody(Scene& scene, const std::string& name, const Solid& solid, const std::string& g,
+             Real dr, Real T0) {
+  auto geometry = GeometryRegistry::instance().create(yaml(g));
   Input material = yaml(solid.yaml(name), "material").validated(Body::materialSchema());
   scene.bodies.push_back(std::make_unique<Body>(name, geometry->fill(dr), dr, 1.2,
                                                 KernelType::WendlandC2, material, T0));
   scene.bodies.back()->buildReference();
+}
+
+std::string vec(const Vec3& v) {
+  std::ostringstream o;
+  o.precision(17);
+  o << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
+  return o.str();
+}
+
+// A box body [lo, hi] (m) at spacing dr and temperature T0.
+void addBlock(Scene& scene, const std::string& name, const Solid& solid, const Vec3& lo,
+              const Vec3& hi, Real dr, Real T0) {
+  addBody(scene, name, solid, "{type: box, min: " + vec(lo) + ", max: " + vec(hi) + "}", dr, T0);
 }
 
 const std::vector<Real>& temperature(const Scene& scene, std::size_t b) {
@@ -129,6 +138,40 @@ TEST(ThermalBodyContact, LumpedBlocksExchangeHeatThroughTheConductance) {
   EXPECT_LT(worst, 0.01);
   // Conservation: sum m c T moves only by the integrator's error (rtol 1e-8 of 1e4 J).
   EXPECT_LT(worstHeat, 1e-9);
+}
+
+// Requirement: the contact area does not depend on how the bodies' lattices are oriented, and
+// lifted faces stop conducting. A cylinder (R 3 mm, 2 mm long) standing on a coaxial disk (R
+// 5 mm), spacing 0.5 mm, both filled along their axis, tilted 0 and 20 degrees: the same area
+// to 1e-9 (rotation invariance), within 1.5 % of pi R^2 (the lattice's staircase rim: measured
+// 1.05 % low), and no pairs once the cylinder is lifted 5 % of a spacing along the axis.
+// Before the face normals came from the lattice neighbours (94ca53c snapped them to the
+// coordinate axes), 20 degrees gave 3.6 % less area and kept the whole area lifted 8 %.
+TEST(ThermalBodyContact, ContactAreaDoesNotDependOnTheLatticeOrientation) {
+  const Real kPi = 3.14159265358979323846, dr = 0.5e-3, R = 3e-3, H = 2e-3;
+  auto contact = [&](Real degrees, Real lift) {
+    const Real t = degrees * kPi / 180.0;
+    const Vec3 axis(0.0, std::sin(t), std::cos(t));
+    Scene scene;
+    auto cylinder = [&](const Vec3& base, Real radius) {
+      return "{type: cylinder, base: " + vec(base) + ", axis: " + vec(axis) +
+             ", radius: " + std::to_string(radius) + ", length: " + std::to_string(H) + "}";
+    };
+    addBody(scene, "upper", kCopper, cylinder((H + lift) * axis, R), dr, 400.0);
+    addBody(scene, "lower", kCopper, cylinder(Vec3::Zero(), 5e-3), dr, 300.0);
+    auto thermal = thermalModule(
+        scene, "{type: body_contact, body: upper, other_body: lower, conductance: 1e4}");
+    nlohmann::json summary;
+    thermal->writeSummary(summary);
+    return summary["thermal"]["body_contacts"][0]["area_m2"].get<Real>();
+  };
+  const Real aligned = contact(0.0, 0.0), tilted = contact(20.0, 0.0);
+  std::printf("cylinder on a disk: area %.6e m^2 aligned, %.6e tilted 20 degrees (pi R^2 %.6e)\n",
+              aligned, tilted, kPi * R * R);
+  EXPECT_NEAR(tilted, aligned, 1e-9 * aligned);
+  EXPECT_NEAR(aligned, kPi * R * R, 0.015 * kPi * R * R);
+  EXPECT_EQ(contact(0.0, 0.05 * dr), 0.0);
+  EXPECT_EQ(contact(20.0, 0.05 * dr), 0.0);
 }
 
 // Requirement: a steel bar and a copper bar, end to end, 100 K apart, with a conductance far
