@@ -130,7 +130,7 @@ void BodyConductance::update(const Side& a, const Side& b) {
     // two centres, so that a large h converges to perfect contact rather than forcing the two
     // centres, half a spacing on either side of the interface, to one temperature.
     const Real r = (*a.resistance)[pr.i] + (*b.resistance)[pr.j];
-    pr.g = h_ > 0.0 ? h_ * share / (1.0 + h_ * r) : 0.0;  // (k = 0 makes r infinite)
+    pr.g = seriesConductance(h_, share, r);
     conductance_ += pr.g;
   }
   for (const Pair& pr : pairs_) sumA_[pr.i] = 0.0, sumB_[pr.j] = 0.0;

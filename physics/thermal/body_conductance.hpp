@@ -59,6 +59,13 @@
 
 namespace tlsph {
 
+// The conductance (W/K) of a contact of area a (m^2) and conductance h (W/(m^2 K)) in series
+// with the conduction resistance r (m^2 K / W) of the particles next to it: a / (1/h + r).
+// The contact between bodies (r = r_i + r_j) and the one with a tool (r = r_i) both use it.
+inline Real seriesConductance(Real h, Real a, Real r) {
+  return h > 0.0 ? h * a / (1.0 + h * r) : 0.0;  // (k = 0 makes r infinite)
+}
+
 class BodyConductance {
  public:
   // One body's surface in the current configuration. Arrays are indexed by the body's particle

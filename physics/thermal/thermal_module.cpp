@@ -139,7 +139,6 @@ ThermalModule::ThermalModule(const Input& in, Scene& scene)
         bc.fail("tool", "'" + tool + "'",
                 "the name of a tool: one of " + (known.empty() ? std::string("(none)") : known));
       }
-      hasContact_ = true;
     }
     bcInputs_.push_back(bc);
     bcs_.push_back(c);
@@ -290,19 +289,21 @@ void ThermalModule::updateBoundaryTerms(const Scene&) {
       Real a = tb.surface.area[i];
       Vec3 n = tb.surface.normal[i];
       Real stretch = 1.0;
+      Mat3 FinvT = Mat3::Identity();
+      Real J = 1.0;
       if (tb.F) {
         const Mat3& F = (*tb.F)[i];
-        const Vec3 m = F.inverse().transpose() * n;
-        stretch = F.determinant() * m.norm();
+        FinvT = F.inverse().transpose();
+        J = F.determinant();
+        stretch = J * (FinvT * n).norm();
         a *= stretch;
       }
       (*tb.surfaceArea)[i] = a;
       if (contact) {
         // Across the particle's contact face (faceNormal): its current normal and patch.
         n = tb.faceNormal[i];
-        const Real J = tb.F ? (*tb.F)[i].determinant() : 1.0;
         if (tb.F) {
-          const Vec3 m = (*tb.F)[i].inverse().transpose() * n;
+          const Vec3 m = FinvT * n;
           stretch = J * m.norm();
           n = m.normalized();
         }

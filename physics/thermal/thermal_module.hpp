@@ -116,7 +116,7 @@ class ThermalModule : public Module, public ThermalRhs {
   // A contact's conductance at particle i of tb for h (W/(m^2 K)): its patch in series with
   // the half-particle resistance, P / (1/h + r) (body_conductance.hpp), in W/K.
   static Real patchConductance(const ThermalBody& tb, Index i, Real h) {
-    return h > 0.0 ? h * tb.patch[i] / (1.0 + h * tb.resistance[i]) : 0.0;
+    return seriesConductance(h, tb.patch[i], tb.resistance[i]);
   }
   void updateConduction(ThermalBody& tb);
   // The checkpoint array of a body contact's pairs: body_contact.<body>.<other_body>.
@@ -170,7 +170,6 @@ class ThermalModule : public Module, public ThermalRhs {
   std::unique_ptr<ThermalIntegrator> integrator_;
   std::size_t size_ = 0;
   bool linear_ = true;
-  bool hasContact_ = false;
   std::vector<Real> state_;
   // estimateStableStep's Lanczos vectors, kept: it runs in the time loop.
   struct LanczosWork {
