@@ -30,7 +30,8 @@ Body::Body(std::string name, ParticleCloud cloud, Real spacing, Real smoothingRa
       kernel_(kernel, smoothingRatio * spacing),
       density_(material.real("density")),
       initialTemperature_(initialTemperature),
-      material_(std::move(material)) {
+      material_(std::move(material)),
+      shapeNormal_(std::move(cloud.outwardNormal)) {
   X_ = &fields.declare<Vec3>(field::kReferencePosition, "framework", "m", Vec3::Zero(), false);
   x_ = &fields.declare<Vec3>(field::kPosition, "framework", "m", Vec3::Zero(), false);
   V_ = &fields.declare<Real>(field::kVolume, "framework", "m^3", 0.0, false);

@@ -59,6 +59,11 @@ class Body {
   // The smallest and largest X . axis over the particle centres (m), for a unit axis: the
   // metrics check their specimen's dimensions against it at set-up.
   std::pair<Real, Real> referenceExtent(const Vec3& axis) const;
+  // The filled shape's outward normal over a lattice face (ParticleCloud::outwardNormal);
+  // empty for a body read from a particle file.
+  const std::function<Vec3(const Vec3&, const Vec3&)>& shapeNormal() const {
+    return shapeNormal_;
+  }
 
   // Named particle sets (boundary conditions, probes). "all" always exists.
   void addSet(const std::string& name, std::vector<Index> particles);
@@ -93,6 +98,7 @@ class Body {
   std::vector<Real>* V_;
   std::vector<Real>* m_;
   std::map<std::string, std::vector<Index>> sets_;
+  std::function<Vec3(const Vec3&, const Vec3&)> shapeNormal_;
 };
 
 }  // namespace tlsph

@@ -1,6 +1,7 @@
 #pragma once
 // Shapes: fill a body with particles on a cubic lattice, or select a region of particles for a
 // particle set (boundary conditions, probes). Registered by name (box, cylinder, sphere, file).
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,12 @@ namespace tlsph {
 struct ParticleCloud {
   std::vector<Vec3> X;  // reference positions (m)
   std::vector<Real> V;  // reference volumes (m^3)
+  // The shape's outward unit normal over a face of the fill's lattice, given the face's centre
+  // and its outward direction (one of the lattice axes), for the surface areas
+  // (framework/surface.hpp); empty for particle files, whose shape is not known. The direction
+  // says which of the shape's surfaces the face belongs to: a mantle face of a cylinder's end
+  // layer lies nearer the end face when the layers are thinner than the spacing.
+  std::function<Vec3(const Vec3& centre, const Vec3& direction)> outwardNormal;
 };
 
 class Geometry {

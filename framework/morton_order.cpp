@@ -47,14 +47,17 @@ std::vector<std::size_t> mortonOrder(const std::vector<Vec3>& X, Real cell) {
 
 void sortAlongMortonCurve(ParticleCloud& cloud, Real cell) {
   const std::vector<std::size_t> order = mortonOrder(cloud.X, cell);
-  ParticleCloud sorted;
-  sorted.X.reserve(order.size());
-  sorted.V.reserve(order.size());
+  std::vector<Vec3> X;
+  std::vector<Real> V;
+  X.reserve(order.size());
+  V.reserve(order.size());
   for (std::size_t k : order) {
-    sorted.X.push_back(cloud.X[k]);
-    sorted.V.push_back(cloud.V[k]);
+    X.push_back(cloud.X[k]);
+    V.push_back(cloud.V[k]);
   }
-  cloud = std::move(sorted);
+  // Only the particles move: the rest of the cloud (the shape's normal) stays.
+  cloud.X = std::move(X);
+  cloud.V = std::move(V);
 }
 
 }  // namespace tlsph

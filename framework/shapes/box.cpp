@@ -44,6 +44,8 @@ class BoxGeometry : public Geometry {
                            lo_[2] + (k + 0.5) * step[2]);
           c.V.push_back(v);
         }
+    // The lattice's faces are the box's: each lies on the face of its own direction.
+    c.outwardNormal = [](const Vec3&, const Vec3& direction) { return direction; };
     return c;
   }
 

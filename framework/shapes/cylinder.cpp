@@ -44,6 +44,15 @@ class CylinderGeometry : public Geometry {
         c.X.push_back(base_ + a * frame_.e1 + b * frame_.e2 + (k + 0.5) * dz * frame_.axis);
         c.V.push_back(v);
       }
+    // A face along the axis lies on an end face, any other on the mantle.
+    c.outwardNormal = [base = base_, frame = frame_](const Vec3& p,
+                                                     const Vec3& direction) -> Vec3 {
+      const Real along = direction.dot(frame.axis);
+      if (std::abs(along) > 0.5) return along > 0 ? frame.axis : Vec3(-frame.axis);
+      const Vec3 d = p - base;
+      const Vec3 radial = d - d.dot(frame.axis) * frame.axis;
+      return radial.norm() > 0 ? Vec3(radial.normalized()) : direction;
+    };
     return c;
   }
 

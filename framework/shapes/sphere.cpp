@@ -33,6 +33,10 @@ class SphereGeometry : public Geometry {
         }
     const auto count = std::max<std::size_t>(1, cloud.X.size());
     cloud.V.assign(cloud.X.size(), volume() / static_cast<Real>(count));
+    cloud.outwardNormal = [c = c_](const Vec3& p, const Vec3& direction) -> Vec3 {
+      const Vec3 d = p - c;
+      return d.norm() > 0 ? Vec3(d.normalized()) : direction;
+    };
     return cloud;
   }
   Real volume() const override { return 4.0 / 3.0 * std::numbers::pi * r_ * r_ * r_; }

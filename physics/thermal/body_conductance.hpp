@@ -18,15 +18,16 @@
 //   reference cube face across its normal N, by Nanson's formula) and radius rho = sqrt(P/pi),
 //   lying half its spacing s out from its centre along its current outward normal n; for a
 //   particle with one exposed cube face, N is that face's direction, the direction of its
-//   missing lattice neighbour (the thermal module's faceNormal: the kernel-gradient normals of
+//   missing lattice neighbour (SurfaceParticles::faceNormal: the kernel-gradient normals of
 //   face particles next to a rim tilt by up to 0.13), for rims and corners the surface normal;
-//   the exposed faces are counted from the missing neighbours too, so that neither depends on
-//   how the lattice is oriented;
+//   the exposed faces are counted from the missing neighbours too (framework/surface.hpp), so
+//   that neither depends on how the lattice is oriented;
 // - the contact plane's normal e is the normal of the one of i and j with fewer exposed cube
 //   faces, Side::faces (at the rim of a face, where the normals tilt towards the side face,
 //   the other body's face normal), or the mean of n_i and -n_j; they face each other when n_i
-//   and -n_j are both within 60 degrees of e; the distance between their patches is delta = d . e - (s_i + s_j)/2, d = x_j - x_i (negative
-//   where the mechanics' penalty lets the surfaces overlap), and their patches overlap by w_p,
+//   and -n_j are both within 60 degrees of e; the distance between their patches is
+//   delta = d . e - (s_i + s_j)/2, d = x_j - x_i (negative where the mechanics' penalty lets
+//   the surfaces overlap), and their patches overlap by w_p,
 //   the area of the lens of the two disks at the centres' offset across e;
 // - the pair conducts when -(s_i + s_j)/2 <= delta <= gap + 2 % of (s_i + s_j)/2 (the slack
 //   takes the few hundredths by which normals next to a rim tilt) and w_p > 0; pairs offset
@@ -74,7 +75,7 @@ class BodyConductance {
     const std::vector<Vec3>* x = nullptr;       // positions (m)
     const std::vector<Vec3>* normal = nullptr;  // current outward unit normals
     const std::vector<Real>* patch = nullptr;   // contact patch areas P (m^2)
-    // Exposed cube faces (1 face, 2 edge, 3 corner; the thermal module counts the missing
+    // Exposed cube faces (1 face, 2 edge, 3 corner; SurfaceParticles::faces, from the missing
     // lattice neighbours).
     const std::vector<Real>* faces = nullptr;
     // Conduction resistance from the centre to the patch, (J V / P) / (2 k) (m^2 K / W).

@@ -3,6 +3,23 @@
 #include "framework/registry.hpp"
 
 namespace tlsph {
+namespace {
+
+// The surface conditions' choice of faces by direction (flux, convection).
+void addFacing(Schema& s) {
+  s.vec3("facing", "1",
+         "only the faces whose outward normal lies within facing_angle of this direction "
+         "(normalised here), e.g. [0, 0, 1] for a top face: a set of the top layer also holds "
+         "the rims' side faces, which double the area of a face 4 particles wide")
+      .optional()
+      .nonZero();
+  s.real("facing_angle", "deg", "largest angle between a face's normal and `facing`")
+      .defaultValue(45.0)
+      .positive()
+      .atMost(180.0);
+}
+
+}  // namespace
 
 Schema ThermalBoundaryCondition::schema(const std::string& type) {
   Schema s("thermal-bc-" + type, "");
@@ -23,6 +40,7 @@ Schema ThermalBoundaryCondition::schema(const std::string& type) {
     s.string("set", "particle set; only its surface particles take the flux")
         .defaultValue("surface");
     s.real("value", "W/m^2", "heat flux density, positive into the body");
+    addFacing(s);
   } else if (type == "convection") {
     s = Schema("thermal-bc-convection",
                "Convective exchange h (ambient - T) through the surface particles of a set.");
@@ -33,6 +51,7 @@ Schema ThermalBoundaryCondition::schema(const std::string& type) {
         .defaultValue("surface");
     s.real("h", "W/(m^2 K)", "heat transfer coefficient").nonNegative();
     s.real("ambient", "K", "ambient (fluid) temperature").positive();
+    addFacing(s);
   } else if (type == "source") {
     s = Schema("thermal-bc-source",
                "Volumetric heat source at every particle of a set, per unit reference volume.");

@@ -5,6 +5,8 @@
 //  temperature  T = value at the particles of the set (at their centres);
 //  flux         q = value (W/m^2, > 0 into the body) through the surface particles of the set;
 //  convection   q = h (ambient - T) through the surface particles of the set;
+//               both through all of their faces, or with `facing` only through the faces
+//               whose outward normal lies within `facing_angle` of it (facingFaces);
 //  contact      heat P (T_tool - T) / (1/conductance + r) into the surface particles of the set
 //               that are within `gap` of the tool's surface (signed distance, current
 //               configuration): P the particle's contact patch, one cube face V^(2/3) J |F^-T N|
@@ -39,6 +41,10 @@ struct ThermalBoundaryCondition {
   std::size_t other = 0;       // (body_contact) the other body, index like `body`
   std::vector<Index> otherParticles;  // (body_contact) its surface particles of other_set
   std::size_t pair = 0;        // (body_contact) index of its pairs in the thermal module
+  // (flux, convection with `facing`) the faces of particles[k] that look the way of `facing`,
+  // facingFaces[facingBegin[k] .. facingBegin[k + 1]), indices into the body's
+  // SurfaceParticles faces; empty: all of every particle's faces.
+  std::vector<std::size_t> facingBegin, facingFaces;
 
   static Schema schema(const std::string& type);
   static std::vector<std::string> types() {

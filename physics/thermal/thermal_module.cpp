@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iomanip>
 #include <limits>
+#include <numbers>
 #include <sstream>
 
 #include "framework/errors.hpp"
@@ -154,6 +155,7 @@ void ThermalModule::initialize(Scene& scene) {
                        "' is not built (Body::buildReference must run before initialize)");
     tb.F = body.fields.find<Mat3>(thermal_field::kDeformationGradient);
     tb.surface = SurfaceParticles::detect(body);
+    tb.faceArea.assign(tb.surface.faceArea.size(), 0.0);
     const std::size_t n = body.size();
     tb.prescribed.assign(n, 0);
     tb.prescribedValue.assign(n, 0.0);
@@ -213,47 +215,54 @@ void ThermalModule::initialize(Scene& scene) {
       return particles;
     };
     bc.particles = surfaceOf(tb, "set");
+    if (in.has("facing_angle") && !in.has("facing"))
+      in.fail("facing_angle", std::to_string(in.real("facing_angle")) + " without `facing`",
+              "`facing` (the direction the angle is measured from) or no facing_angle");
+    if (in.has("facing")) {
+      // Keep the particles with a face within the angle, and those faces.
+      const Vec3 facing = in.vec3("facing").normalized();
+      const Real cosAngle = std::cos(in.real("facing_angle") * std::numbers::pi / 180.0);
+      const SurfaceParticles& surface = tb.surface;
+      std::vector<Index> kept;
+      Real closest = -1.0;  // the largest cosine of any face, for the error
+      bc.facingBegin.push_back(0);
+      for (Index i : bc.particles) {
+        for (std::size_t f = surface.faceBegin[i]; f < surface.faceBegin[i + 1]; ++f) {
+          const Real c = surface.faceOutward[f].dot(facing);
+          closest = std::max(closest, c);
+          if (c >= cosAngle && surface.faceArea[f] > 0.0) bc.facingFaces.push_back(f);
+        }
+        if (bc.facingFaces.size() == bc.facingBegin.back()) continue;
+        kept.push_back(i);
+        bc.facingBegin.push_back(bc.facingFaces.size());
+      }
+      if (kept.empty()) {
+        std::ostringstream found;
+        found << "[" << facing.x() << ", " << facing.y() << ", " << facing.z()
+              << "]: no face of set '" << in.string("set") << "' of body '" << tb.body->name()
+              << "' looks within " << in.real("facing_angle") << " degrees of it (the closest "
+              << std::acos(std::clamp(closest, -1.0, 1.0)) * 180.0 / std::numbers::pi
+              << " degrees off)";
+        in.fail("facing", found.str(),
+                "a direction within facing_angle of the outward normal of the faces to load");
+      }
+      bc.particles = std::move(kept);
+    }
     auto contactArrays = [](ThermalBody& side) {
       const std::size_t n = side.body->size();
       side.normalNow.assign(n, Vec3::Zero());
       side.patch.assign(n, 0.0);
       side.resistance.assign(n, 0.0);
-      // The exposed cube faces and the contact face of each surface particle, from its
-      // lattice neighbours: `missing`, minus the sum of the unit vectors to its neighbours
-      // within 1.2 times its nearest distance, is the sum of the directions of its missing
-      // nearest neighbours, whatever the lattice's orientation (a cylinder's fill follows its
-      // axis), so |missing|^2 counts them (1 face, 2 edge, 3 corner) and a face particle
-      // touches across missing / |missing|. The surface normal (a kernel gradient) of a face
+      // The exposed cube faces and the contact face of each surface particle come from its
+      // lattice neighbours (framework/surface.hpp), whatever the lattice's orientation (a
+      // cylinder's fill follows its axis). The surface normal (a kernel gradient) of a face
       // particle next to a rim tilts by up to about 0.13 (1 mm, h 1.2 s): along it a touching
       // pair offset across the tilt measured 6 % of the spacing apart, and a billet's foot on a
-      // shifted anvil lattice lost 13 % of its contact area. Counting by the coordinate axes, as
-      // SurfaceParticles does for the areas, was wrong on tilted lattices: a cylinder tilted
-      // 20 degrees kept conducting when lifted 8 % of a spacing. Where the count is not within
-      // 0.25 of 1, 2 or 3 or `missing` points away from the surface normal (no lattice),
-      // SurfaceParticles' count and the surface normal are kept.
-      side.faceNormal = side.surface.normal;
+      // shifted anvil lattice lost 13 % of its contact area; a face particle therefore touches
+      // across its face. Off a lattice both are the kernel's.
+      side.faceNormal = side.surface.faceNormal;
       side.faces.assign(n, 0.0);
-      const NeighbourGraph& graph = side.body->graph();
-      const auto& X = side.body->X();
-      for (Index i : side.surface.indices) {
-        const Vec3& N = side.surface.normal[i];
-        side.faces[i] = side.surface.area[i] / std::pow(side.body->V()[i], 2.0 / 3.0);
-        Real nearest = std::numeric_limits<Real>::infinity();
-        for (Offset p = graph.begin(i); p < graph.end(i); ++p)
-          nearest = std::min(nearest, (X[graph.neighbours[p]] - X[i]).norm());
-        Vec3 missing = Vec3::Zero();
-        for (Offset p = graph.begin(i); p < graph.end(i); ++p) {
-          const Vec3 d = X[graph.neighbours[p]] - X[i];
-          if (d.norm() < 1.2 * nearest) missing -= d.normalized();
-        }
-        const Real count = missing.squaredNorm(), length = std::sqrt(count);
-        const Real whole = std::round(count);
-        if (whole < 1.0 || whole > 3.0 || std::abs(count - whole) > 0.25 ||
-            !(missing.dot(N) > 0.5 * length))
-          continue;
-        side.faces[i] = whole;
-        if (whole == 1.0) side.faceNormal[i] = missing / length;
-      }
+      for (Index i : side.surface.indices) side.faces[i] = side.surface.faces[i];
     };
     if (bc.kind == ThermalBoundaryCondition::Kind::Contact) contactArrays(tb);
     if (bc.kind == ThermalBoundaryCondition::Kind::BodyContact) {
@@ -282,26 +291,29 @@ void ThermalModule::updateBoundaryTerms(const Scene&) {
   for (ThermalBody& tb : bodies_) {
     const Body& body = *tb.body;
     const bool contact = !tb.patch.empty();
-    // Current surface areas by Nanson's formula a = J |F^-T N| A, and for a contact the
-    // current normals F^-T N / |F^-T N|, patches V^(2/3) J |F^-T N| and resistances
-    // (J V / P) / (2 k) (body_conductance.hpp).
+    // Current surface areas by Nanson's formula a = J |F^-T n_f| a_f face by face (an edge's
+    // two faces stretch differently), and for a contact the current normals F^-T N /
+    // |F^-T N|, patches V^(2/3) J |F^-T N| and resistances (J V / P) / (2 k)
+    // (body_conductance.hpp).
     for (Index i : tb.surface.indices) {
-      Real a = tb.surface.area[i];
-      Vec3 n = tb.surface.normal[i];
-      Real stretch = 1.0;
       Mat3 FinvT = Mat3::Identity();
       Real J = 1.0;
       if (tb.F) {
         const Mat3& F = (*tb.F)[i];
         FinvT = F.inverse().transpose();
         J = F.determinant();
-        stretch = J * (FinvT * n).norm();
-        a *= stretch;
+      }
+      Real a = 0.0;
+      for (std::size_t f = tb.surface.faceBegin[i]; f < tb.surface.faceBegin[i + 1]; ++f) {
+        tb.faceArea[f] = tb.surface.faceArea[f];
+        if (tb.F) tb.faceArea[f] *= J * (FinvT * tb.surface.faceOutward[f]).norm();
+        a += tb.faceArea[f];
       }
       (*tb.surfaceArea)[i] = a;
       if (contact) {
         // Across the particle's contact face (faceNormal): its current normal and patch.
-        n = tb.faceNormal[i];
+        Vec3 n = tb.faceNormal[i];
+        Real stretch = 1.0;
         if (tb.F) {
           const Vec3 m = FinvT * n;
           stretch = J * m.norm();
@@ -326,17 +338,25 @@ void ThermalModule::updateBoundaryTerms(const Scene&) {
       pairs.addDiagonal(tb.linearCoefficient.data(), other.linearCoefficient.data());
       continue;
     }
-    const auto& area = *tb.surfaceArea;
     const auto& x = tb.body->x();
-    for (Index i : bc.particles) {
+    for (std::size_t k = 0; k < bc.particles.size(); ++k) {
+      const Index i = bc.particles[k];
+      Real area = (*tb.surfaceArea)[i];
+      if (!bc.facingBegin.empty()) {  // the faces that look the condition's way
+        area = 0.0;
+        for (std::size_t f = bc.facingBegin[k]; f < bc.facingBegin[k + 1]; ++f)
+          area += tb.faceArea[bc.facingFaces[f]];
+      }
       switch (bc.kind) {
         case ThermalBoundaryCondition::Kind::Temperature:
         case ThermalBoundaryCondition::Kind::BodyContact: break;
-        case ThermalBoundaryCondition::Kind::Flux: tb.flux[i] += bc.value * area[i]; break;
-        case ThermalBoundaryCondition::Kind::Source: tb.flux[i] += bc.value * tb.body->V()[i]; break;
+        case ThermalBoundaryCondition::Kind::Flux: tb.flux[i] += bc.value * area; break;
+        case ThermalBoundaryCondition::Kind::Source:
+          tb.flux[i] += bc.value * tb.body->V()[i];
+          break;
         case ThermalBoundaryCondition::Kind::Convection:
-          tb.linearCoefficient[i] += bc.h * area[i];
-          tb.linearTarget[i] += bc.h * area[i] * bc.ambient;
+          tb.linearCoefficient[i] += bc.h * area;
+          tb.linearTarget[i] += bc.h * area * bc.ambient;
           break;
         case ThermalBoundaryCondition::Kind::Contact: {
           Vec3 normal;
@@ -929,6 +949,7 @@ void ThermalModule::writeSummary(nlohmann::json& summary) const {
     nlohmann::json& b = j["bodies"][tb.body->name()];
     b["surface_particles"] = tb.surface.indices.size();
     b["surface_area_m2"] = tb.surface.totalArea();
+    b["surface_from_lattice"] = tb.surface.lattice;  // else from the kernel gradient
     b["conduction_stabilisation"] = tb.conduction.stabilisation();
     b["dirichlet_corrected_rows"] = tb.conduction.correctedRows();
     b["dirichlet_uncorrected_rows"] = tb.conduction.weakRows();

@@ -89,6 +89,7 @@ class ThermalModule : public Module, public ThermalRhs {
     std::vector<Real>* temperature = nullptr;
     std::vector<Real>* heatSource = nullptr;
     std::vector<Real>* surfaceArea = nullptr;
+    std::vector<Real> faceArea;       // current areas of surface.faceArea's faces (m^2)
     const std::vector<Mat3>* F = nullptr;
     SurfaceParticles surface;
     ConductionOperator conduction;

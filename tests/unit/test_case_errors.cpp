@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <numbers>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -384,6 +385,22 @@ std::string thermalCase(const std::string& thermal) {
          "time: {end: 1.0e-3}\n";
 }
 
+// A flux or convection `facing` a direction none of its set's faces looks towards loads nothing:
+// refused, naming the key and the set. The set 'left' is the face x = 0, outward -x.
+TEST(CaseErrors, FacingThatNoFaceOfTheSetLooksTowardsIsRefused) {
+  expectError(runCase("facing_none", thermalCase(
+                  "    boundary_conditions:\n"
+                  "      - {type: flux, set: left, value: 1.0e+5, facing: [1, 0, 0]}\n")),
+              {"facing_none.yaml:13:", "boundary_conditions[0].facing",
+               "found [1, 0, 0]: no face of set 'left' of body 'slab' looks within 45 degrees "
+               "of it (the closest 90 degrees off)",
+               "a direction within facing_angle of the outward normal of the faces to load"});
+  const CliResult r = runCase("facing_ok", thermalCase(
+      "    boundary_conditions:\n"
+      "      - {type: flux, set: left, value: 1.0e+5, facing: [-1, 0, 0]}\n"));
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+}
+
 // The built-in set names are refused for a body's own sets: a set named 'surface' silently
 // became the default set of every flux and convection condition.
 TEST(CaseErrors, BuiltInSetNamesAreRefused) {
@@ -470,6 +487,26 @@ TEST(CaseErrors, BodyContactNamesTwoThermalBodiesOnce) {
               {"contact_cold.yaml:14:", "boundary_conditions[0].other_body",
                "found 'anvil' (its material has no thermal: section)",
                "a body with thermal properties"});
+}
+
+// A run from a case file gives a cylinder the area of its shape (the Morton renumbering of the
+// fill lost the shape's normal once, and with it the projection of the faces: 1.21x the area).
+// R 1 mm, 2 mm long, at 0.1 mm: within 0.5 %, as test_surface_area at 10 cells per radius.
+TEST(CaseErrors, CylinderRunReportsTheAreaOfItsShape) {
+  std::string c = thermalCase("    boundary_conditions:\n"
+                              "      - {type: convection, h: 10, ambient: 300}\n");
+  const std::string box = "{type: box, min: [0, 0, 0], max: [2.0e-3, 2.0e-3, 2.0e-3]}";
+  c.replace(c.find(box), box.size(),
+            "{type: cylinder, base: [0, 0, 0], axis: [0, 0, 1], radius: 1.0e-3, "
+            "length: 2.0e-3}");
+  c.replace(c.find("spacing: 0.5e-3"), 15, "spacing: 0.1e-3");
+  const auto r = runCase("cylinder_area", c);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::ifstream in(scratch() / "cylinder_area_out" / "summary.json");
+  const auto body = nlohmann::json::parse(in)["thermal"]["bodies"]["slab"];
+  const double R = 1e-3, L = 2e-3, exact = 2 * std::numbers::pi * R * (L + R);
+  EXPECT_TRUE(body["surface_from_lattice"].get<bool>());
+  EXPECT_NEAR(body["surface_area_m2"].get<double>(), exact, 5e-3 * exact);
 }
 
 // The valid contact runs and reports its area: the blocks' 2 x 2 mm face.
