@@ -177,12 +177,13 @@ void Simulation::buildMaterialsAndBodies(const Input& root) {
       const Input s = rawSet.validated(particleSetSchema());
       if (s.string("name") == "all")
         s.fail("name", "'all'", "another name ('all' is every particle of the body, built in)");
-      // A set of that name would silently become the default set of every flux and convection
-      // condition, which act on the body's surface unless told otherwise.
+      // A set of that name would silently become the default set of every surface condition
+      // (flux, convection, radiation, contact), which act on the body's surface unless told
+      // otherwise.
       if (s.string("name") == "surface")
         s.fail("name", "'surface'",
                "another name ('surface' is the body's surface particles, built in: the default "
-               "set of the thermal flux and convection conditions)");
+               "set of the thermal surface conditions)");
       if (body->hasSet(s.string("name")))
         s.fail("name", "'" + s.string("name") + "' again",
                "a set name unique in body '" + name + "'");

@@ -1,8 +1,8 @@
 #pragma once
 // Free-surface particles of a body, found from its reference configuration: which particles lie
 // on the boundary, their outward unit normal, the surface area each one carries and its exposed
-// cube faces. Used by the surface boundary conditions (heat flux, convection, contact
-// conductance) and available to any module that needs the boundary of a body.
+// cube faces. Used by the surface boundary conditions (heat flux, convection, radiation,
+// contact conductance) and available to any module that needs the boundary of a body.
 //
 // Lattice bodies (every fill, and a particle file laid out on one orthogonal lattice). Each
 // particle is the centre of a cell of the lattice; a cell face is exposed where the lattice

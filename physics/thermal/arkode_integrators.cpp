@@ -713,9 +713,9 @@ class ArkodeImexIntegrator : public ArkStepIntegrator {
  public:
   static Schema schema() {
     Schema s("arkode-imex",
-             "SUNDIALS ARKODE ARKStep, additive Runge-Kutta: conduction, convection and "
-             "contact conductance implicit (as arkode-dirk), volumetric sources and prescribed "
-             "fluxes explicit.");
+             "SUNDIALS ARKODE ARKStep, additive Runge-Kutta: conduction, convection, radiation "
+             "and contact conductance implicit (as arkode-dirk), volumetric sources and "
+             "prescribed fluxes explicit.");
     addKeys(s);
     return s;
   }

@@ -5,7 +5,7 @@
 namespace tlsph {
 namespace {
 
-// The surface conditions' choice of faces by direction (flux, convection).
+// The surface conditions' choice of faces by direction (flux, convection, radiation).
 void addFacing(Schema& s) {
   s.vec3("facing", "1",
          "only the faces whose outward normal lies within facing_angle of this direction "
@@ -51,6 +51,21 @@ Schema ThermalBoundaryCondition::schema(const std::string& type) {
         .defaultValue("surface");
     s.real("h", "W/(m^2 K)", "heat transfer coefficient").nonNegative();
     s.real("ambient", "K", "ambient (fluid) temperature").positive();
+    addFacing(s);
+  } else if (type == "radiation") {
+    s = Schema("thermal-bc-radiation",
+               "Radiation to surroundings, emissivity sigma (ambient^4 - T^4) through the "
+               "surface particles of a set (Abaqus's *SRADIATE), linear over each coupling "
+               "window from its start: by the tangent when cooling (second order in the "
+               "window's temperature change), by the chord to ambient when heating (first "
+               "order, never past ambient).");
+    s.string("type", "kind of boundary condition").oneOf(types());
+    s.string("body", "the body it acts on (may be left out when the scene has one body)")
+        .optional();
+    s.string("set", "particle set; only its surface particles radiate")
+        .defaultValue("surface");
+    s.real("emissivity", "1", "emissivity of the surface (grey body)").positive().atMost(1.0);
+    s.real("ambient", "K", "temperature of the surroundings").positive();
     addFacing(s);
   } else if (type == "source") {
     s = Schema("thermal-bc-source",

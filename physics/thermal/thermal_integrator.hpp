@@ -24,8 +24,8 @@ class ThermalRhs {
   virtual std::size_t size() const = 0;
   // Full right-hand side g = gImplicit + gExplicit.
   virtual void rhs(Real t, const Real* T, Real* dTdt) = 0;
-  // The stiff part (conduction, convection, contact: linear in T) and the rest (sources,
-  // prescribed fluxes), for IMEX splitting.
+  // The stiff part (conduction, convection, radiation, contact: linear in T over a window) and
+  // the rest (sources, prescribed fluxes), for IMEX splitting.
   virtual void rhsImplicit(Real t, const Real* T, Real* dTdt) = 0;
   virtual void rhsExplicit(Real t, const Real* T, Real* dTdt) = 0;
   // J v with J = d gImplicit / dT at T (properties frozen at T: exact when they are constant).

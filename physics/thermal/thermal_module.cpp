@@ -43,7 +43,7 @@ Schema ThermalModule::schema() {
          "as unstable; 0 allows no overshoot")
       .defaultValue(0.05).nonNegative();
   s.sectionList("boundary_conditions",
-                "list of {type: temperature | flux | convection | contact | source | "
+                "list of {type: temperature | flux | convection | radiation | contact | source | "
                 "body_contact, body, set, ...}")
       .defaultValue("[]").documentedBy("thermal-bc-temperature");
   return s;
@@ -110,6 +110,10 @@ ThermalModule::ThermalModule(const Input& in, Scene& scene)
     } else if (type == "convection") {
       c.kind = ThermalBoundaryCondition::Kind::Convection;
       c.h = bc.real("h");
+      c.ambient = bc.real("ambient");
+    } else if (type == "radiation") {
+      c.kind = ThermalBoundaryCondition::Kind::Radiation;
+      c.emissivity = bc.real("emissivity");
       c.ambient = bc.real("ambient");
     } else if (type == "body_contact") {
       c.kind = ThermalBoundaryCondition::Kind::BodyContact;
@@ -358,6 +362,21 @@ void ThermalModule::updateBoundaryTerms(const Scene&) {
           tb.linearCoefficient[i] += bc.h * area;
           tb.linearTarget[i] += bc.h * area * bc.ambient;
           break;
+        case ThermalBoundaryCondition::Kind::Radiation: {
+          // From the window's start: the tangent when cooling, the chord to the ambient when
+          // heating (thermal_boundary.hpp).
+          const Real Tw = (*tb.temperature)[i], Ta = bc.ambient;
+          const Real es = bc.emissivity * ThermalBoundaryCondition::kStefanBoltzmann * area;
+          if (Tw > Ta) {
+            tb.linearCoefficient[i] += 4.0 * es * Tw * Tw * Tw;
+            tb.linearTarget[i] += es * (Ta * Ta * Ta * Ta + 3.0 * Tw * Tw * Tw * Tw);
+          } else {
+            const Real chord = es * (Tw * Tw + Ta * Ta) * (Tw + Ta);
+            tb.linearCoefficient[i] += chord;
+            tb.linearTarget[i] += chord * Ta;
+          }
+          break;
+        }
         case ThermalBoundaryCondition::Kind::Contact: {
           Vec3 normal;
           if (bc.tool->signedDistance(x[i], normal) <= bc.gap) {
@@ -438,7 +457,9 @@ void ThermalModule::updatePhysicalRange(Real window) {
     };
     for (Real T : state_) include(T);  // initial and prescribed temperatures
     for (const ThermalBoundaryCondition& bc : bcs_) {
-      if (bc.kind == ThermalBoundaryCondition::Kind::Convection) include(bc.ambient);
+      if (bc.kind == ThermalBoundaryCondition::Kind::Convection ||
+          bc.kind == ThermalBoundaryCondition::Kind::Radiation)
+        include(bc.ambient);
       if (bc.kind == ThermalBoundaryCondition::Kind::Contact) include(bc.tool->temperature());
     }
   } else {

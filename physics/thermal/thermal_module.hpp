@@ -96,8 +96,11 @@ class ThermalModule : public Module, public ThermalRhs {
     std::size_t offset = 0;           // first entry in the ODE vector
     std::vector<char> prescribed;     // 1: temperature prescribed
     std::vector<Real> prescribedValue;
-    std::vector<Real> linearCoefficient;  // sum of h a over convection/contact (W/K)
-    std::vector<Real> linearTarget;       // sum of h a T_target (W)
+    // The boundary terms linear in T: sums of h a over convection, radiation (its linear
+    // form over the window), tool contact and the body contacts' diagonal (W/K), and of
+    // h a T_target (W).
+    std::vector<Real> linearCoefficient;
+    std::vector<Real> linearTarget;
     std::vector<Real> flux;               // prescribed heat inflow (W)
     std::vector<Real> k;                  // conductivity at the current evaluation (scratch)
     std::vector<Real> Q, v;               // conduction heat rates, masked vector (scratch)

@@ -104,6 +104,7 @@ std::string blockCase(const std::string& thermal, Real slow = 1.0,
          "    boundary_conditions:\n"
          "      - {type: contact, tool: punch, conductance: 1.0e6, gap: 0.0006}\n"
          "      - {type: convection, set: bottom, h: 5000, ambient: 250}\n"
+         "      - {type: radiation, emissivity: 0.8, ambient: 250}\n"
          "coupling: {thermal_every_steps: 7, exchanges: [{type: plastic-heating}, "
          "{type: thermal-expansion}, {type: temperature-dependent-yield}]}\n";
   else

@@ -4,6 +4,7 @@
 // by a uniform flux against the heat put in, q A t.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -61,20 +62,23 @@ TEST(ThermalConvection, BlockCoolingMatchesLumpedSolution) {
   (void)k;
 }
 
-// A steel body of `shape` at spacing dr and 600 K with a thermal module of `conditions`; the
-// set "end" holds its particles within a spacing of z = endZ.
+// A steel body of `shape` at spacing dr and T0 (600 K) with a thermal module of `conditions`;
+// the set "end" holds its particles within a spacing of z = endZ. `conductivity` (W/(m K))
+// lowers a lumped test's Biot number.
 struct SteelBody {
   Scene scene;
   std::unique_ptr<ThermalModule> thermal;
+  Real T0;
   SteelBody(const std::string& shape, const std::string& conditions, Real dr = 0.5e-3,
-            Real endZ = 0.0) {
-    Input material = yaml("{name: steel, density: 7800, thermal: {conductivity: 50, "
-                          "specific_heat: 500}}",
+            Real endZ = 0.0, Real initial = 600.0, Real conductivity = 50.0)
+      : T0(initial) {
+    Input material = yaml("{name: steel, density: 7800, thermal: {conductivity: " +
+                              std::to_string(conductivity) + ", specific_heat: 500}}",
                           "material")
                          .validated(Body::materialSchema());
     scene.bodies.push_back(std::make_unique<Body>(
         "body", GeometryRegistry::instance().create(yaml(shape))->fill(dr), dr, 1.2,
-        KernelType::WendlandC2, material, 600.0));
+        KernelType::WendlandC2, material, T0));
     Body& body = *scene.bodies[0];
     body.buildReference();
     std::vector<Index> end;
@@ -89,14 +93,14 @@ struct SteelBody {
         scene);
     thermal->initialize(scene);
   }
-  // Mean temperature (K) and heat content above 600 K (J): the fills' volumes are equal.
+  // Mean temperature (K) and heat content above T0 (J): the fills' volumes are equal.
   std::pair<Real, Real> meanAndHeat() const {
     const Body& body = *scene.bodies[0];
     const auto& T = *body.fields.find<Real>("temperature");
     Real mean = 0, heat = 0;
     for (std::size_t i = 0; i < T.size(); ++i) {
       mean += T[i] / T.size();
-      heat += body.m()[i] * 500.0 * (T[i] - 600.0);
+      heat += body.m()[i] * 500.0 * (T[i] - T0);
     }
     return {mean, heat};
   }
@@ -192,6 +196,63 @@ TEST(ThermalFlux, FluxOnOneFaceFollowsTheSemiInfiniteSolution) {
   EXPECT_LT(errors[0], 0.06);
   EXPECT_LT(errors[1], 0.032);
   EXPECT_GT(errors[0] / errors[1], 1.5);
+}
+
+// Requirement: a cube (10 mm at 1 mm, k 400 W/(m K): Bi = 4 eps sigma T^3 (L/6) / k <= 2.6e-3)
+// radiating to surroundings at Ta follows the lumped solution of
+// rho c V dT/dt = -eps sigma A (T^4 - Ta^4), whose time from T0 to T is
+//   t = rho c V / (eps sigma A) [G(T0) - G(T)],
+//   G(T) = (ln(|T - Ta| / (T + Ta)) - 2 atan(T / Ta)) / (4 Ta^3)
+// (the antiderivative of 1 / (T^4 - Ta^4) on either side of Ta).
+// - Cooling from 1000 K to Ta = 300 K for 200 s (to 583.5 K): the tangent at each window's
+//   start, second order in the window's temperature change. Within 0.45 % and 0.12 % of the
+//   drop in 10 and 20 windows and falling at least 3x; measured 0.336 % and 0.082 % (4.1x),
+//   and 0.025 % in 40 windows, where the lumped model's Bi and the tolerances begin to show.
+// - Heating from 300 K in Ta = 1500 K for 20 s (to 969.2 K): the chord to Ta, first order, and
+//   never above Ta. Within 3.5 % and 1.8 % of the rise in 10 and 20 windows and falling at
+//   least 1.7x; measured 2.66 % and 1.36 % (1.96x), both below the lumped solution. The
+//   tangent overshot Ta in a single window of 40 s.
+TEST(ThermalRadiation, CubeMatchesTheLumpedSolutionCoolingAndHeating) {
+  const Real L = 0.01, rho = 7800, c = 500, eps = 0.8;
+  const Real sigma = ThermalBoundaryCondition::kStefanBoltzmann;
+  const Real scale = rho * c * L * L * L / (eps * sigma * 6 * L * L);  // s K^3
+  struct Run { Real T0, Ta, tEnd, bound[2], falls; };
+  const Run runs[] = {{1000, 300, 200, {4.5e-3, 1.2e-3}, 3.0},
+                      {300, 1500, 20, {0.035, 0.018}, 1.7}};
+  for (const Run& run : runs) {
+    const Real Ta = run.Ta;
+    auto G = [&](Real T) {
+      return (std::log(std::abs(T - Ta) / (T + Ta)) - 2 * std::atan(T / Ta)) / (4 * Ta * Ta * Ta);
+    };
+    // t(T) is monotone between T0 and Ta: bisect for t(T) = tEnd.
+    Real near = run.T0, far = Ta;
+    for (int it = 0; it < 200; ++it) {
+      const Real mid = 0.5 * (near + far);
+      (scale * (G(run.T0) - G(mid)) < run.tEnd ? near : far) = mid;
+    }
+    const Real exact = 0.5 * (near + far);
+    const int windows[] = {10, 20};
+    Real errors[2];
+    for (int r = 0; r < 2; ++r) {
+      SteelBody cube("{type: box, min: [0, 0, 0], max: [0.01, 0.01, 0.01]}",
+                     "[{type: radiation, emissivity: 0.8, ambient: " + std::to_string(Ta) + "}]",
+                     1e-3, 0.0, run.T0, 400.0);
+      Real hottest = 0;
+      for (int w = 0; w < windows[r]; ++w) {
+        cube.thermal->advance(cube.scene, w * run.tEnd / windows[r], run.tEnd / windows[r]);
+        const auto& T = *cube.scene.bodies[0]->fields.find<Real>("temperature");
+        hottest = std::max(hottest, *std::max_element(T.begin(), T.end()));
+      }
+      const Real mean = cube.meanAndHeat().first;
+      errors[r] = std::abs(mean - exact) / std::abs(run.T0 - exact);
+      std::printf("radiation from %.0f K to %.0f K, %d windows: mean %.4f K after %.0f s, lumped "
+                  "%.4f K (%.3e of the change), hottest %.2f K\n", run.T0, Ta, windows[r], mean,
+                  run.tEnd, exact, errors[r], hottest);
+      EXPECT_LT(errors[r], run.bound[r]);
+      EXPECT_LE(hottest, std::max(run.T0, Ta) * (1 + 1e-9));
+    }
+    EXPECT_GT(errors[0] / errors[1], run.falls);
+  }
 }
 
 }  // namespace
