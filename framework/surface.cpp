@@ -14,9 +14,11 @@ struct Lattice {
   std::array<Real, 3> step;
 };
 
-// Offsets and volumes may miss the lattice by this fraction of a step: a particle file written
-// with 6 significant digits stays a lattice, a cloud jittered by 5 % of a spacing does not.
-constexpr Real kLatticeTolerance = 1e-3;
+// Offsets may miss the lattice by this fraction of a step (and axes be this far from
+// orthogonal): a particle file written with 6 significant digits stays a lattice up to about
+// 10^4 spacings from the origin (its rounding grows with |X|), a cloud jittered by 5 % of a
+// spacing (up to 0.1 of a step between two particles) does not.
+constexpr Real kLatticeTolerance = 0.01;
 
 // A pair's offset in whole lattice steps, or nothing when it is not a whole number of steps
 // (to kLatticeTolerance) along every axis.
@@ -194,13 +196,6 @@ SurfaceParticles SurfaceParticles::detect(const Body& body, const Options& optio
   }
   s.faceBegin[n] = s.faceArea.size();
   return s;
-}
-
-Real SurfaceParticles::areaFacing(Index i, const Vec3& direction, Real cosAngle) const {
-  Real a = 0.0;
-  for (std::size_t f = faceBegin[i]; f < faceBegin[i + 1]; ++f)
-    if (faceOutward[f].dot(direction) >= cosAngle) a += faceArea[f];
-  return a;
 }
 
 }  // namespace tlsph

@@ -16,7 +16,7 @@
 // up to the true area up to the curvature over a cell (and the fills' volume scaling, which
 // A_d carries): measured 0.24 % below a cylinder's area at 10 cells per radius, 0.33 % and
 // 0.054 % below a sphere's at 10 and 20; exact on a box, also with unequal steps. Counting
-// the faces themselves (the staircase) gave 1.21x the cylinder's area and 1.51x the sphere's.
+// the faces themselves (the staircase) gave 1.20x the cylinder's area and 1.5x the sphere's.
 // A particle file carries no shape: its faces count whole, n_f = d (exact on lattice-aligned
 // faces, the staircase's area on others).
 //
@@ -51,15 +51,12 @@ struct SurfaceParticles {
   bool lattice = false;         // the faces come from the lattice (else from the kernel)
   // Each particle's faces, faceBegin[i] .. faceBegin[i + 1]: their areas (adding up to
   // `area`) and outward directions (the shape's normal over the face, else the face's own
-  // direction; off a lattice one face per particle, along `normal`).
+  // direction; off a lattice the counted coordinate directions, sharing `area` equally).
   std::vector<std::size_t> faceBegin;
   std::vector<Real> faceArea;
   std::vector<Vec3> faceOutward;
 
   Real totalArea() const;
-  // The part of particle i's area whose faces look within an angle of `direction` (unit):
-  // outward . direction >= cosAngle.
-  Real areaFacing(Index i, const Vec3& direction, Real cosAngle) const;
 
   // The kernel-gradient detection's settings (off a lattice only).
   struct Options {

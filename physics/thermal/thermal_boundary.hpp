@@ -30,7 +30,8 @@
 //  source       a volumetric heat source of `value` W/m^3 (per unit reference volume) at every
 //               particle of the set (not only its surface), e.g. induction or laser heating.
 // The set "surface" (the default of the surface conditions) is the body's automatically
-// detected surface (framework/surface.hpp) unless the case defines a set of that name.
+// detected surface (framework/surface.hpp); a case may not define a set of that name. `facing`
+// chooses the faces once, by their reference normals.
 #include <string>
 #include <vector>
 

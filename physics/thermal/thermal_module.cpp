@@ -219,9 +219,12 @@ void ThermalModule::initialize(Scene& scene) {
       return particles;
     };
     bc.particles = surfaceOf(tb, "set");
-    if (in.has("facing_angle") && !in.has("facing"))
-      in.fail("facing_angle", std::to_string(in.real("facing_angle")) + " without `facing`",
+    if (in.has("facing_angle") && !in.has("facing")) {
+      std::ostringstream found;
+      found << in.real("facing_angle") << " degrees without `facing`";
+      in.fail("facing_angle", found.str(),
               "`facing` (the direction the angle is measured from) or no facing_angle");
+    }
     if (in.has("facing")) {
       // Keep the particles with a face within the angle, and those faces.
       const Vec3 facing = in.vec3("facing").normalized();
@@ -232,9 +235,10 @@ void ThermalModule::initialize(Scene& scene) {
       bc.facingBegin.push_back(0);
       for (Index i : bc.particles) {
         for (std::size_t f = surface.faceBegin[i]; f < surface.faceBegin[i + 1]; ++f) {
+          if (!(surface.faceArea[f] > 0.0)) continue;  // a face the shape's normal hides
           const Real c = surface.faceOutward[f].dot(facing);
           closest = std::max(closest, c);
-          if (c >= cosAngle && surface.faceArea[f] > 0.0) bc.facingFaces.push_back(f);
+          if (c >= cosAngle) bc.facingFaces.push_back(f);
         }
         if (bc.facingFaces.size() == bc.facingBegin.back()) continue;
         kept.push_back(i);
@@ -969,7 +973,7 @@ void ThermalModule::writeSummary(nlohmann::json& summary) const {
   for (const ThermalBody& tb : bodies_) {
     nlohmann::json& b = j["bodies"][tb.body->name()];
     b["surface_particles"] = tb.surface.indices.size();
-    b["surface_area_m2"] = tb.surface.totalArea();
+    b["surface_area_m2"] = tb.surface.totalArea();  // reference configuration
     b["surface_from_lattice"] = tb.surface.lattice;  // else from the kernel gradient
     b["conduction_stabilisation"] = tb.conduction.stabilisation();
     b["dirichlet_corrected_rows"] = tb.conduction.correctedRows();

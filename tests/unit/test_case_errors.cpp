@@ -490,7 +490,7 @@ TEST(CaseErrors, BodyContactNamesTwoThermalBodiesOnce) {
 }
 
 // A run from a case file gives a cylinder the area of its shape (the Morton renumbering of the
-// fill lost the shape's normal once, and with it the projection of the faces: 1.21x the area).
+// fill lost the shape's normal once, and with it the projection of the faces: about 1.18x).
 // R 1 mm, 2 mm long, at 0.1 mm: within 0.5 %, as test_surface_area at 10 cells per radius.
 TEST(CaseErrors, CylinderRunReportsTheAreaOfItsShape) {
   std::string c = thermalCase("    boundary_conditions:\n"

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <numbers>
 #include <set>
 #include <tuple>
@@ -68,7 +69,7 @@ TEST(SurfaceArea, BoxIsExactWithUnequalSteps) {
 // (measured 0.24 % and 0.22 % below), the same whatever the direction of its axis (the fill
 // follows it), and every cell with an exposed face is a surface particle. The kernel-gradient
 // detection with a face count gave 2.4 % over and 7.7 % under, and missed the cells a step of
-// the staircase sets back (448 at 0.5 mm); counting the staircase's faces gives 1.21x.
+// the staircase sets back (448 at 0.5 mm); counting the staircase's faces gives 1.20x.
 TEST(SurfaceArea, CylinderIsTheShapesWhateverItsAxis) {
   const Real R = 5e-3, L = 15e-3, exact = 2 * kPi * R * L + 2 * kPi * R * R;
   for (Real dr : {0.5e-3, 0.25e-3}) {
@@ -134,8 +135,10 @@ TEST(SurfaceArea, SphereConvergesToTheShapes) {
 }
 
 // Requirement: a particle file carries no shape. On a lattice its faces count whole, exact on
-// a box; off a lattice (jittered) the kernel-gradient detection takes over, within 15 % of the
-// box's area (its face count on the outer layer).
+// a box, also when the file was written with 6 significant digits (%g) 0.1 m from the origin,
+// 300 spacings of 1/3 mm, where the rounding is 3e-3 of a step; off a lattice (jittered by 5 %
+// of a spacing) the kernel-gradient detection takes over (measured exactly the box's area: its
+// face count on the outer layer of an aligned box).
 TEST(SurfaceArea, ParticleFilesOnAndOffALattice) {
   const Real dr = 1e-3, exact = 2 * (10 * 8 + 8 * 6 + 6 * 10) * dr * dr;
   ParticleCloud cloud = fill("{type: box, min: [0, 0, 0], max: [10.0e-3, 8.0e-3, 6.0e-3]}", dr);
@@ -149,7 +152,21 @@ TEST(SurfaceArea, ParticleFilesOnAndOffALattice) {
   EXPECT_TRUE(on.lattice);
   EXPECT_NEAR(on.totalArea(), exact, 1e-12 * exact);
   EXPECT_FALSE(off.lattice);
-  EXPECT_NEAR(off.totalArea(), exact, 0.15 * exact);
+  EXPECT_NEAR(off.totalArea(), exact, 1e-9 * exact);
+  // 5 x 5 x 5 mm in 15 layers of 1/3 mm, 0.1 m up, as a CSV with %g would hold it.
+  const Real step = 1e-3 / 3;
+  ParticleCloud rounded = fill("{type: box, min: [0, 0, 0.1], max: [5.0e-3, 5.0e-3, 0.105]}",
+                               step);
+  rounded.outwardNormal = nullptr;
+  for (Vec3& X : rounded.X)
+    for (int d = 0; d < 3; ++d) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%g", X[d]);
+      X[d] = std::strtod(text, nullptr);
+    }
+  const SurfaceParticles written = SurfaceParticles::detect(*makeBody(rounded, step));
+  EXPECT_TRUE(written.lattice);
+  EXPECT_NEAR(written.totalArea(), 6 * 25e-6, 5e-3 * 6 * 25e-6);  // to the rounding
 }
 
 }  // namespace
