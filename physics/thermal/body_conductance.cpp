@@ -81,7 +81,7 @@ void BodyConductance::update(const Side& a, const Side& b) {
     if (!finite(p) || (p.array() < lo.array()).any() || (p.array() > hi.array()).any()) continue;
     const Vec3& ni = (*a.normal)[i];
     const Real ri = std::sqrt((*a.patch)[i] / kPi);
-    const Real fi = (*a.faces)[i];
+    const int fi = (*a.faces)[i];
     const std::int64_t c[3] = {coordinate(p, 0), coordinate(p, 1), coordinate(p, 2)};
     for (std::int64_t dx = -1; dx <= 1; ++dx)
       for (std::int64_t dy = -1; dy <= 1; ++dy)
@@ -97,10 +97,10 @@ void BodyConductance::update(const Side& a, const Side& b) {
             // The contact plane: the face normal of the one of the two with fewer exposed cube
             // faces (a face particle's over a rim's, whose normal tilts towards the side face
             // and would shrink the rim's lenses, by about 40 % on a block's edge), else the mean.
-            const Real fj = (*b.faces)[j];
-            const Vec3 e = fi < fj - 0.5   ? ni
-                           : fj < fi - 0.5 ? Vec3(-nj)
-                                           : Vec3((ni - nj).normalized());
+            const int fj = (*b.faces)[j];
+            const Vec3 e = fi < fj   ? ni
+                           : fj < fi ? Vec3(-nj)
+                                     : Vec3((ni - nj).normalized());
             // Facing each other: both normals within 60 degrees of the contact plane's (the
             // end particles of two thin bars are all rims or corners, whose normals meet at
             // 90 or 71 degrees: n_i . n_j >= 0 would lose them).

@@ -77,7 +77,7 @@ class BodyConductance {
     const std::vector<Real>* patch = nullptr;   // contact patch areas P (m^2)
     // Exposed cube faces (1 face, 2 edge, 3 corner; SurfaceParticles::faces, from the missing
     // lattice neighbours).
-    const std::vector<Real>* faces = nullptr;
+    const std::vector<int>* faces = nullptr;
     // Conduction resistance from the centre to the patch, (J V / P) / (2 k) (m^2 K / W).
     const std::vector<Real>* resistance = nullptr;
     const std::vector<Index>* particles = nullptr;  // the surface particles that may conduct

@@ -261,16 +261,13 @@ void ThermalModule::initialize(Scene& scene) {
       side.normalNow.assign(n, Vec3::Zero());
       side.patch.assign(n, 0.0);
       side.resistance.assign(n, 0.0);
-      // The exposed cube faces and the contact face of each surface particle come from its
-      // lattice neighbours (framework/surface.hpp), whatever the lattice's orientation (a
-      // cylinder's fill follows its axis). The surface normal (a kernel gradient) of a face
-      // particle next to a rim tilts by up to about 0.13 (1 mm, h 1.2 s): along it a touching
-      // pair offset across the tilt measured 6 % of the spacing apart, and a billet's foot on a
-      // shifted anvil lattice lost 13 % of its contact area; a face particle therefore touches
-      // across its face. Off a lattice both are the kernel's.
-      side.faceNormal = side.surface.faceNormal;
-      side.faces.assign(n, 0.0);
-      for (Index i : side.surface.indices) side.faces[i] = side.surface.faces[i];
+      // A surface particle touches across surface.faceNormal and counts surface.faces exposed
+      // faces, both from its lattice neighbours (framework/surface.hpp), whatever the
+      // lattice's orientation (a cylinder's fill follows its axis). The surface normal (a
+      // kernel gradient) of a face particle next to a rim tilts by up to about 0.13 (1 mm,
+      // h 1.2 s): along it a touching pair offset across the tilt measured 6 % of the spacing
+      // apart, and a billet's foot on a shifted anvil lattice lost 13 % of its contact area.
+      // Off a lattice both are the kernel's.
     };
     if (bc.kind == ThermalBoundaryCondition::Kind::Contact) contactArrays(tb);
     if (bc.kind == ThermalBoundaryCondition::Kind::BodyContact) {
@@ -320,7 +317,7 @@ void ThermalModule::updateBoundaryTerms(const Scene&) {
       (*tb.surfaceArea)[i] = a;
       if (contact) {
         // Across the particle's contact face (faceNormal): its current normal and patch.
-        Vec3 n = tb.faceNormal[i];
+        Vec3 n = tb.surface.faceNormal[i];
         Real stretch = 1.0;
         if (tb.F) {
           const Vec3 m = FinvT * n;
@@ -499,7 +496,7 @@ BodyConductance::Side ThermalModule::conductanceSide(const ThermalBody& tb,
   s.normal = &tb.normalNow;
   s.patch = &tb.patch;
   s.particles = &particles;
-  s.faces = &tb.faces;
+  s.faces = &tb.surface.faces;
   s.resistance = &tb.resistance;
   s.spacing = tb.body->spacing();
   s.size = tb.body->size();

@@ -105,11 +105,12 @@ class ThermalModule : public Module, public ThermalRhs {
     std::vector<Real> k;                  // conductivity at the current evaluation (scratch)
     std::vector<Real> Q, v;               // conduction heat rates, masked vector (scratch)
     std::vector<std::ptrdiff_t> pairwiseEntry;  // pairwiseOperator: value index of pair p
-    // Only in a contact (with a tool or a body): the current outward normals, contact patches
-    // and half-particle resistances of the surface particles (body_conductance.hpp); in a body
-    // contact also their exposed faces and the coupling heat rates sum g T_other (W, scratch).
-    std::vector<Vec3> normalNow, faceNormal;  // faceNormal: reference, see initialize()
-    std::vector<Real> patch, faces, resistance;
+    // Only in a contact (with a tool or a body): the current outward normals (of
+    // surface.faceNormal), contact patches and half-particle resistances of the surface
+    // particles (body_conductance.hpp); in a body contact also the coupling heat rates sum
+    // g T_other (W, scratch).
+    std::vector<Vec3> normalNow;
+    std::vector<Real> patch, resistance;
     std::vector<Real> coupling;
   };
   enum Part : int { kImplicit = 1, kExplicit = 2, kAll = 3 };

@@ -17,7 +17,8 @@ namespace {
 // x and y) at height z, all on the face whose outward normal is (0, 0, up).
 struct Face {
   std::vector<Vec3> x, normal;
-  std::vector<Real> patch, faces, resistance;
+  std::vector<Real> patch, resistance;
+  std::vector<int> faces;
   std::vector<Index> particles;
   Real spacing = 0.0;
   Face(Real L, Real s, Real z, Real up, Real shift = 0.0, Real conductivity = 50.0) : spacing(s) {
@@ -28,7 +29,7 @@ struct Face {
         x.emplace_back((a + 0.5) * s - L / 2 + shift, (b + 0.5) * s - L / 2 + shift, z);
         normal.emplace_back(0.0, 0.0, up);
         patch.push_back(s * s);
-        faces.push_back(1.0);
+        faces.push_back(1);
         resistance.push_back(s / (2.0 * conductivity));
       }
   }
