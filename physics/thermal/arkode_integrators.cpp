@@ -45,8 +45,10 @@
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -198,6 +200,101 @@ class ArkodeIntegratorBase : public ThermalIntegrator {
     throw InstabilityError(os.str());
   }
 
+  // Evolves y (ARKODE's state, n entries) to the stop time t1 one internal step at a time (the
+  // steps ARK_NORMAL takes: its loop makes the same calls; in ARK_ONE_STEP mode ARKODE counts
+  // max_steps per call, so they are counted here) and adds each step's integral of y to
+  // integral_ (temperatureIntegral, in ARKODE's variables): h sum_i b_i z_i over the step's
+  // stages z_i (recordStage), the integral the Runge-Kutta update y_n+1 = y_n + h sum_i b_i
+  // f(z_i) implies for a right-hand side linear in y. The boundary conditions' heats are
+  // then the ones the step put into the temperatures: the heat balance closes to round-off
+  // (measured on the copper slab at rtol 1e-2, where the trapezoid of the step's ends missed
+  // it by 3.5 %). `table` gives the b and c; `firstReported` is the first stage ARKODE passes
+  // to the hook (ERKStep: 1, its stage 0 being y_n; ARKStep: 0). A step whose stages were not
+  // all recorded takes the trapezoid and is counted (stats quadratureFallbacks, asserted zero
+  // in ThermalConservation.EveryConditionsHeatClosesTheBalance). Returns Evolve's last flag,
+  // tret the time reached.
+  using EvolveFn = int (*)(void*, Real, N_Vector, Real*, int);
+  int evolveIntegrating(EvolveFn evolve, int (*lastStep)(void*, Real*),
+                        ARKodeButcherTable (*table)(void*), int firstReported, void* mem,
+                        Real t0, Real t1, N_Vector y, std::size_t n, Real& tret) {
+    const Real* v = N_VGetArrayPointer(y);
+    integral_.assign(n, 0.0);
+    stepStart_.assign(v, v + n);
+    stageCount_ = 0;
+    ringSize_ = 0;  // the first recordStage sizes the ring from the method's stages
+    ringTable_ = table;
+    ringMem_ = mem;
+    message_.clear();  // ARKODE's text, if any, is this window's
+    tret = t0;
+    Real ta = t0;
+    for (long steps = 0;; ++steps) {
+      if (steps == maxSteps_) {
+        message_ = std::to_string(maxSteps_) + " internal steps (max_steps) did not reach the "
+                   "window's end";
+        return ARK_TOO_MUCH_WORK;
+      }
+      const int flag = evolve(mem, t1, y, &tret, ARK_ONE_STEP);
+      if (flag < 0) return flag;
+      Real h = 0.0;
+      lastStep(mem, &h);
+      if (!addStages(table(mem), firstReported, ta, h)) {
+        ++stats_.quadratureFallbacks;
+        const Real span = tret - ta;
+        for (std::size_t i = 0; i < n; ++i) integral_[i] += 0.5 * span * (stepStart_[i] + v[i]);
+      }
+      stepStart_.assign(v, v + n);
+      ta = tret;
+      if (flag == ARK_TSTOP_RETURN || tret >= t1) return flag;
+    }
+  }
+  // ARKODE's stage postprocessing hook (ARKStepSetPostprocessStageFn): keeps the last stages
+  // in a ring of the method's stage count, so that after an accepted step its own are the last
+  // ones (a rejected or aborted attempt's come before them). The ring is sized at the window's
+  // first stage, when ARKStep has chosen its tables: the same size every window, so it
+  // allocates in the first only. Self: the integrator class given as user data.
+  template <class Self>
+  static int recordStage(Real t, N_Vector z, void* data) {
+    auto* self = static_cast<Self*>(data);
+    const auto n = static_cast<std::size_t>(N_VGetLength_Serial(z));
+    if (self->ringSize_ == 0) {
+      const ARKodeButcherTable B = self->ringTable_(self->ringMem_);
+      self->ringSize_ = B ? std::min(B->stages, kMaxStages) : kMaxStages;
+      for (int k = 0; k < self->ringSize_; ++k) self->stageState_[k].resize(n);
+    }
+    const std::size_t slot = static_cast<std::size_t>(self->stageCount_ % self->ringSize_);
+    const Real* v = N_VGetArrayPointer(z);
+    self->stageTime_[slot] = t;
+    std::copy(v, v + n, self->stageState_[slot].begin());
+    ++self->stageCount_;
+    return 0;
+  }
+  // integral_ += h sum_i b_i z_i for the step from ta of length h: its stages first..s-1 are
+  // the last records (matched by their times ta + c_i h, to the round-off of those sums), and
+  // below `first` the stage is the step's start (c_0 = 0). False when the records are not
+  // that step's.
+  bool addStages(ARKodeButcherTable B, int first, Real ta, Real h) {
+    if (!B || B->stages > kMaxStages || first > 1 || (first == 1 && B->c[0] != 0.0))
+      return false;
+    const int s = B->stages;
+    const long count = s - first;
+    if (stageCount_ < count || count > ringSize_) return false;
+    const Real slack = 1e-9 * std::abs(h) + 8.0 * std::numeric_limits<Real>::epsilon() *
+                                                 (std::abs(ta) + std::abs(h));
+    auto record = [&](int i) {
+      return static_cast<std::size_t>((stageCount_ - count + (i - first)) % ringSize_);
+    };
+    for (int i = first; i < s; ++i)
+      if (!(std::abs(stageTime_[record(i)] - (ta + B->c[i] * h)) <= slack)) return false;
+    const std::size_t n = integral_.size();
+    for (int i = 0; i < s; ++i) {
+      const Real w = h * B->b[i];
+      const Real* z = i < first ? stepStart_.data() : stageState_[record(i)].data();
+      for (std::size_t k = 0; k < n; ++k) integral_[k] += w * z[k];
+    }
+    return true;
+  }
+  static constexpr int kMaxStages = 16;  // ARKODE 6.4's largest table has 13
+
   Real rtol_, atol_;
   long maxSteps_;
   bool resetEveryWindow_;
@@ -208,6 +305,15 @@ class ArkodeIntegratorBase : public ThermalIntegrator {
   bool started_ = false;
   Real lastTime_ = 0.0;
   std::vector<Real> lastT_;
+  std::vector<Real> stepStart_;  // evolveIntegrating's state at the step's start
+  // recordStage's ring: the times and states of the last ringSize_ stages, how many were
+  // recorded this window, and where the method's table is found.
+  std::array<Real, kMaxStages> stageTime_{};
+  std::array<std::vector<Real>, kMaxStages> stageState_;
+  long stageCount_ = 0;
+  int ringSize_ = 0;
+  ARKodeButcherTable (*ringTable_)(void*) = nullptr;
+  void* ringMem_ = nullptr;
 };
 
 // ---- arkode-erk ------------------------------------------------------------------------------
@@ -216,6 +322,14 @@ class ArkodeIntegratorBase : public ThermalIntegrator {
 // list of choices: an unknown name is then an input error listing them, before ARKODE (which
 // prints its own line to stderr for an unknown name) is asked, and so is a table without an
 // embedding (KNOTH_WOLKE_3_3), which the adaptive ERKStep refuses only at its first step.
+// Also left out: the tables whose last stage sits at c = 1 without being the step's solution
+// (last row of A not b: HEUN_EULER, the five ARK* pairs' ERK halves, SAYFY_ABURUB, VERNER
+// and FEHLBERG_13_7_8). ERKStep 6.4
+// takes them for first-same-as-last and starts each step from f at that stage instead of at
+// y_n (SUNDIALS issue #311, fixed in 6.7.0): a different method, whose first stage is not
+// f(y_n). Found here by the heat
+// balance, which such a table missed by 3e-5 (HEUN_EULER) to 7e-4 (ARK324L2SA) of its terms
+// against round-off for the others (ThermalConservation.EveryConditionsHeatClosesTheBalance).
 // Each entry must be an enumerator of ARKODE_ERKTableID (else this does not compile) and the
 // static_assert below fails when a SUNDIALS update adds tables.
 #define TLSPH_ARKODE_ERK_TABLES(X)                                                            \
@@ -225,6 +339,16 @@ class ArkodeIntegratorBase : public ThermalIntegrator {
   X(ARKODE_ARK548L2SA_ERK_8_4_5) X(ARKODE_VERNER_8_5_6) X(ARKODE_FEHLBERG_13_7_8)             \
   X(ARKODE_KNOTH_WOLKE_3_3) X(ARKODE_ARK437L2SA_ERK_7_3_4) X(ARKODE_ARK548L2SAb_ERK_8_4_5)
 
+// ERKStep 6.4 takes a table for first-same-as-last when its last c is 1, whatever its last row
+// of A: true for the tables where that row is not b.
+bool mistakenForFirstSameAsLast(ARKodeButcherTable b) {
+  const int s = b->stages;
+  if (!(std::abs(b->c[s - 1] - 1.0) < 1e-10)) return false;
+  for (int j = 0; j < s; ++j)
+    if (std::abs(b->A[s - 1][j] - b->b[j]) > 1e-12) return true;
+  return false;
+}
+
 std::vector<std::string> erkTableNames() {
 #define TLSPH_ERK_ENTRY(id) {id, #id},
   const std::pair<ARKODE_ERKTableID, const char*> tables[] = {
@@ -233,7 +357,7 @@ std::vector<std::string> erkTableNames() {
   std::vector<std::string> names;
   for (const auto& [id, name] : tables) {
     ARKodeButcherTable b = ARKodeButcherTable_LoadERK(id);
-    if (b && b->d) names.push_back(name);
+    if (b && b->d && !mistakenForFirstSameAsLast(b)) names.push_back(name);
     ARKodeButcherTable_Free(b);
   }
   return names;
@@ -253,7 +377,10 @@ class ArkodeErkIntegrator : public ArkodeIntegratorBase {
              "conduction problems: use it for non-stiff or source-dominated cases.");
     addToleranceKeys(s);
     s.string("table", "ARKODE explicit Butcher table with an embedding (named "
-                      "ARKODE_<name>_<stages>_<embedding order>_<order>)")
+                      "ARKODE_<name>_<stages>_<embedding order>_<order>); the tables that "
+                      "ARKODE 6.4 steps wrongly (last stage at c = 1 but not the solution, "
+                      "SUNDIALS issue #311: HEUN_EULER, the ARK* tables, SAYFY_ABURUB, VERNER, "
+                      "FEHLBERG_13_7_8) are not offered")
         .defaultValue("ARKODE_BOGACKI_SHAMPINE_4_2_3")
         .oneOf(erkTableNames());
     return s;
@@ -292,7 +419,8 @@ class ArkodeErkIntegrator : public ArkodeIntegratorBase {
     // ARKODE 6.4 clears the stop time once it has been reached: set it for every window.
     ERKStepSetStopTime(mem_, t + dt);
     Real tret = t;
-    const int flag = ERKStepEvolve(mem_, t + dt, sun_.y, &tret, ARK_NORMAL);
+    const int flag = evolveIntegrating(&ERKStepEvolve, &ERKStepGetLastStep, &table, 1, mem_,
+                                       t, t + dt, sun_.y, T.size(), tret);
     if (flag < 0)
       fail("ERKStepEvolve", flag, t, dt, tret,
            std::vector<Real>(N_VGetArrayPointer(sun_.y), N_VGetArrayPointer(sun_.y) + T.size()),
@@ -339,6 +467,12 @@ class ArkodeErkIntegrator : public ArkodeIntegratorBase {
     ERKStepSetMaxNumSteps(mem_, maxSteps_);
     if (ERKStepSetTableName(mem_, table_.c_str()) != ARK_SUCCESS)
       throw SetupError("arkode-erk: ERKStepSetTableName(" + table_ + ") failed");
+    ERKStepSetPostprocessStageFn(mem_, &recordStage<ArkodeErkIntegrator>);
+  }
+  static ARKodeButcherTable table(void* mem) {
+    ARKodeButcherTable B = nullptr;
+    ERKStepGetCurrentButcherTable(mem, &B);
+    return B;
   }
 
   std::string table_;
@@ -421,13 +555,15 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
     // ARKODE 6.4 clears the stop time once it has been reached: set it for every window.
     ARKStepSetStopTime(mem_, t + dt);
     Real tret = t;
-    const int flag = ARKStepEvolve(mem_, t + dt, sun_.y, &tret, ARK_NORMAL);
+    const int flag = evolveIntegrating(&ARKStepEvolve, &ARKStepGetLastStep, &implicitTable, 0,
+                                       mem_, t, t + dt, sun_.y, n, tret);
     if (flag < 0) {
       std::vector<Real> reached(n);
       fromScaled(N_VGetArrayPointer(sun_.y), reached);
       fail("ARKStepEvolve", flag, t, dt, tret, reached, rhs);
     }
     fromScaled(N_VGetArrayPointer(sun_.y), T);
+    for (std::size_t i = 0; i < n; ++i) integral_[i] /= scale_[i];
     long st1, nfe1, nfi1, li1, ni1, ef1, cf1;
     counters(st1, nfe1, nfi1, li1, ni1, ef1, cf1);
     stats_.steps += st1 - st0;
@@ -667,6 +803,14 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
     // are frozen over it), so "time independent": ARKODE then calls precSetup only when
     // gamma has moved; a change between windows arrives through problemChanged().
     if (rhs.linear()) ARKStepSetLinear(mem_, 0);
+    ARKStepSetPostprocessStageFn(mem_, &recordStage<ArkStepIntegrator>);
+  }
+  // The implicit table: its b weigh the stages of the terms linear in T (the explicit ones,
+  // flux and sources, are constant over a window, so any weights summing to 1 integrate them).
+  static ARKodeButcherTable implicitTable(void* mem) {
+    ARKodeButcherTable Bi = nullptr, Be = nullptr;
+    ARKStepGetCurrentButcherTables(mem, &Bi, &Be);
+    return Bi;
   }
 
   bool imex_;

@@ -63,6 +63,9 @@ class AutoThermalIntegrator : public ThermalIntegrator {
     if (!picked_) pick(rhs, dt, T);
     picked_->advance(rhs, t, dt, T);
   }
+  const std::vector<Real>& temperatureIntegral() const override {
+    return picked_ ? picked_->temperatureIntegral() : integral_;
+  }
   void problemChanged() override {
     if (picked_) picked_->problemChanged();
   }

@@ -230,6 +230,22 @@ void ConductionOperator::apply(const Real* T, const Real* k, Real* Q) {
   }
 }
 
+void ConductionOperator::dirichletReactions(const Real* T, const Real* k, const Real* Q,
+                                            Real* R) {
+  for (std::size_t i = 0; i < n_; ++i)
+    if (prescribed_[i]) R[i] = -Q[i];
+  if (corrRow_.empty()) return;
+  const std::vector<Vec3>& Y = rowCorrections(k);
+  for (std::size_t r = 0; r < corrRow_.size(); ++r) {  // serial: rows share partners
+    if (weakRow_[r]) continue;
+    const Index i = corrRow_[r];
+    for (Offset q = corrOffset_[r]; q < corrOffset_[r + 1]; ++q) {
+      const Index b = corrPartner_[q];
+      R[b] += Y[r].dot(corrC_[q]) * (T[b] - T[i]);
+    }
+  }
+}
+
 // A_ii = sum_m w_m V_m c_mi^T K_m c_mi + sum_{pairs pq} kappa_pq (dr_pq/dT_i)^2 (+ correction)
 // with c_mi = dgrad_m/dT_i: c_ii = -L_i^-1 S_i, c_ji = -V_i L_j^-1 g_ij for neighbours j;
 //   pair (i, j):             dr_ij/dT_i = -1 - (c_ii + c_ji) . X_ij / 2,

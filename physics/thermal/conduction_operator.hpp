@@ -73,6 +73,13 @@ class ConductionOperator {
   // Linear in T for fixed k; no allocation. Rows of prescribed particles are computed too
   // (the caller overrides them).
   void apply(const Real* T, const Real* k, Real* Q);
+  // The heat each prescribed particle b gives the body (W), the Dirichlet reaction: -Q_b, the
+  // heat its row would lose to its neighbours (the rows sum to zero: the free rows receive it,
+  // less what other prescribed rows take), plus the row corrections' d_ib (T_b - T_i) to the
+  // free particles i that they add to those rows alone. Q is apply(T, k, Q)'s result; R is
+  // written at the prescribed particles and left elsewhere. Summed over the prescribed
+  // particles it is the heat the free rows receive from them, sum over free i of Q_i.
+  void dirichletReactions(const Real* T, const Real* k, const Real* Q, Real* R);
   // The diagonal of A (Q = -A T + const, A_ii >= 0 normally) for fixed k: exact, including
   // the stabilisation's second-ring terms and the Dirichlet row correction.
   // Cached: recomputed after update() or when k changed.

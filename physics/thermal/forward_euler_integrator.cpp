@@ -47,12 +47,14 @@ class ForwardEulerIntegrator : public ThermalIntegrator {
     rate_.resize(n);
     change_.assign(n, 0.0);
     growth_.assign(n, 0);
+    integral_.assign(n, 0.0);
     for (long s = 0; s < count; ++s) {
       rhs.rhs(t + s * step, T.data(), rate_.data());
       ++stats_.rhsEvaluations;
       ++stats_.steps;
       for (std::size_t i = 0; i < n; ++i) {
         const Real d = step * rate_[i];
+        integral_[i] += step * T[i];  // the rate at the step's start held over the step
         T[i] += d;
         if (!std::isfinite(T[i])) fail(rhs, s, t + (s + 1) * step, i, d, step, limit);
         // A forward Euler step beyond the limit amplifies the highest mode by |1 - dt lambda|

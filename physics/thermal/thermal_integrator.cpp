@@ -9,7 +9,8 @@ nlohmann::json IntegratorStats::toJson() const {
                         {"linear_iterations", linearIterations},
                         {"nonlinear_iterations", nonlinearIterations},
                         {"failed_steps", failedSteps},
-                        {"resets", resets}};
+                        {"resets", resets},
+                        {"quadrature_fallbacks", quadratureFallbacks}};
 }
 
 void IntegratorStats::save(StateWriter& w) const {
@@ -20,6 +21,7 @@ void IntegratorStats::save(StateWriter& w) const {
   w.put("stats.nonlinear_iterations", nonlinearIterations);
   w.put("stats.failed_steps", failedSteps);
   w.put("stats.resets", resets);
+  w.put("stats.quadrature_fallbacks", quadratureFallbacks);
 }
 
 void IntegratorStats::restore(const StateReader& r) {
@@ -30,6 +32,7 @@ void IntegratorStats::restore(const StateReader& r) {
   nonlinearIterations = r.integer("stats.nonlinear_iterations");
   failedSteps = r.integer("stats.failed_steps");
   resets = r.integer("stats.resets");
+  quadratureFallbacks = r.integer("stats.quadrature_fallbacks");
 }
 
 nlohmann::json ThermalIntegrator::summary() const {

@@ -4,6 +4,7 @@
 // Only the arkode_*.cpp files include SUNDIALS: the rest of tlsph sees this interface.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <Eigen/SparseCore>
 #include <nlohmann/json.hpp>
@@ -69,6 +70,9 @@ struct IntegratorStats {
   long nonlinearIterations = 0;
   long failedSteps = 0;  // error-test and convergence failures
   long resets = 0;
+  // ARKODE steps whose temperature integral fell back to the trapezoid of the step's ends
+  // (their stages were not all recorded: temperatureIntegral).
+  long quadratureFallbacks = 0;
   nlohmann::json toJson() const;
   // As restart state ("stats.steps", ...).
   void save(StateWriter& w) const;
@@ -83,6 +87,14 @@ class ThermalIntegrator {
   // Advances T from t to t + dt. T may have been changed outside (e.g. adiabatic heating)
   // since the last call: integrators with history detect that and restart from T.
   virtual void advance(ThermalRhs& rhs, Real t, Real dt, std::vector<Real>& T) = 0;
+  // The time integral of each temperature over the last advance() window, int T dt (K s),
+  // from the method's own steps: the thermal module turns it into the heat each boundary
+  // condition exchanged, which is linear in T over a window (its heat balance). Forward
+  // Euler's sum of step x T at each step's start and the ARKODE integrators' sum over each
+  // step's stages weighted by the method's b (arkode_integrators.cpp) are the integrals their
+  // updates imply for a right-hand side linear in T, so with constant properties the balance
+  // closes to round-off.
+  virtual const std::vector<Real>& temperatureIntegral() const { return integral_; }
   // Tells the integrator that the problem itself changed (the window's sources, the
   // deformation's operator): called before every window after the first. A method that keeps
   // a right-hand side evaluated in the last window must drop it (arkode-erk restarts: ARKODE's
@@ -112,6 +124,9 @@ class ThermalIntegrator {
   // "integrator."; see Module::saveState. Called between windows only.
   virtual void saveState(ModuleArrays& state) const {}
   virtual void restoreState(const ModuleArrays& state) {}
+
+ protected:
+  std::vector<Real> integral_;  // temperatureIntegral()
 };
 
 using ThermalIntegratorRegistry = Registry<ThermalIntegrator>;

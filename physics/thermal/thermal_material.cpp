@@ -69,6 +69,27 @@ Real TemperatureTable::operator()(Real T) const {
   return (1.0 - w) * v_[i - 1] + w * v_[i];
 }
 
+Real TemperatureTable::integral(Real a, Real b) const {
+  if (v_.size() == 1) return v_.front() * (b - a);
+  // Within one piece (a segment, or beyond an end) the property is linear in T, so the
+  // trapezoid is exact, and it keeps the digits of a small step that a difference of two
+  // primitives would lose.
+  auto piece = [&](Real T) { return std::upper_bound(T_.begin(), T_.end(), T) - T_.begin(); };
+  if (piece(a) == piece(b)) return 0.5 * ((*this)(a) + (*this)(b)) * (b - a);
+  // The primitive from the first point: constant below it, the trapezoids of the segments.
+  auto primitive = [&](Real T) {
+    if (T <= T_.front()) return v_.front() * (T - T_.front());
+    Real s = 0.0;
+    for (std::size_t i = 1; i < T_.size(); ++i) {
+      const Real top = std::min(T, T_[i]);
+      s += 0.5 * (v_[i - 1] + (*this)(top)) * (top - T_[i - 1]);
+      if (T <= T_[i]) return s;
+    }
+    return s + v_.back() * (T - T_.back());
+  };
+  return primitive(b) - primitive(a);
+}
+
 Real TemperatureTable::maxValue() const { return *std::max_element(v_.begin(), v_.end()); }
 Real TemperatureTable::minValue() const { return *std::min_element(v_.begin(), v_.end()); }
 

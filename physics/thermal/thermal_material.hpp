@@ -18,6 +18,8 @@ class TemperatureTable {
   // Reads {temperature: [...], value: [...]}; InputError on unsorted or mismatched lists.
   TemperatureTable(const Input& raw, const std::string& unit, const std::string& what);
   Real operator()(Real T) const;
+  // The integral of the property from a to b (its unit times K), exact for the table.
+  Real integral(Real a, Real b) const;
   bool constant() const { return v_.size() == 1; }
   Real maxValue() const;
   Real minValue() const;
@@ -37,6 +39,9 @@ class ThermalMaterial {
 
   Real conductivity(Real T) const { return conductivity_(T); }  // W/(m K)
   Real specificHeat(Real T) const { return specificHeat_(T); }  // J/(kg K)
+  // The enthalpy change from T0 to T1, int c dT (J/kg): what the temperature ODE, m c(T)
+  // dT/dt = heat rate, conserves, and so the heat balance's measure of a particle's heat.
+  Real enthalpyChange(Real T0, Real T1) const { return specificHeat_.integral(T0, T1); }
   Real expansion() const { return expansion_; }                  // 1/K
   Real taylorQuinney() const { return taylorQuinney_; }          // 1
   // True when conductivity and specific heat do not depend on temperature (a linear ODE).

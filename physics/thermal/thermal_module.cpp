@@ -6,7 +6,9 @@
 #include <iomanip>
 #include <limits>
 #include <numbers>
+#include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "framework/errors.hpp"
 
@@ -163,6 +165,7 @@ void ThermalModule::initialize(Scene& scene) {
     const std::size_t n = body.size();
     tb.prescribed.assign(n, 0);
     tb.prescribedValue.assign(n, 0.0);
+    tb.heldBy.assign(n, -1);
     tb.linearCoefficient.assign(n, 0.0);
     tb.linearTarget.assign(n, 0.0);
     tb.flux.assign(n, 0.0);
@@ -196,6 +199,7 @@ void ThermalModule::initialize(Scene& scene) {
              << "' holds at " << tb.prescribedValue[i] << " K";
           in.fail("value", os.str(), "temperature conditions that agree where their sets overlap");
         }
+        if (!tb.prescribed[i]) tb.heldBy[i] = static_cast<int>(c);
         tb.prescribed[i] = 1;
         tb.prescribedValue[i] = bc.value;
         (*tb.temperature)[i] = bc.value;
@@ -285,7 +289,34 @@ void ThermalModule::initialize(Scene& scene) {
     tb.v.assign(tb.body->size(), 0.0);
     updateConduction(tb);
   }
+  heats_.assign(bcs_.size(), ConditionHeat{});
+  for (std::size_t c = 0; c < bcs_.size(); ++c) {
+    heats_[c].coefficient.assign(bcs_[c].particles.size(), 0.0);
+    heats_[c].target.assign(bcs_[c].particles.size(), 0.0);
+    ThermalBody& tb = bodies_[bcs_[c].body];
+    if (bcs_[c].kind == ThermalBoundaryCondition::Kind::Temperature)
+      tb.reaction.assign(tb.body->size(), 0.0);
+  }
+  labelConditions();
   updateBoundaryTerms(scene);
+}
+
+void ThermalModule::labelConditions() {
+  std::set<std::string> used;
+  for (std::size_t c = 0; c < bcs_.size(); ++c) {
+    const ThermalBoundaryCondition& bc = bcs_[c];
+    const Input& in = bcInputs_[c];
+    std::string base = bc.type + "_" + bodies_[bc.body].body->name() + "_" + in.string("set");
+    if (bc.kind == ThermalBoundaryCondition::Kind::BodyContact)
+      base += "_" + bodies_[bc.other].body->name() + "_" + in.string("other_set");
+    // The first free of base, base_2, base_3, ... (a set may itself be named "top_2").
+    std::string label = base;
+    for (int k = 2; used.count(label); ++k) label = base + "_" + std::to_string(k);
+    used.insert(label);
+    heats_[c].label = label;
+    heats_[c].heatColumn = "heat_" + label;
+    heats_[c].rateColumn = "heat_rate_" + label;
+  }
 }
 
 // The conduction operator for the current deformation (conduction_operator.hpp: the rows
@@ -334,7 +365,8 @@ void ThermalModule::updateBoundaryTerms(const Scene&) {
     std::fill(tb.linearTarget.begin(), tb.linearTarget.end(), 0.0);
     std::fill(tb.flux.begin(), tb.flux.end(), 0.0);
   }
-  for (const ThermalBoundaryCondition& bc : bcs_) {
+  for (std::size_t c = 0; c < bcs_.size(); ++c) {
+    const ThermalBoundaryCondition& bc = bcs_[c];
     ThermalBody& tb = bodies_[bc.body];
     if (bc.kind == ThermalBoundaryCondition::Kind::BodyContact) {
       ThermalBody& other = bodies_[bc.other];
@@ -352,16 +384,16 @@ void ThermalModule::updateBoundaryTerms(const Scene&) {
         for (std::size_t f = bc.facingBegin[k]; f < bc.facingBegin[k + 1]; ++f)
           area += tb.faceArea[bc.facingFaces[f]];
       }
+      // The condition's rate at particle i, target - coefficient T (W).
+      Real coefficient = 0.0, target = 0.0;
       switch (bc.kind) {
         case ThermalBoundaryCondition::Kind::Temperature:
         case ThermalBoundaryCondition::Kind::BodyContact: break;
-        case ThermalBoundaryCondition::Kind::Flux: tb.flux[i] += bc.value * area; break;
-        case ThermalBoundaryCondition::Kind::Source:
-          tb.flux[i] += bc.value * tb.body->V()[i];
-          break;
+        case ThermalBoundaryCondition::Kind::Flux: target = bc.value * area; break;
+        case ThermalBoundaryCondition::Kind::Source: target = bc.value * tb.body->V()[i]; break;
         case ThermalBoundaryCondition::Kind::Convection:
-          tb.linearCoefficient[i] += bc.h * area;
-          tb.linearTarget[i] += bc.h * area * bc.ambient;
+          coefficient = bc.h * area;
+          target = coefficient * bc.ambient;
           break;
         case ThermalBoundaryCondition::Kind::Radiation: {
           // From the window's start: the tangent when cooling, the chord to the ambient when
@@ -369,24 +401,33 @@ void ThermalModule::updateBoundaryTerms(const Scene&) {
           const Real Tw = (*tb.temperature)[i], Ta = bc.ambient;
           const Real es = bc.emissivity * ThermalBoundaryCondition::kStefanBoltzmann * area;
           if (Tw > Ta) {
-            tb.linearCoefficient[i] += 4.0 * es * Tw * Tw * Tw;
-            tb.linearTarget[i] += es * (Ta * Ta * Ta * Ta + 3.0 * Tw * Tw * Tw * Tw);
+            coefficient = 4.0 * es * Tw * Tw * Tw;
+            target = es * (Ta * Ta * Ta * Ta + 3.0 * Tw * Tw * Tw * Tw);
           } else {
-            const Real chord = es * (Tw * Tw + Ta * Ta) * (Tw + Ta);
-            tb.linearCoefficient[i] += chord;
-            tb.linearTarget[i] += chord * Ta;
+            coefficient = es * (Tw * Tw + Ta * Ta) * (Tw + Ta);  // the chord
+            target = coefficient * Ta;
           }
           break;
         }
         case ThermalBoundaryCondition::Kind::Contact: {
           Vec3 normal;
           if (bc.tool->signedDistance(x[i], normal) <= bc.gap) {
-            const Real g = patchConductance(tb, i, bc.h);
-            tb.linearCoefficient[i] += g;
-            tb.linearTarget[i] += g * bc.tool->temperature();
+            coefficient = patchConductance(tb, i, bc.h);
+            target = coefficient * bc.tool->temperature();
           }
           break;
         }
+      }
+      heats_[c].coefficient[k] = coefficient;
+      heats_[c].target[k] = target;
+      // Flux and source are explicit (rhsExplicit), the others linear in T (rhsImplicit).
+      const bool explicitPart = bc.kind == ThermalBoundaryCondition::Kind::Flux ||
+                                bc.kind == ThermalBoundaryCondition::Kind::Source;
+      if (explicitPart) {
+        tb.flux[i] += target;
+      } else {
+        tb.linearCoefficient[i] += coefficient;
+        tb.linearTarget[i] += target;
       }
     }
   }
@@ -415,6 +456,7 @@ void ThermalModule::advance(Scene& scene, Real t, Real dt) {
   for (const ThermalBody& tb : bodies_)  // prescribed temperatures hold exactly
     for (std::size_t i = 0; i < tb.body->size(); ++i)
       if (tb.prescribed[i]) state_[tb.offset + i] = tb.prescribedValue[i];
+  windowStart_ = state_;  // (the prescribed particles' jump to their value is not a window's)
   // The explicit limit costs about 45 right-hand sides (24 Lanczos products and the O(deg^2)
   // diagonal), more than an integrator's whole work on a short coupled window (37 for DIRK,
   // 5 for ERK on the hot forging's windows of 50 steps). Forward Euler needs it every window
@@ -440,10 +482,73 @@ void ThermalModule::advance(Scene& scene, Real t, Real dt) {
   integrationTime_ +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   scatter(state_);
+  accountHeat(dt);
   // heat_source is the sum of what the exchanges added for this window: consumed, it starts the
   // next window at zero, so several sources (plastic, friction, user) can each add their part.
   for (ThermalBody& tb : bodies_) std::fill(tb.heatSource->begin(), tb.heatSource->end(), 0.0);
   ++windows_;
+}
+
+void ThermalModule::accountHeat(Real dt) {
+  const std::vector<Real>& integral = integrator_->temperatureIntegral();
+  if (integral.size() != state_.size())
+    throw std::logic_error("thermal: integrator " + integrator_->name() + " returned " +
+                           std::to_string(integral.size()) + " temperature integrals for " +
+                           std::to_string(state_.size()) + " temperatures");
+  for (ThermalBody& tb : bodies_) {
+    const std::size_t n = tb.body->size();
+    const Real* T0 = windowStart_.data() + tb.offset;
+    const Real* T1 = state_.data() + tb.offset;
+    const auto& m = tb.body->m();
+    const auto& V = tb.body->V();
+    const auto& source = *tb.heatSource;
+    Real enthalpy = 0.0, heat = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (tb.prescribed[i]) continue;  // held: their rows are dT/dt = 0
+      enthalpy += m[i] * tb.material.enthalpyChange(T0[i], T1[i]);
+      heat += V[i] * source[i];
+    }
+    tb.enthalpyChange += enthalpy;
+    tb.sourceHeat += heat * dt;
+    if (tb.reaction.empty()) continue;
+    // The reactions at the window's mean temperatures: exact for constant conductivity, the
+    // operator being linear in T and frozen over the window.
+    meanT_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) meanT_[i] = integral[tb.offset + i] / dt;
+    conductivities(tb.material, meanT_.data(), static_cast<Index>(n), tb.k);
+    tb.conduction.apply(meanT_.data(), tb.k.data(), tb.Q.data());
+    tb.conduction.dirichletReactions(meanT_.data(), tb.k.data(), tb.Q.data(),
+                                     tb.reaction.data());
+  }
+  for (std::size_t c = 0; c < bcs_.size(); ++c) {
+    const ThermalBoundaryCondition& bc = bcs_[c];
+    ConditionHeat& h = heats_[c];
+    const ThermalBody& tb = bodies_[bc.body];
+    const Real* S = integral.data() + tb.offset;  // int T dt over the window (K s)
+    Real q = 0.0, other = 0.0;                     // J over the window
+    if (bc.kind == ThermalBoundaryCondition::Kind::Temperature) {
+      for (Index b : bc.particles)
+        if (tb.heldBy[b] == static_cast<int>(c)) q += tb.reaction[b] * dt;
+    } else if (bc.kind == ThermalBoundaryCondition::Kind::BodyContact) {
+      // Into each side's free particles: a prescribed one's row ignores what it receives.
+      const ThermalBody& ob = bodies_[bc.other];
+      const Real* So = integral.data() + ob.offset;
+      for (const BodyConductance::Pair& p : contacts_[bc.pair].pairs()) {
+        const Real exchange = p.g * (So[p.j] - S[p.i]);
+        if (!tb.prescribed[p.i]) q += exchange;
+        if (!ob.prescribed[p.j]) other -= exchange;
+      }
+    } else {
+      for (std::size_t k = 0; k < bc.particles.size(); ++k) {
+        const Index i = bc.particles[k];
+        if (!tb.prescribed[i]) q += h.target[k] * dt - h.coefficient[k] * S[i];
+      }
+    }
+    h.heat += q;
+    h.otherHeat += other;
+    h.rate = q / dt;
+    h.otherRate = other / dt;
+  }
 }
 
 void ThermalModule::updatePhysicalRange(Real window) {
@@ -878,6 +983,10 @@ void ThermalModule::recordHistory(const Scene&, HistoryRow& row) const {
     row.set("T_max_" + tb.body->name(), "K", *hi);
   }
   row.set("thermal_heat_content", "J", heatContent());
+  for (const ConditionHeat& h : heats_) {
+    row.set(h.heatColumn, "J", h.heat);
+    row.set(h.rateColumn, "W", h.rate);
+  }
   for (const ThermalBoundaryCondition& bc : bcs_) {
     if (bc.kind != ThermalBoundaryCondition::Kind::BodyContact) continue;
     const ThermalBody &a = bodies_[bc.body], &b = bodies_[bc.other];
@@ -897,6 +1006,12 @@ void ThermalModule::saveState(ModuleArrays& state) const {
   w.put("last_window", lastWindow_);
   w.put("range", std::vector<Real>{range_.set ? 1.0 : 0.0, range_.dataLow, range_.dataHigh,
                                    range_.rise, range_.drop, maxRatio_, initialHeat_});
+  std::vector<Real> balance;  // per body its enthalpy and source heat, per condition its heats
+  for (const ThermalBody& tb : bodies_) balance.insert(balance.end(), {tb.enthalpyChange,
+                                                                       tb.sourceHeat});
+  for (const ConditionHeat& h : heats_)
+    balance.insert(balance.end(), {h.heat, h.otherHeat, h.rate, h.otherRate});
+  w.put("heat_balance", balance);
   for (const ThermalBody& tb : bodies_) {
     const std::string name = tb.body->name();
     w.put("linear_coefficient." + name, tb.linearCoefficient);
@@ -922,6 +1037,19 @@ void ThermalModule::restoreState(const ModuleArrays& state) {
   maxRatio_ = range[5];
   initialHeat_ = range[6];
   integrator_->restoreState(withPrefix(state, "integrator."));
+  const std::vector<Real>& balance =
+      r.array("heat_balance", 2 * bodies_.size() + 4 * heats_.size());
+  const Real* v = balance.data();
+  for (ThermalBody& tb : bodies_) {
+    tb.enthalpyChange = *v++;
+    tb.sourceHeat = *v++;
+  }
+  for (ConditionHeat& h : heats_) {
+    h.heat = *v++;
+    h.otherHeat = *v++;
+    h.rate = *v++;
+    h.otherRate = *v++;
+  }
   // The boundary terms and the body contacts' pairs of the window the checkpoint fell in, as
   // the uninterrupted run has them until its next advance() renews them: the history reports
   // the pairs, and with automatic windows (coupling.thermal_every_steps 0) stableStep reads
@@ -976,6 +1104,7 @@ void ThermalModule::writeSummary(nlohmann::json& summary) const {
     b["dirichlet_corrected_rows"] = tb.conduction.correctedRows();
     b["dirichlet_uncorrected_rows"] = tb.conduction.weakRows();
   }
+  writeHeatBalance(j["heat_balance"]);
   for (const ThermalBoundaryCondition& bc : bcs_) {
     if (bc.kind != ThermalBoundaryCondition::Kind::BodyContact) continue;
     const ThermalBody &a = bodies_[bc.body], &b = bodies_[bc.other];
@@ -986,6 +1115,44 @@ void ThermalModule::writeSummary(nlohmann::json& summary) const {
          {"area_m2", pairs.area()},
          {"conductance_W_per_K", pairs.conductance()},
          {"heat_rate_W", pairs.heatRate(a.temperature->data(), b.temperature->data())}});
+  }
+}
+
+void ThermalModule::writeHeatBalance(nlohmann::json& j) const {
+  j["conditions"] = nlohmann::json::array();
+  std::vector<Real> boundary(bodies_.size(), 0.0), scale(bodies_.size(), 0.0);
+  for (std::size_t c = 0; c < bcs_.size(); ++c) {
+    const ThermalBoundaryCondition& bc = bcs_[c];
+    const ConditionHeat& h = heats_[c];
+    nlohmann::json e = {{"label", h.label},
+                        {"type", bc.type},
+                        {"body", bodies_[bc.body].body->name()},
+                        {"set", bcInputs_[c].string("set")},
+                        {"heat_J", h.heat},
+                        {"last_window_heat_rate_W", h.rate}};
+    boundary[bc.body] += h.heat;
+    scale[bc.body] += std::abs(h.heat);
+    if (bc.kind == ThermalBoundaryCondition::Kind::BodyContact) {
+      e["other_body"] = bodies_[bc.other].body->name();
+      e["other_set"] = bcInputs_[c].string("other_set");
+      e["other_heat_J"] = h.otherHeat;  // -heat_J unless one side holds particles
+      e["other_last_window_heat_rate_W"] = h.otherRate;
+      boundary[bc.other] += h.otherHeat;
+      scale[bc.other] += std::abs(h.otherHeat);
+    }
+    j["conditions"].push_back(e);
+  }
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const ThermalBody& tb = bodies_[b];
+    const Real residual = tb.enthalpyChange - tb.sourceHeat - boundary[b];
+    const Real largest = std::max({std::abs(tb.enthalpyChange), std::abs(tb.sourceHeat),
+                                   scale[b]});
+    j["bodies"][tb.body->name()] = {
+        {"enthalpy_change_J", tb.enthalpyChange},
+        {"source_heat_J", tb.sourceHeat},
+        {"boundary_heat_J", boundary[b]},
+        {"residual_J", residual},
+        {"relative_residual", largest > 0.0 ? std::abs(residual) / largest : 0.0}};
   }
 }
 

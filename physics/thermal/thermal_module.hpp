@@ -112,6 +112,26 @@ class ThermalModule : public Module, public ThermalRhs {
     std::vector<Vec3> normalNow;
     std::vector<Real> patch, resistance;
     std::vector<Real> coupling;
+    // The heat balance since the first window (J): the enthalpy change of the free particles,
+    // sum_i m_i int c dT (ThermalMaterial::enthalpyChange), and the heat heat_source put in
+    // (plastic, friction, user exchanges). With a temperature condition, the Dirichlet
+    // reactions of the last window (W per prescribed particle, scratch).
+    Real enthalpyChange = 0.0, sourceHeat = 0.0;
+    std::vector<Real> reaction;
+    // The temperature condition (index into bcs_) each held particle's reaction is counted
+    // for: the first that holds it (two may, at one value). -1: not held.
+    std::vector<int> heldBy;
+  };
+  // What boundary condition bcs_[c] exchanged, heats_[c]: its window terms at the particles of
+  // its set, rate = target - coefficient T (W; flux and source in target alone), and the heat
+  // they put into its body (> 0 heating), from the integrator's time integral of T. A body
+  // contact also keeps the heat into its other body.
+  struct ConditionHeat {
+    std::string label;              // <type>_<body>_<set>[_<other_body>_<other_set>][_k]
+    std::string heatColumn, rateColumn;  // heat_<label>, heat_rate_<label> (history.csv)
+    std::vector<Real> coefficient, target;  // W/K, W per bc.particles entry
+    Real heat = 0.0, otherHeat = 0.0;       // J since the first window
+    Real rate = 0.0, otherRate = 0.0;       // W, the mean over the last window
   };
   enum Part : int { kImplicit = 1, kExplicit = 2, kAll = 3 };
   void evaluate(const Real* T, Real* dTdt, int parts);
@@ -124,6 +144,14 @@ class ThermalModule : public Module, public ThermalRhs {
     return seriesConductance(h, tb.patch[i], tb.resistance[i]);
   }
   void updateConduction(ThermalBody& tb);
+  // After a window of length dt: each condition's heat and each body's enthalpy change and
+  // source heat, from windowStart_, state_ and the integrator's temperatureIntegral().
+  void accountHeat(Real dt);
+  // The labels of heats_: <type>_<body>_<set> (a body contact: also _<other_body>_<other_set>),
+  // numbered _2, _3, ... where two conditions would share one.
+  void labelConditions();
+  // summary.json thermal.heat_balance: each condition's heat, each body's balance.
+  void writeHeatBalance(nlohmann::json& j) const;
   // The checkpoint array of a body contact's pairs: body_contact.<body>.<other_body>.
   std::string contactStateName(const ThermalBoundaryCondition& bc) const;
   static BodyConductance::Side conductanceSide(const ThermalBody& tb,
@@ -172,6 +200,8 @@ class ThermalModule : public Module, public ThermalRhs {
   std::vector<ThermalBoundaryCondition> bcs_;
   // The body contacts' pairs (ThermalBoundaryCondition::pair).
   std::vector<BodyConductance> contacts_;
+  std::vector<ConditionHeat> heats_;
+  std::vector<Real> windowStart_, meanT_;  // accountHeat's start state and mean temperatures
   std::unique_ptr<ThermalIntegrator> integrator_;
   std::size_t size_ = 0;
   bool linear_ = true;

@@ -11,6 +11,8 @@
 #include <sstream>
 #include <string>
 
+#include "history_column.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -509,6 +511,43 @@ TEST(CaseErrors, CylinderRunReportsTheAreaOfItsShape) {
   EXPECT_NEAR(body["surface_area_m2"].get<double>(), exact, 5e-3 * exact);
 }
 
+// Every boundary condition has a heat column (J) and a rate column (W, over the last window) in
+// history.csv, labelled <type>_<body>_<set> and numbered where two would share a label; the
+// last row is the summary's heat_balance; the balance closes (two convections heating a slab
+// at 293.15 K, its left face held there: a jump at a held face, 400 K, overshoots by 9 % of
+// it on these 4 particles and is stopped by the range guard).
+TEST(CaseErrors, HistoryHasEachConditionsHeatAndTheSummaryItsBalance) {
+  const auto r = runCase("heat_columns", thermalCase(
+      "    boundary_conditions:\n"
+      "      - {type: temperature, set: left, value: 293.15}\n"
+      "      - {type: convection, h: 5000, ambient: 400}\n"
+      "      - {type: convection, h: 1000, ambient: 250}\n"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto out = scratch() / "heat_columns_out";
+  std::ifstream in(out / "summary.json");
+  const auto balance = nlohmann::json::parse(in)["thermal"]["heat_balance"];
+  const char* labels[] = {"temperature_slab_left", "convection_slab_surface",
+                          "convection_slab_surface_2"};
+  for (int c = 0; c < 3; ++c) {
+    const auto& entry = balance["conditions"][c];
+    EXPECT_EQ(entry["label"], labels[c]);
+    const auto heat = tlsph::testing::historyColumn(out, std::string("heat_") + labels[c] + " [J]");
+    const auto rate =
+        tlsph::testing::historyColumn(out, std::string("heat_rate_") + labels[c] + " [W]");
+    ASSERT_FALSE(heat.empty());
+    ASSERT_EQ(rate.size(), heat.size());
+    EXPECT_NEAR(heat.back(), entry["heat_J"].get<double>(), 1e-12 * std::abs(heat.back()));
+    // One window of 1 ms: its mean rate is the heat over the window.
+    EXPECT_NEAR(rate.back() * 1e-3, heat.back(), 1e-12 * std::abs(heat.back()));
+    EXPECT_EQ(rate.back(), entry["last_window_heat_rate_W"].get<double>());
+  }
+  EXPECT_LT(balance["conditions"][0]["heat_J"].get<double>(), 0.0);  // the held face cools
+  EXPECT_GT(balance["conditions"][1]["heat_J"].get<double>(), 0.0);
+  const auto& slab = balance["bodies"]["slab"];
+  EXPECT_LT(slab["relative_residual"].get<double>(), 1e-11);
+  EXPECT_GT(slab["enthalpy_change_J"].get<double>(), 0.0);
+}
+
 // The valid contact runs and reports its area: the blocks' 2 x 2 mm face.
 TEST(CaseErrors, BodyContactRunsAndReportsItsArea) {
   const auto r = runCase("contact_ok", bodyContactCase(
@@ -658,6 +697,13 @@ TEST(CaseErrors, UnknownButcherTableIsAnInputErrorListingTheTables) {
   expectError(runCase("erk_no_embedding", thermalCase("    integrator: {type: arkode-erk, "
                                                       "table: ARKODE_KNOTH_WOLKE_3_3}\n")),
               {"erk_no_embedding.yaml:12:", "found 'ARKODE_KNOTH_WOLKE_3_3'", "expected one of"});
+  // Nor one that ERKStep 6.4 mistakes for first-same-as-last (SUNDIALS issue #311).
+  const CliResult heun = runCase("erk_heun", thermalCase("    integrator: {type: arkode-erk, "
+                                                        "table: ARKODE_HEUN_EULER_2_1_2}\n"));
+  expectError(heun, {"erk_heun.yaml:12:", "found 'ARKODE_HEUN_EULER_2_1_2'",
+                     "expected one of ARKODE_BOGACKI_SHAMPINE_4_2_3, ARKODE_ZONNEVELD_5_3_4, "
+                     "ARKODE_CASH_KARP_6_4_5, ARKODE_FEHLBERG_6_4_5, "
+                     "ARKODE_DORMAND_PRINCE_7_4_5"});
 }
 
 TEST(CaseErrors, CaseFilePathThatIsNotUtf8) {

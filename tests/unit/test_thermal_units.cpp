@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <random>
 
 #include <Eigen/Eigenvalues>
@@ -665,6 +666,126 @@ TEST(ThermalConservation, EachWindowIntegratesItsOwnSources) {
     EXPECT_GT(added, 0.01 * before) << integrator;  // the sources matter
     EXPECT_NEAR(thermal->heatContent(), before + added, 1e-12 * before) << integrator;
   }
+}
+
+// The heat balance of summary.json thermal.heat_balance: per body its enthalpy change, the heat
+// its sources put in and each condition's heat, with the residual.
+struct Balance {
+  Real enthalpy, sources, boundary, residual, largest;
+  std::map<std::string, Real> heat;  // by condition label
+};
+Balance balanceOf(const ThermalModule& thermal, const std::string& body) {
+  nlohmann::json summary;
+  thermal.writeSummary(summary);
+  const nlohmann::json& hb = summary["thermal"]["heat_balance"];
+  const nlohmann::json& b = hb["bodies"][body];
+  Balance out{b["enthalpy_change_J"], b["source_heat_J"], b["boundary_heat_J"],
+              b["residual_J"], 0.0, {}};
+  out.largest = std::max(std::abs(out.enthalpy), std::abs(out.sources));
+  for (const auto& c : hb["conditions"]) {
+    out.heat[c["label"]] = c["heat_J"];
+    out.largest = std::max(out.largest, std::abs(c["heat_J"].get<Real>()));
+  }
+  return out;
+}
+
+// The five kinds of condition on one block (its bottom layer held at 350 K, also by a second
+// condition on a set overlapping it, at the same value; convection and radiation on the whole
+// surface, a flux through the top faces, a volume source) plus the heat_source field.
+const char* kEveryCondition =
+    "boundary_conditions: [{type: temperature, set: bottom, value: 350},"
+    " {type: temperature, set: corner, value: 350},"
+    " {type: convection, h: 2000, ambient: 280}, {type: radiation, emissivity: 0.8, ambient: 900},"
+    " {type: flux, set: top, value: 2.0e+5, facing: [0, 0, 1]},"
+    " {type: source, value: 5.0e+7}]";
+
+// Requirement: every boundary condition reports the heat it put into its body, and they close
+// the body's heat balance: the enthalpy change sum_i m_i int c dT of the free particles equals
+// the sources' heat plus the conditions' (the Dirichlet reactions included, a particle held by
+// two conditions counted once), for every integrator and every ERK table offered, over windows
+// whose sources and deformation (the operator, the areas) change. (The tables ERKStep 6.4
+// mistakes for first-same-as-last missed it by 3e-5 to 7e-4 and are refused:
+// arkode_integrators.cpp, erkTableNames.) Reference: conservation of energy. The heats come
+// from each method's own time integral of T (forward Euler's left sums, the Runge-Kutta
+// stages' b-weighted sum), so with
+// constant properties the balance closes to round-off: tolerance 1e-11 of the largest term
+// (measured: at most 4e-15), with no step falling back to the trapezoid. A flux and a source on
+// the undeformed block: q A t and Q V t exactly (1e-12), V that of the free particles.
+TEST(ThermalConservation, EveryConditionsHeatClosesTheBalance) {
+  for (const char* integrator :
+       {"arkode-erk", "arkode-erk, table: ARKODE_ZONNEVELD_5_3_4",
+        "arkode-erk, table: ARKODE_CASH_KARP_6_4_5", "arkode-erk, table: ARKODE_FEHLBERG_6_4_5",
+        "arkode-erk, table: ARKODE_DORMAND_PRINCE_7_4_5", "arkode-dirk", "arkode-imex",
+        "forward-euler"}) {
+    for (const bool deformed : {false, true}) {
+      Scene scene;
+      scene.bodies.push_back(box(7, 6, 5, 1e-3));
+      Body& body = *scene.bodies[0];
+      std::vector<Index> bottom, top, corner;
+      for (std::size_t i = 0; i < body.size(); ++i) {
+        const Vec3& X = body.X()[i];
+        if (X.z() < 1e-3) bottom.push_back(static_cast<Index>(i));
+        if (X.z() > 4e-3) top.push_back(static_cast<Index>(i));
+        if (X.z() < 1e-3 && X.x() < 3e-3) corner.push_back(static_cast<Index>(i));
+      }
+      body.addSet("bottom", bottom);
+      body.addSet("top", top);
+      body.addSet("corner", corner);
+      if (deformed) deform(body);
+      auto thermal = module(scene, std::string("{integrator: {type: ") + integrator + "}, " +
+                                       kEveryCondition + "}");
+      randomTemperatures(body, 31);
+      auto& q = *body.fields.find<Real>("heat_source");
+      const Real dt = 0.05;
+      for (int w = 0; w < 6; ++w) {
+        for (std::size_t i = 0; i < body.size(); ++i)
+          q[i] = 2e8 * (1.0 + std::sin(0.3 * i + w));  // W/m^3
+        thermal->advance(scene, w * dt, dt);
+        if (deformed)
+          for (Mat3& f : *body.fields.find<Mat3>("deformation_gradient")) f *= 1.02;
+      }
+      const Balance b = balanceOf(*thermal, "block");
+      const IntegratorStats stats = thermal->integrator().stats();
+      std::printf("%s%s: enthalpy %.6f J, sources %.6f J, conditions %.6f J, residual %.2e; "
+                  "%ld steps, %ld failed\n",
+                  integrator, deformed ? " (deformed)" : "", b.enthalpy, b.sources, b.boundary,
+                  b.residual, stats.steps, stats.failedSteps);
+      EXPECT_LT(std::abs(b.residual), 1e-11 * b.largest) << integrator << deformed;
+      EXPECT_EQ(stats.quadratureFallbacks, 0) << integrator;
+      // The error test rejects steps here (2-3 for the default table, measured), so the stage
+      // ring's accepted step follows rejected attempts' stages.
+      if (std::string(integrator) == "arkode-erk") EXPECT_GT(stats.failedSteps, 0);
+      EXPECT_GT(b.sources, 0.0);
+      EXPECT_LT(b.heat.at("temperature_block_bottom"), 0.0) << "the held layer is the coldest";
+      EXPECT_EQ(b.heat.at("temperature_block_corner"), 0.0) << "held by bottom first";
+      EXPECT_LT(b.heat.at("convection_block_surface"), 0.0);
+      EXPECT_GT(b.heat.at("radiation_block_surface"), 0.0);
+      if (deformed) continue;
+      const Real t = 6 * dt, V = 7e-3 * 6e-3 * 4e-3;  // the free particles' (the held layer's
+      // source goes to its reservoir: its rows are dT/dt = 0)
+      EXPECT_NEAR(b.heat.at("flux_block_top"), 2e5 * 7e-3 * 6e-3 * t, 1e-12 * 2e5 * 42e-6 * t);
+      EXPECT_NEAR(b.heat.at("source_block_all"), 5e7 * V * t, 1e-12 * 5e7 * V * t);
+    }
+  }
+}
+
+// The labels of the heat columns: <type>_<body>_<set>, the first free of label, label_2, ...
+// where two conditions would share one, also when a set's own name ends in _2.
+TEST(ThermalConservation, ConditionLabelsAreUnique) {
+  Scene scene;
+  scene.bodies.push_back(box(4, 4, 4, 1e-3));
+  Body& body = *scene.bodies[0];
+  body.addSet("top_2", {0, 1});
+  body.addSet("top", {2, 3});
+  auto thermal = module(scene, "{boundary_conditions: [{type: source, set: top_2, value: 1},"
+                               " {type: source, set: top, value: 1},"
+                               " {type: source, set: top, value: 1}]}");
+  nlohmann::json summary;
+  thermal->writeSummary(summary);
+  const auto& c = summary["thermal"]["heat_balance"]["conditions"];
+  EXPECT_EQ(c[0]["label"], "source_block_top_2");
+  EXPECT_EQ(c[1]["label"], "source_block_top");
+  EXPECT_EQ(c[2]["label"], "source_block_top_3");
 }
 
 // Requirement: the module declares temperature and heat_source on every thermal body and adds

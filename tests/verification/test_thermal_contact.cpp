@@ -14,7 +14,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <sstream>
+#include <vector>
 
 #include "framework/body.hpp"
 #include "framework/geometry.hpp"
@@ -89,6 +91,18 @@ std::unique_ptr<ThermalModule> thermalModule(Scene& scene, const std::string& co
   return thermal;
 }
 
+// Condition c's entry of summary.json thermal.heat_balance.conditions, and body b's balance.
+nlohmann::json heatOf(const ThermalModule& thermal, std::size_t c) {
+  nlohmann::json summary;
+  thermal.writeSummary(summary);
+  return summary["thermal"]["heat_balance"]["conditions"][c];
+}
+Real residualOf(const ThermalModule& thermal, const std::string& body) {
+  nlohmann::json summary;
+  thermal.writeSummary(summary);
+  return summary["thermal"]["heat_balance"]["bodies"][body]["residual_J"];
+}
+
 const Solid kCopper{8900.0, 385.0, 400.0};
 const Solid kSteel{7800.0, 460.0, 50.0};
 
@@ -138,6 +152,17 @@ TEST(ThermalBodyContact, LumpedBlocksExchangeHeatThroughTheConductance) {
   EXPECT_LT(worst, 0.01);
   // Conservation: sum m c T moves only by the integrator's error (rtol 1e-8 of 1e4 J).
   EXPECT_LT(worstHeat, 1e-9);
+  // The heat the contact reports into the cube: the lumped exchange, -C1 C2 / (C1 + C2)
+  // (T1 - T2) (1 - exp(-rate t)), within the same 1 % (measured 0.33 %); each body's balance
+  // closed (the plate's enthalpy against the heat into it).
+  const nlohmann::json contactHeat = heatOf(*thermal, 0);
+  const Real intoCube = contactHeat["heat_J"], intoPlate = contactHeat["other_heat_J"];
+  const Real lumpedHeat = -C1 * C2 / (C1 + C2) * (T1 - T2) * (1.0 - std::exp(-rate * end));
+  std::printf("heat into the cube %.6f J, into the plate %.6f J, lumped %.6f J (%+.3f %%)\n",
+              intoCube, intoPlate, lumpedHeat, 100 * (intoCube / lumpedHeat - 1));
+  EXPECT_NEAR(intoCube, lumpedHeat, 0.01 * std::abs(lumpedHeat));
+  EXPECT_LT(std::abs(residualOf(*thermal, "cube")), 1e-11 * std::abs(lumpedHeat));
+  EXPECT_LT(std::abs(residualOf(*thermal, "plate")), 1e-11 * std::abs(lumpedHeat));
 }
 
 // Requirement: the contact area does not depend on how the bodies' lattices are oriented, and
@@ -269,6 +294,14 @@ TEST(ThermalToolContact, LumpedBlockCoolsOnAChillPlate) {
   }
   std::printf("chill plate: largest deviation from the lumped solution %.3e of it\n", worst);
   EXPECT_LT(worst, 0.01);
+  // The heat the contact reports: C (T(t) - T0) of the lumped solution, within the same 1 %
+  // (measured 0.19 %).
+  const Real heat = heatOf(*thermal, 0)["heat_J"];
+  const Real lumped = -C * (T0 - Ttool) * (1.0 - std::exp(-rate * end));
+  std::printf("chill plate: contact heat %.6f J, lumped %.6f J (%+.3f %%)\n", heat, lumped,
+              100 * (heat / lumped - 1));
+  EXPECT_NEAR(heat, lumped, 0.01 * std::abs(lumped));
+  EXPECT_LT(std::abs(residualOf(*thermal, "cube")), 1e-11 * std::abs(lumped));
 }
 
 // Requirement: a steel bar whose end touches a tool held at 400 K, with a conductance far above
@@ -279,11 +312,13 @@ TEST(ThermalToolContact, LumpedBlockCoolsOnAChillPlate) {
 // first-order error of the steel-copper bars, there 1.96 % and 1.02 % of a difference of which
 // the steel took 73 %, here all of it). Before the half-particle resistance and the one-face
 // patch, with h a (T_tool - T) over all exposed faces: 4.2 % and 2.1 % next to the tool, 7.5 %
-// and 3.8 % overall.
+// and 3.8 % overall. The heat the contact reports is the semi-infinite solid's 2 k (T0 -
+// T_tool) A sqrt(t / (pi alpha)) to the same first order (below).
 TEST(ThermalToolContact, BarAgainstAToolFollowsTheErfProfileFromTheFace) {
   const Real T0 = 500.0, Ttool = 400.0, end = 0.2, L = 10e-3, w = 1e-3;
   const Real alpha = kSteel.k / (kSteel.rho * kSteel.c);
   Real previous = 0.0;
+  std::vector<Real> heatErrors;
   for (const Real dr : {0.25e-3, 0.125e-3}) {
     Scene scene;
     addBlock(scene, "bar", kSteel, Vec3(0, 0, 0), Vec3(L, w, w), dr, T0);
@@ -302,13 +337,26 @@ TEST(ThermalToolContact, BarAgainstAToolFollowsTheErfProfileFromTheFace) {
       worst = std::max(worst, e);
       if (X[i].x() < dr) face = std::max(face, e);
     }
-    std::printf("bar on a tool, spacing %.3f mm: largest error %.3e, %.3e next to the tool\n",
-                dr * 1e3, worst, face);
+    // The heat through the contact against the semi-infinite solid's, 2 k (T0 - T_tool) A
+    // sqrt(t / (pi alpha)) out of the end face A.
+    const Real heat = heatOf(*thermal, 0)["heat_J"];
+    const Real exactHeat =
+        -2.0 * kSteel.k * (T0 - Ttool) * w * w * std::sqrt(end / (std::numbers::pi * alpha));
+    heatErrors.push_back(std::abs(heat / exactHeat - 1));
+    std::printf("bar on a tool, spacing %.3f mm: largest error %.3e, %.3e next to the tool; "
+                "contact heat %.6f J, semi-infinite %.6f J (%.3e)\n",
+                dr * 1e3, worst, face, heat, exactHeat, heatErrors.back());
+    EXPECT_LT(std::abs(residualOf(*thermal, "bar")), 1e-11 * std::abs(exactHeat));
     EXPECT_LT(face, dr > 0.2e-3 ? 0.01 : 0.005) << "spacing " << dr;
     EXPECT_LT(worst, dr > 0.2e-3 ? 0.035 : 0.018) << "spacing " << dr;
     if (previous > 0.0) EXPECT_LT(worst, previous / 1.5) << "the error must fall with the spacing";
     previous = worst;
   }
+  // The contact's heat against the semi-infinite solid's: measured 3.37 % and 1.87 % above it,
+  // first order as the profile (the end layer's), asserted 4.5 % and 2.4 % and falling 1.5x.
+  EXPECT_LT(heatErrors[0], 0.045);
+  EXPECT_LT(heatErrors[1], 0.024);
+  EXPECT_LT(heatErrors[1], heatErrors[0] / 1.5);
 }
 
 }  // namespace

@@ -91,18 +91,25 @@ Real mode(Real x, Real t, Real alpha = kAlpha) {
   return kT0 + (kT1 - kT0) * std::sin(pi * x / kL) * std::exp(-pi * pi * alpha * t / (kL * kL));
 }
 
-SlabRun runSlab(int nx, const std::string& integrator, Real tEnd, int windows,
-                Real stretch = 1.0, Real alphaRef = kAlpha, bool singleMode = false) {
-  Scene scene;
-  scene.bodies.push_back(slab(nx, 4, stretch));
-  ThermalModule thermal(
+// The thermal module of a slab scene with both faces held at kT0, initialised.
+std::unique_ptr<ThermalModule> heldFaces(Scene& scene, const std::string& integrator) {
+  auto thermal = std::make_unique<ThermalModule>(
       yaml("{integrator: " + integrator +
                ", boundary_conditions: [{type: temperature, set: left, value: 300},"
                " {type: temperature, set: right, value: 300}]}",
            "modules.thermal")
           .validated(ThermalModule::schema()),
       scene);
-  thermal.initialize(scene);
+  thermal->initialize(scene);
+  return thermal;
+}
+
+SlabRun runSlab(int nx, const std::string& integrator, Real tEnd, int windows,
+                Real stretch = 1.0, Real alphaRef = kAlpha, bool singleMode = false) {
+  Scene scene;
+  scene.bodies.push_back(slab(nx, 4, stretch));
+  auto owned = heldFaces(scene, integrator);
+  ThermalModule& thermal = *owned;
   if (singleMode) {
     auto& T0 = *scene.bodies[0]->fields.find<Real>("temperature");
     for (std::size_t i = 0; i < T0.size(); ++i) T0[i] = mode(scene.bodies[0]->X()[i].x(), 0.0);
@@ -211,6 +218,56 @@ TEST(ThermalSlab, AllIntegratorsAgree) {
     const Real allowed = c.tol > 0.0 ? 20.0 * c.tol + 1e-6 : 2e-3;
     EXPECT_NEAR(run.error, reference, allowed) << c.spec;
   }
+}
+
+// Requirement: the heat the two temperature conditions report (summary.json
+// thermal.heat_balance, their Dirichlet reactions over the windows) is the heat the slab loses
+// through its faces. Reference: the Fourier solution's heat loss from the free particles'
+// cells, sum_i m_i c (T(x_i, t) - T1) (the held layers on the faces keep their own; the
+// continuous loss over [0, L] adds the two half cells next to the faces, a first-order
+// difference printed for comparison). The two faces take equal halves (symmetry, 1e-9), and
+// the slab's balance closes to round-off (1e-11 of the loss). Measured at Fourier number 0.05,
+// 10 / 20 / 40 layers: 1.47e-2 / 3.26e-3 / 7.7e-4 of the loss, orders 2.17 and 2.08 (the
+// error of the discrete solution next to the faces; tolerances 2e-2, 4.5e-3, 1e-3 and an
+// observed order of at least 1.8). Over [0, L] the loss is 23 / 11 / 5 % larger.
+TEST(ThermalSlab, FaceReactionsCarryTheHeatTheSolutionLoses) {
+  const int layers[3] = {10, 20, 40};
+  Real errors[3];
+  for (int r = 0; r < 3; ++r) {
+    Scene scene;
+    scene.bodies.push_back(slab(layers[r], 4));
+    auto thermal = heldFaces(scene, kTightDirk);
+    for (int w = 0; w < 10; ++w) thermal->advance(scene, w * kTEnd / 10, kTEnd / 10);
+    nlohmann::json summary;
+    thermal->writeSummary(summary);
+    const nlohmann::json& hb = summary["thermal"]["heat_balance"];
+    const Real left = hb["conditions"][0]["heat_J"], right = hb["conditions"][1]["heat_J"];
+    const Body& body = *scene.bodies[0];
+    const Real dr = kL / layers[r];
+    Real reference = 0.0;
+    for (std::size_t i = 0; i < body.size(); ++i) {
+      const Real x = body.X()[i].x();
+      if (x > 0.25 * dr && x < kL - 0.25 * dr)
+        reference += body.m()[i] * kC * (fourier(x, kTEnd) - kT1);
+    }
+    // The continuous loss, rho c A int_0^L (T - T1) dx by the midpoint rule on a fine grid.
+    const Real area = 16 * dr * dr;
+    Real continuous = 0.0;
+    for (int k = 0; k < 20000; ++k)
+      continuous +=
+          kRho * kC * area * (kL / 20000) * (fourier((k + 0.5) * kL / 20000, kTEnd) - kT1);
+    errors[r] = std::abs(left + right - reference) / std::abs(reference);
+    const Real residual = hb["bodies"]["slab"]["residual_J"];
+    std::printf("%d layers: faces %.6f + %.6f J, Fourier over the free cells %.6f J (%.2e), over "
+                "[0, L] %.6f J; balance residual %.1e J\n",
+                layers[r], left, right, reference, errors[r], continuous, residual);
+    EXPECT_NEAR(left, right, 1e-9 * std::abs(left));
+    EXPECT_LT(std::abs(residual), 1e-11 * std::abs(reference));
+  }
+  EXPECT_LT(errors[0], 2e-2);
+  EXPECT_LT(errors[1], 4.5e-3);
+  EXPECT_LT(errors[2], 1e-3);
+  EXPECT_GE(std::log2(errors[1] / errors[2]), 1.8);
 }
 
 struct ImplicitRun {

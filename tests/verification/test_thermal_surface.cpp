@@ -93,6 +93,17 @@ struct SteelBody {
         scene);
     thermal->initialize(scene);
   }
+  // The heat boundary condition c put into the body (J), as summary.json reports it.
+  Real conditionHeat(std::size_t c) const {
+    nlohmann::json summary;
+    thermal->writeSummary(summary);
+    return summary["thermal"]["heat_balance"]["conditions"][c]["heat_J"];
+  }
+  Real mass() const {
+    Real M = 0;
+    for (Real m : scene.bodies[0]->m()) M += m;
+    return M;
+  }
   // Mean temperature (K) and heat content above T0 (J): the fills' volumes are equal.
   std::pair<Real, Real> meanAndHeat() const {
     const Body& body = *scene.bodies[0];
@@ -125,6 +136,14 @@ TEST(ThermalConvection, SphereCoolingMatchesLumpedSolutionWithItsTrueArea) {
               "the difference)\n", tau, mean, expected,
               100 * (mean - expected) / (expected - Tinf));
   EXPECT_NEAR(mean - Tinf, expected - Tinf, 0.01 * (expected - Tinf));
+  // The heat the convection reports it took out: the lumped solution's M c (T - T0) with the
+  // fill's mass M, within the same 1 % (0.23 % measured: the mean is 0.40 % of T - Tinf off, and
+  // T0 - T is 1.7x T - Tinf); the heat content's change to round-off (the balance).
+  const Real lumped = sphere.mass() * c * (expected - T0), heat = sphere.conditionHeat(0);
+  std::printf("convection heat %.4f J, lumped %.4f J (%+.3f %%)\n", heat, lumped,
+              100 * (heat / lumped - 1));
+  EXPECT_NEAR(heat, lumped, 0.01 * std::abs(lumped));
+  EXPECT_NEAR(heat, sphere.meanAndHeat().second, 1e-10 * std::abs(lumped));
 }
 
 // Requirement: a uniform heat flux q into the whole surface of a cylinder (R 5 mm, 15 mm long,
@@ -174,6 +193,7 @@ TEST(ThermalFlux, FluxOnOneFaceFollowsTheSemiInfiniteSolution) {
     const Real face = side * side, rim = 4 * side * dr;
     const Real heat = faced.meanAndHeat().second, heatUnfaced = unfaced.meanAndHeat().second;
     EXPECT_NEAR(heat, q * face * t, 1e-9 * q * face * t);
+    EXPECT_NEAR(faced.conditionHeat(0), q * face * t, 1e-9 * q * face * t);  // as reported
     EXPECT_NEAR(heatUnfaced, q * (face + rim) * t, 1e-9 * q * face * t);
     const Body& body = *faced.scene.bodies[0];
     const auto& T = *body.fields.find<Real>("temperature");
@@ -250,6 +270,11 @@ TEST(ThermalRadiation, CubeMatchesTheLumpedSolutionCoolingAndHeating) {
                   run.tEnd, exact, errors[r], hottest);
       EXPECT_LT(errors[r], run.bound[r]);
       EXPECT_LE(hottest, std::max(run.T0, Ta) * (1 + 1e-9));
+      // The heat the radiation reports: the lumped solution's M c (T - T0), within the same
+      // fraction of the change, since it closes the balance with the heat content.
+      const Real lumped = cube.mass() * c * (exact - run.T0), heat = cube.conditionHeat(0);
+      EXPECT_NEAR(heat, lumped, run.bound[r] * std::abs(lumped));
+      EXPECT_NEAR(heat, cube.meanAndHeat().second, 1e-10 * std::abs(lumped));
     }
     EXPECT_GT(errors[0] / errors[1], run.falls);
   }
