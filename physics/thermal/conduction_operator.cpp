@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "framework/errors.hpp"
@@ -22,10 +23,35 @@ Mat3 pseudoInverse(const Mat3& M) {
   return es.eigenvectors() * inv.asDiagonal() * es.eigenvectors().transpose();
 }
 
+// The projector onto the directions orthogonal to the outward normals of the free surface near
+// row i: the exposed faces of i and of its free neighbours (within the kernel's support, where
+// the Galerkin rows carry the surface's natural boundary term). Identity inside the body; next
+// to a flat face a plane, an edge a line, a corner 0; next to a curved face the directions
+// orthogonal to all the normals in the support (a cylinder's mantle: its axis).
+Mat3 tangentProjector(const SurfaceParticles* surface, const NeighbourGraph& graph,
+                      const std::vector<char>& prescribed, Index i) {
+  Mat3 P = Mat3::Identity();
+  if (!surface) return P;
+  std::array<Vec3, 3> basis;  // orthonormal, Gram-Schmidt over the faces' normals
+  int found = 0;
+  auto add = [&](Index j) {
+    if (prescribed[j] || !surface->isSurface[j]) return;
+    for (std::size_t f = surface->faceBegin[j]; f < surface->faceBegin[j + 1] && found < 3; ++f) {
+      Vec3 v = surface->faceOutward[f];
+      for (int u = 0; u < found; ++u) v -= v.dot(basis[u]) * basis[u];
+      if (v.norm() > 1e-6) basis[found++] = v.normalized();
+    }
+  };
+  add(i);
+  for (Offset p = graph.begin(i); p < graph.end(i); ++p) add(graph.neighbours[p]);
+  for (int u = 0; u < found; ++u) P -= basis[u] * basis[u].transpose();
+  return P;
+}
+
 }  // namespace
 
 void ConductionOperator::build(const Body& body, const std::vector<char>& prescribed,
-                               Real stabilisation) {
+                               Real stabilisation, const SurfaceParticles* surface) {
   if (!(stabilisation > 0.0))
     throw SetupError("conduction operator: the stabilisation must be positive (the checkerboard "
                      "mode is undamped without it)");
@@ -83,6 +109,7 @@ void ConductionOperator::build(const Body& body, const std::vector<char>& prescr
   corrPartner_.clear();
   corrC_.clear();
   corrMinv_.clear();
+  skippedRows_ = 0;
   if (std::none_of(prescribed_.begin(), prescribed_.end(), [](char c) { return c; })) return;
   const Kernel wide(KernelType::WendlandC2, 2.0 * kernel.h());
   std::vector<char> seen(n_, 0);
@@ -114,9 +141,23 @@ void ConductionOperator::build(const Body& body, const std::vector<char>& prescr
       corrPartner_.push_back(b);
       corrC_.push_back(omega * d);
     }
+    // Only the linear fields along the free surface near the row: one with a gradient across
+    // it is not steady there (the surface is adiabatic, or carries its own condition), and
+    // making it steady took away the surface's natural boundary condition where a free face
+    // facing the held one lay within the rows' reach (4h from the held face, plus the 2h
+    // support: about 7 spacings). A 2 mm cube held on one face then had a field that never
+    // decayed at 4 and 5 spacings, and decayed 1.42x too fast at 6. (Free faces perpendicular
+    // to a flat held face change nothing: there the correction is the same either way.)
+    const Mat3 P = tangentProjector(surface, graph, prescribed_, i);
+    if (P.norm() < 1e-6) {  // no direction left to correct (a corner, a sphere)
+      corrPartner_.resize(corrOffset_.back());
+      corrC_.resize(corrOffset_.back());
+      ++skippedRows_;
+      continue;
+    }
     corrRow_.push_back(i);
     corrOffset_.push_back(static_cast<Offset>(corrPartner_.size()));
-    corrMinv_.push_back(pseudoInverse(M));
+    corrMinv_.push_back(pseudoInverse(P * M * P) * P);
   }
 }
 

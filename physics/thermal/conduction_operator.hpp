@@ -46,15 +46,25 @@
 //     y_i = M_i^-1 m_i, M_i = sum_b omega_ib (X_i - X_b)(X_i - X_b)^T, omega the Wendland
 //     kernel of support 4h, and m_i = Q_galerkin(X)_i the row's response to the coordinate
 //     fields (computed at each evaluation from the current k). This is the least-norm set of
-//     d_ib that makes every linear field exactly steady on those rows. It changes only the
+//     d_ib that makes every linear field exactly steady on those rows. On a row whose kernel
+//     support holds free surface particles, only the fields whose gradient lies along that
+//     surface: y_i = (P M_i P)^+ P m_i with P the projector orthogonal to the normals of the
+//     exposed faces of the row and of its free neighbours (none left, as at a corner: no
+//     correction, counted in weakRows()). A field with a gradient across a free surface is
+//     not steady there, and making it steady gave a cube held on one face, 4 or 5 spacings
+//     thick, a field that never decays. P is built from the reference normals; under a
+//     shearing deformation the kept fields carry an O(shear) normal flux. Off a lattice the
+//     faces are the counted coordinate directions, which may remove more than the normal.
+//     It changes only the
 //     DIAGONAL of the free-free block (by -sum_b d_ib; the columns of prescribed particles are
 //     not unknowns), so the Jacobian stays symmetric; rows whose diagonal would drop by more
-//     than half are left uncorrected (counted in weakRows()). Where the Galerkin rows are
+//     than half are also left uncorrected (counted in weakRows()). Where the Galerkin rows are
 //     consistent already (a prescribed particle inside the body) m_i = 0 and nothing changes.
 // With 1 and 2 the slab converges at second order (see tests/verification/test_thermal_slab.cpp).
 #include <vector>
 
 #include "framework/body.hpp"
+#include "framework/surface.hpp"
 
 namespace tlsph {
 
@@ -63,9 +73,12 @@ class ConductionOperator {
   static constexpr Real kDefaultStabilisation = 1.0;
 
   // Reference-configuration data of `body`; prescribed[i] = 1 marks prescribed temperatures.
-  // stabilisation (c) > 0: the checkerboard is otherwise undamped.
+  // stabilisation (c) > 0: the checkerboard is otherwise undamped. `surface`, the body's
+  // surface particles and their exposed faces, limits the Dirichlet row correction on a free
+  // surface to the fields along it (see the file comment); without it every linear field.
   void build(const Body& body, const std::vector<char>& prescribed,
-             Real stabilisation = kDefaultStabilisation);
+             Real stabilisation = kDefaultStabilisation,
+             const SurfaceParticles* surface = nullptr);
   // The pulled-back conductivity factors Khat = J F^-1 F^-T (F nullptr: identity).
   void update(const Body& body, const std::vector<Mat3>* F);
 
@@ -112,7 +125,9 @@ class ConductionOperator {
 
   std::size_t size() const { return n_; }
   long correctedRows() const { return static_cast<long>(corrRow_.size()); }
-  long weakRows() const { return weakRows_; }
+  // Rows next to prescribed particles left uncorrected: weak ones and those with no tangential
+  // direction left.
+  long weakRows() const { return weakRows_ + skippedRows_; }
   Real stabilisation() const { return c_; }
 
  private:
@@ -125,11 +140,11 @@ class ConductionOperator {
   // kappa: pairKappas(k)
   Real diagonalEntry(Index i, const Real* k, const Real* kappa, std::vector<Offset>& pos,
                      std::vector<Vec3>& c) const;
-  // The diagonal entry the correction of row r adds, for its y = M_r^-1 m_r.
+  // The diagonal entry the correction of row r adds, for its y = (P M_r P)^+ P m_r.
   Real correctionDiagonal(std::size_t r, const Vec3& y) const;
   // m_i = Q_galerkin(X)_i of corrected row r for conductivities k.
   Vec3 rowMoment(std::size_t r, const Real* k) const;
-  // y_r = M_r^-1 m_r of corrected row r for conductivities k.
+  // y_r = (P M_r P)^+ P m_r of corrected row r for conductivities k.
   Vec3 rowCorrection(std::size_t r, const Real* k) const { return corrMinv_[r] * rowMoment(r, k); }
   // rowCorrection of every corrected row for conductivities k, cached like the diagonal:
   // a row's moment is a second pass over its neighbours, and the rows do not change while
@@ -160,9 +175,10 @@ class ConductionOperator {
   std::vector<Offset> corrOffset_;
   std::vector<Index> corrPartner_;
   std::vector<Vec3> corrC_;
-  std::vector<Mat3> corrMinv_;
+  std::vector<Mat3> corrMinv_;  // (P M_r P)^+ P per corrected row
   std::vector<char> weakRow_;
   long weakRows_ = 0;
+  long skippedRows_ = 0;  // (build) rows near held particles with P = 0
   std::vector<Real> cacheK_;  // the conductivities of the k-keyed caches (keyConductivities)
   bool cacheKSet_ = false;
   std::vector<Vec3> corrY_;   // rowCorrections() for cacheK_

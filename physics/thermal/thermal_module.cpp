@@ -284,7 +284,8 @@ void ThermalModule::initialize(Scene& scene) {
     }
   }
   for (ThermalBody& tb : bodies_) {
-    tb.conduction.build(*tb.body, tb.prescribed);
+    tb.conduction.build(*tb.body, tb.prescribed, ConductionOperator::kDefaultStabilisation,
+                        &tb.surface);
     tb.Q.assign(tb.body->size(), 0.0);
     tb.v.assign(tb.body->size(), 0.0);
     updateConduction(tb);

@@ -513,15 +513,15 @@ TEST(CaseErrors, CylinderRunReportsTheAreaOfItsShape) {
 
 // Every boundary condition has a heat column (J) and a rate column (W, over the last window) in
 // history.csv, labelled <type>_<body>_<set> and numbered where two would share a label; the
-// last row is the summary's heat_balance; the balance closes (two convections heating a slab
-// at 293.15 K, its left face held there: a jump at a held face, 400 K, overshoots by 9 % of
-// it on these 4 particles and is stopped by the range guard).
+// last row is the summary's heat_balance; the balance closes (a face held at 400 K heating
+// the slab at 293.15 K, two convections on its surface; on these 4 spacings the face held at
+// 400 K stopped the run as out of range until session 28, see ThermalSlab.ThinBody...).
 TEST(CaseErrors, HistoryHasEachConditionsHeatAndTheSummaryItsBalance) {
   const auto r = runCase("heat_columns", thermalCase(
       "    boundary_conditions:\n"
-      "      - {type: temperature, set: left, value: 293.15}\n"
-      "      - {type: convection, h: 5000, ambient: 400}\n"
-      "      - {type: convection, h: 1000, ambient: 250}\n"));
+      "      - {type: temperature, set: left, value: 400.0}\n"
+      "      - {type: convection, h: 500, ambient: 300}\n"
+      "      - {type: convection, h: 100, ambient: 350}\n"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto out = scratch() / "heat_columns_out";
   std::ifstream in(out / "summary.json");
@@ -541,8 +541,8 @@ TEST(CaseErrors, HistoryHasEachConditionsHeatAndTheSummaryItsBalance) {
     EXPECT_NEAR(rate.back() * 1e-3, heat.back(), 1e-12 * std::abs(heat.back()));
     EXPECT_EQ(rate.back(), entry["last_window_heat_rate_W"].get<double>());
   }
-  EXPECT_LT(balance["conditions"][0]["heat_J"].get<double>(), 0.0);  // the held face cools
-  EXPECT_GT(balance["conditions"][1]["heat_J"].get<double>(), 0.0);
+  EXPECT_GT(balance["conditions"][0]["heat_J"].get<double>(), 0.0);  // the held face heats
+  EXPECT_GT(balance["conditions"][2]["heat_J"].get<double>(), 0.0);  // the 350 K ambient too
   const auto& slab = balance["bodies"]["slab"];
   EXPECT_LT(slab["relative_residual"].get<double>(), 1e-11);
   EXPECT_GT(slab["enthalpy_change_J"].get<double>(), 0.0);

@@ -3,6 +3,7 @@
 // every integrator, and the implicit integrator far beyond the explicit limit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -268,6 +269,66 @@ TEST(ThermalSlab, FaceReactionsCarryTheHeatTheSolutionLoses) {
   EXPECT_LT(errors[1], 4.5e-3);
   EXPECT_LT(errors[2], 1e-3);
   EXPECT_GE(std::log2(errors[1] / errors[2]), 1.8);
+}
+
+// Requirement: a body a few spacings thick, one face held and the others adiabatic, decays at
+// the first mode of the bar held at one end, rate alpha (pi / 2L)^2 with L from the held
+// layer's centres to the far face, and ends at the held temperature. A copper cube of 2 mm at
+// 4 to 7 spacings (7 the thickest whose far face the Dirichlet row correction's rows see),
+// held at 400 K from 293.15 K; the rate from the mean deviation at one and two time constants
+// (the second mode, 9x faster, is then about 4e-5 of it). Before the correction was limited
+// to the fields along the free surface (conduction_operator.hpp), it took away the far face's
+// natural boundary condition: rate 0 at 4 and 5 spacings (at 4 a steady field whose coldest
+// particle stayed at 263 K) and +42 % at 6. Measured: -2.65 / -1.00 / -1.56 / -1.27 %.
+// Tolerance 4 %; the field within 0.1 K of 400 K after 12 time constants.
+TEST(ThermalSlab, ThinBodyWithOneHeldFaceDecaysAtItsFirstMode) {
+  const Real side = 2e-3, k = 401.0, rho = 8960.0, c = 385.0, Th = 400.0, T0 = 293.15;
+  for (const int nx : {4, 5, 6, 7}) {
+    const Real dr = side / nx;
+    Input material = yaml("{name: copper, density: 8960, thermal: {conductivity: 401, "
+                          "specific_heat: 385}}", "material").validated(Body::materialSchema());
+    Scene scene;
+    auto box = GeometryRegistry::instance().create(
+        yaml("{type: box, min: [0, 0, 0], max: [" + num(side) + ", " + num(side) + ", " +
+                 num(side) + "]}", "geometry"));
+    scene.bodies.push_back(std::make_unique<Body>("cube", box->fill(dr), dr, 1.2,
+                                                  KernelType::WendlandC2, material, T0));
+    Body& body = *scene.bodies[0];
+    body.buildReference();
+    std::vector<Index> held;
+    for (std::size_t i = 0; i < body.size(); ++i)
+      if (body.X()[i].x() < 0.51 * dr) held.push_back(static_cast<Index>(i));
+    body.addSet("held", held);
+    ThermalModule thermal(yaml("{integrator: {type: arkode-dirk, rtol: 1e-7, atol: 1e-7}, "
+                               "boundary_conditions: [{type: temperature, set: held, value: " +
+                               num(Th) + "}]}", "modules.thermal")
+                              .validated(ThermalModule::schema()),
+                          scene);
+    thermal.initialize(scene);
+    const Real L = side - 0.5 * dr, pi = std::numbers::pi;
+    const Real rate = k / (rho * c) * (pi / (2 * L)) * (pi / (2 * L));  // 1/s
+    const auto& T = *body.fields.find<Real>("temperature");
+    auto deviation = [&] {  // mean of Th - T over the free particles
+      Real s = 0.0;
+      for (std::size_t i = 0; i < T.size(); ++i) s += Th - T[i];
+      return s / (T.size() - held.size());
+    };
+    const int windows = 40;
+    const Real tau = 1.0 / rate, window = 2.0 * tau / windows;
+    Real atTau = 0.0;
+    for (int w = 0; w < windows; ++w) {
+      thermal.advance(scene, w * window, window);
+      if (w + 1 == windows / 2) atTau = deviation();
+    }
+    const Real measured = std::log(atTau / deviation()) / tau;
+    thermal.advance(scene, 2.0 * tau, 10.0 * tau);
+    const Real coldest = *std::min_element(T.begin(), T.end());
+    std::printf("%d spacings: decay rate %.3f 1/s, first mode %.3f 1/s (%+.2f %%); coldest %.4f K "
+                "after 12 time constants\n", nx, measured, rate, 100 * (measured / rate - 1),
+                coldest);
+    EXPECT_NEAR(measured, rate, 0.04 * rate) << nx << " spacings";
+    EXPECT_GT(coldest, Th - 0.1) << nx << " spacings";
+  }
 }
 
 struct ImplicitRun {
