@@ -140,6 +140,10 @@ TEST(ForgingCase, BlockBetweenBarsRunsStablyWithClosedBalances) {
   std::printf("bars: peak force %.1f kN, heat content rise %.4f J, plastic + friction heat %.4f J\n",
               peak / 1e3, heat.back() - heat.front(), handed);
   EXPECT_NEAR(heat.back() - heat.front(), handed, 1e-9 * heat.back());
+  // The thermal module's own balance (summary thermal.heat_balance): the block's enthalpy
+  // change against the heat its sources put in, to round-off (measured 1.2e-15 here).
+  EXPECT_LT(s["thermal"]["heat_balance"]["bodies"]["block"]["relative_residual"].get<double>(),
+            1e-11);
   EXPECT_GT(s["coupling"]["friction_heat_J"].get<double>(), 0.0);
   EXPECT_NEAR(s["coupling"]["plastic_heat_J"].get<double>(),
               0.9 * s["mechanics"]["energy"]["plastic_dissipation_J"].get<double>(),
@@ -178,6 +182,12 @@ TEST(ForgingCase, BilletOnAnvilConductsHeatAcrossTheContactWithClosedBalances) {
               heat.back() - heat.front(), handed, area.back(), rate.back(), anvil.back(),
               billet.back());
   EXPECT_NEAR(heat.back() - heat.front(), handed, 1e-9 * heat.back());
+  // Each body's balance (summary thermal.heat_balance) closes to round-off with the contact's
+  // heat (measured 2.5e-16 each here), and the contact took heat from the billet (447 J).
+  const auto& balance = s["thermal"]["heat_balance"];
+  for (const char* body : {"billet", "anvil"})
+    EXPECT_LT(balance["bodies"][body]["relative_residual"].get<double>(), 1e-11) << body;
+  EXPECT_LT(balance["conditions"][0]["heat_J"].get<double>(), 0.0);
   // The foot's 10 x 10 mm: the fill fits 7 x 7 particles to the box (1.43 mm apart in x, y).
   const double foot = 1e-4;
   double least = foot;
