@@ -292,11 +292,13 @@ void ThermalModule::initialize(Scene& scene) {
   }
   heats_.assign(bcs_.size(), ConditionHeat{});
   for (std::size_t c = 0; c < bcs_.size(); ++c) {
-    heats_[c].coefficient.assign(bcs_[c].particles.size(), 0.0);
-    heats_[c].target.assign(bcs_[c].particles.size(), 0.0);
     ThermalBody& tb = bodies_[bcs_[c].body];
-    if (bcs_[c].kind == ThermalBoundaryCondition::Kind::Temperature)
+    if (bcs_[c].kind == ThermalBoundaryCondition::Kind::Temperature) {
       tb.reaction.assign(tb.body->size(), 0.0);
+    } else if (bcs_[c].kind != ThermalBoundaryCondition::Kind::BodyContact) {
+      heats_[c].coefficient.assign(bcs_[c].particles.size(), 0.0);
+      heats_[c].target.assign(bcs_[c].particles.size(), 0.0);
+    }
   }
   labelConditions();
   updateBoundaryTerms(scene);
@@ -376,6 +378,8 @@ void ThermalModule::updateBoundaryTerms(const Scene&) {
       pairs.addDiagonal(tb.linearCoefficient.data(), other.linearCoefficient.data());
       continue;
     }
+    // A held set has no surface term (its reaction comes from the conduction operator).
+    if (bc.kind == ThermalBoundaryCondition::Kind::Temperature) continue;
     const auto& x = tb.body->x();
     for (std::size_t k = 0; k < bc.particles.size(); ++k) {
       const Index i = bc.particles[k];
@@ -389,7 +393,7 @@ void ThermalModule::updateBoundaryTerms(const Scene&) {
       Real coefficient = 0.0, target = 0.0;
       switch (bc.kind) {
         case ThermalBoundaryCondition::Kind::Temperature:
-        case ThermalBoundaryCondition::Kind::BodyContact: break;
+        case ThermalBoundaryCondition::Kind::BodyContact: break;  // handled above
         case ThermalBoundaryCondition::Kind::Flux: target = bc.value * area; break;
         case ThermalBoundaryCondition::Kind::Source: target = bc.value * tb.body->V()[i]; break;
         case ThermalBoundaryCondition::Kind::Convection:
