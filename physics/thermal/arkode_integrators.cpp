@@ -18,19 +18,34 @@
 // has drifted by more than 1 %.
 //
 // Preconditioners. The conduction operator A couples two rings of neighbours and is not
-// assembled. `jacobi` (the default) uses its exact diagonal. `pairwise-cholesky` factorises
-// P = I + gamma S^-1 A1 S^-1 with A1 the one-ring pairwise approximation of A
-// (ConductionOperator::pairConductance, spectrally within a factor ~2 of A) by Eigen's
-// SimplicialLLT with AMD ordering, once per gamma update; `pairwise-incomplete-cholesky` uses
-// Eigen's IncompleteCholesky of the same P (bounded fill). Measured (one core,
-// integration_time_s in summary.json):
+// assembled. `jacobi` (the default) uses its exact diagonal. The factorised ones factorise
+// P = I + gamma S^-1 M S^-1 by Eigen's SimplicialLLT with AMD ordering (or its
+// IncompleteCholesky: `*-incomplete-cholesky`, bounded fill), in single precision, for one of
+// two matrices M on the one-ring pattern:
+//  - `pairwise-*`: A1, the pairwise approximation (ConductionOperator::pairConductance), an
+//    M-matrix, cheap to assemble (one pass over the pairs); the Newton matrices' generalised
+//    eigenvalues against A's span [0.67, 2.3] on the copper slab;
+//  - `truncated-*`: A2, A's own Galerkin entries truncated to one ring plus the
+//    stabilisation's pair term, the second ring lumped on the diagonal
+//    (ThermalRhs::truncatedOperator): [0.79, 1.25] on the slab, for an assembly of O(deg^2)
+//    per particle (7 ms, about 25 right-hand sides, on the slab) at every fresh set-up (a new
+//    window's operator, and ARKODE's own Jacobian updates).
+//    Not definite by construction: if its factorisation fails, the run falls back to A1
+//    (fallBack).
+// A factorisation is made for every gamma ARKODE sets up with (it does when gamma has moved
+// by more than 20 %), except while gamma times every diagonal
+// entry of S^-1 M S^-1 is below 1 (P's diagonal then serves: the start of a window, where
+// ARKODE's steps are small). Measured (one core, integration_time_s in summary.json):
 //  - copper slab, 1296 particles, one window of 1000 explicit limits, order 3, rtol 1e-2:
-//    Krylov iterations 481 -> 141 and integration time 0.52 -> 0.33 s with pairwise-cholesky;
-//  - the same slab at half the spacing (10304 particles, 3660 limits): 889 -> 168 iterations
-//    but 7.4 -> 7.7 s, the factorisation now dominating (incomplete: 517 iterations, 6.4 s);
-//  - hot forging coupled (1280 particles, 688 steps over many short windows, rtol 1e-6):
-//    17873 -> 10302 iterations but 9.4 -> 33.3 s (incomplete: 11.6 s), one factorisation per
-//    gamma change and per window outweighing the iterations saved.
+//    Krylov iterations 479 (jacobi) / 150 (pairwise) / 111 (truncated), integration time
+//    0.165 / 0.096 / 0.085 s against 0.679 s for arkode-erk (medians of 7-9, alternating:
+//    bench/README.md, twenty-fifth pass); at rtol 1e-4 0.304 / 0.218 / 0.184 s;
+//  - the same slab at half the spacing (10304 particles, 3660 limits; session 4, double
+//    precision, pairwise): 889 -> 168 iterations but 7.4 -> 7.7 s, the factorisation
+//    dominating (incomplete: 517 iterations, 6.4 s);
+//  - hot forging coupled (1280 particles, 688 steps over many short windows, rtol 1e-6;
+//    session 4, pairwise): 17873 -> 10302 iterations but 9.4 -> 33.3 s (incomplete: 11.6 s),
+//    one factorisation per gamma change and per window outweighing the iterations saved.
 // Hence jacobi stays the default and the factorisations are for long stiff windows on
 // moderate bodies.
 #include <arkode/arkode_arkstep.h>
@@ -47,6 +62,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <sstream>
@@ -505,9 +521,14 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
              "particles: at 10^4 the factorisation already costs what it saves, its fill "
              "growing faster than the particle count), "
              "pairwise-incomplete-cholesky (an incomplete factorisation of the same matrix: "
-             "bounded memory) or none. See the file comment for measurements")
+             "bounded memory), truncated-cholesky and truncated-incomplete-cholesky (the "
+             "same on the same pattern, with the conduction operator's own entries truncated "
+             "to one ring of neighbours: closer to it, fewer Krylov iterations for an "
+             "assembly of about 25 right-hand sides at every fresh set-up, the choice "
+             "for the longest stiff windows) or none. See the file comment for measurements")
         .defaultValue("jacobi")
-        .oneOf({"jacobi", "pairwise-cholesky", "pairwise-incomplete-cholesky", "none"});
+        .oneOf({"jacobi", "pairwise-cholesky", "pairwise-incomplete-cholesky",
+                "truncated-cholesky", "truncated-incomplete-cholesky", "none"});
   }
   ArkStepIntegrator(const Input& in, bool imex)
       : ArkodeIntegratorBase(in),
@@ -516,10 +537,12 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
         usePcg_(in.string("linear_solver") == "pcg"),
         maxl_(static_cast<int>(in.integer("krylov_max_iterations"))),
         preconditionerName_(in.string("preconditioner")),
-        preconditioner_(preconditionerName_ == "jacobi"              ? Prec::Jacobi
-                        : preconditionerName_ == "pairwise-cholesky" ? Prec::Cholesky
-                        : preconditionerName_ == "none"              ? Prec::None
-                                                                     : Prec::IncompleteCholesky) {}
+        preconditioner_(preconditionerName_ == "jacobi" ? Prec::Jacobi
+                        : preconditionerName_ == "none" ? Prec::None
+                        : preconditionerName_.find("incomplete") != std::string::npos
+                            ? Prec::IncompleteCholesky
+                            : Prec::Cholesky),
+        truncated_(preconditionerName_.rfind("truncated-", 0) == 0) {}
   ~ArkStepIntegrator() override {
     if (mem_) ARKStepFree(&mem_);
   }
@@ -575,11 +598,24 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
     remember(t + dt, T);
   }
   void problemChanged() override { stale_ = true; }
+  // The base's state and the preconditioner's fallback (a restarted run does not try the
+  // truncated matrix again; files written before session 30 hold none: none had happened).
+  void saveState(ModuleArrays& state) const override {
+    ArkodeIntegratorBase::saveState(state);
+    StateWriter(state).put("preconditioner_fell_back_at", fellBackAt_);
+  }
+  void restoreState(const ModuleArrays& state) override {
+    ArkodeIntegratorBase::restoreState(state);
+    const StateReader r(state, "integrator '" + name() + "'");
+    if (r.has("preconditioner_fell_back_at"))
+      restoreFallBack(r.real("preconditioner_fell_back_at"));
+  }
   IntegratorStats stats() const override { return stats_; }
   nlohmann::json summary() const override {
     nlohmann::json j = ThermalIntegrator::summary();
     j["linear_solver"] = usePcg_ ? "pcg" : "spgmr";
     j["preconditioner"] = preconditionerName_;
+    if (fellBackAt_ >= 0.0) j["preconditioner_fell_back_at_s"] = fellBackAt_;
     j["order"] = order_;
     j["reset_every_window"] = resetEveryWindow_;
     j["rtol"] = rtol_;
@@ -664,13 +700,18 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
         self->diag_.resize(n);
         self->jacobiDiagonal(*self->rhs_, t, self->T_.data());
       } else {
-        self->rhs_->pairwiseOperator(t, self->T_.data(), self->A1_);
+        self->assemble(t, self->T_.data());
       }
     }
     *jcur = fresh ? SUNTRUE : SUNFALSE;
     if (jacobi) return 0;  // gamma enters in precSolve
     if (!fresh && gamma == self->factorGamma_) return 0;
-    return self->factorise(gamma) ? 0 : 1;  // > 0: recoverable, ARKODE retries
+    if (self->factorise(gamma)) return 0;
+    if (self->fallBack(t)) {  // the pairwise matrix at the same state
+      self->assemble(t, self->T_.data());
+      if (self->factorise(gamma)) return 0;
+    }
+    return 1;  // > 0: recoverable, ARKODE retries
   }
   static int precSolve(Real, N_Vector, N_Vector, N_Vector r, N_Vector z, Real gamma, Real,
                        int, void* data) {
@@ -690,49 +731,78 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
     self->applyFactor(rv, zv);
     return 0;
   }
-  // z = P^-1 r with the current factorisation: Eigen's solve() of both factorisations, with the
-  // same steps, permutes its result in place, which allocates a mask on every call (Eigen 3.4
-  // permutation_matrix_product); here the permutations go through a work vector instead.
+  // z = P^-1 r with the current factorisation, in single precision (below). Eigen's solve()
+  // of both factorisations, with the same steps, permutes its result in place, which
+  // allocates a mask on every call (Eigen 3.4 permutation_matrix_product); here the
+  // permutations go from one work vector to the other instead.
   void applyFactor(const Eigen::Map<const Eigen::VectorXd>& r, Eigen::Map<Eigen::VectorXd>& z) {
-    Eigen::VectorXd& w = factorWork_;
+    if (diagonalOnly_) {
+      z = r.cwiseQuotient(pDiagonal_);
+      return;
+    }
+    Eigen::VectorXf &u = factorWork_[0], &w = factorWork_[1];
+    u = r.cast<float>();
     if (preconditioner_ == Prec::Cholesky) {  // P A P^T = L L^T
-      w = llt_.permutationP() * r;
+      w = llt_.permutationP() * u;
       llt_.matrixL().solveInPlace(w);
       llt_.matrixU().solveInPlace(w);
-      z = llt_.permutationPinv() * w;
+      u = llt_.permutationPinv() * w;
+      z = u.cast<Real>();
       return;
     }
     // S P A P^T S = L L^T (S the scaling of IncompleteCholesky)
     const bool permuted = ic_.permutationP().size() == r.size();
-    if (permuted) w = ic_.permutationP() * r;
-    else w = r;
+    if (permuted) w = ic_.permutationP() * u;
+    else w = u;
     w.array() *= ic_.scalingS().array();
     ic_.matrixL().triangularView<Eigen::Lower>().solveInPlace(w);
     ic_.matrixL().adjoint().triangularView<Eigen::Upper>().solveInPlace(w);
     w.array() *= ic_.scalingS().array();
-    if (permuted) z = ic_.permutationP().inverse() * w;
-    else z = w;
+    if (permuted) u = ic_.permutationP().inverse() * w;
+    else u = w;
+    z = u.cast<Real>();
   }
-  // P = I + gamma S^-1 A1 S^-1 (the scaled Newton matrix I - gamma S J S^-1 with A1 for A),
-  // factorised; the fill-reducing ordering and symbolic analysis run once per pattern.
+  // P = I + gamma S^-1 M S^-1 (the scaled Newton matrix I - gamma S J S^-1 with M, the matrix
+  // in A1_, for A), factorised; the fill-reducing ordering and symbolic analysis run once per
+  // pattern. factorGamma_ is the gamma of the factorisation in use: set on success only.
+  //  - Single precision: a preconditioner needs a few digits (PCG stops at a relative
+  //    residual of about 1e-3 here, and the condition number of P is at most 1 + gamma
+  //    lambda_max, a few hundred on the stiff slab, so float's 6e-8 leaves it within 1e-4 of
+  //    the double factor), and half the bytes make the factorisation and, above all, the two
+  //    triangular solves of every Krylov iteration faster (memory-bound).
+  //  - While every diagonal entry of gamma S^-1 M S^-1 is below 1 in magnitude (the first
+  //    steps of a window, which ARKODE starts small), P is the identity plus a small
+  //    perturbation and its diagonal is used instead: a factorisation costs about five Krylov
+  //    iterations, and on the copper slab the two set-ups it skips took 12 and 9 iterations
+  //    with their diagonal, no more than their factorisations did.
   bool factorise(Real gamma) {
-    factorGamma_ = gamma;
-    factorWork_.resize(A1_.rows());  // allocates on the first call only
+    pDiagonal_.resize(A1_.rows());  // allocate on the first call only
+    for (Eigen::VectorXf& w : factorWork_) w.resize(A1_.rows());
     if (P_.rows() != A1_.rows()) {
-      P_ = A1_;
+      P_ = A1_.cast<float>();
       analysed_ = false;
     }
     const Eigen::Index n = A1_.outerSize();
     const int* outer = A1_.outerIndexPtr();
     const int* inner = A1_.innerIndexPtr();
     const Real* a = A1_.valuePtr();
-    Real* p = P_.valuePtr();
+    float* p = P_.valuePtr();
+    Real largest = 0.0;  // of gamma S^-1 M S^-1's diagonal, in magnitude
     for (Eigen::Index c = 0; c < n; ++c)
       for (int k = outer[c]; k < outer[c + 1]; ++k) {
         const int r = inner[k];
-        p[k] = gamma * a[k] / (scale_[r] * scale_[c]) + (r == c ? 1.0 : 0.0);
+        const Real v = gamma * a[k] / (scale_[r] * scale_[c]);
+        p[k] = static_cast<float>(v + (r == c ? 1.0 : 0.0));
+        if (r == c) {
+          largest = std::max(largest, std::abs(v));
+          pDiagonal_[c] = 1.0 + v;
+        }
       }
-    return preconditioner_ == Prec::Cholesky ? factoriseWith(llt_) : factoriseWith(ic_);
+    diagonalOnly_ = largest < 1.0;
+    const bool ok = diagonalOnly_ ||
+                    (preconditioner_ == Prec::Cholesky ? factoriseWith(llt_) : factoriseWith(ic_));
+    if (ok) factorGamma_ = gamma;
+    return ok;
   }
   // The same three calls for either Eigen factorisation.
   template <class Factorisation>
@@ -756,16 +826,52 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
     if (preconditioner_ == Prec::Jacobi && !diag_.empty()) {
       jacobiDiagonal(rhs, t, T.data());
     } else if (A1_.rows() > 0) {
-      rhs.pairwiseOperator(t, T.data(), A1_);
-      if (!factorise(factorGamma_))
-        throw InstabilityError(name() + ": the factorisation of the " + preconditionerName_ +
-                               " preconditioner failed at t = " + std::to_string(t) +
-                               " s (the pairwise conduction operator is not positive "
-                               "definite: check the conductivity data)");
+      assemble(t, T.data());
+      if (factorise(factorGamma_)) return;
+      if (fallBack(t)) {
+        assemble(t, T.data());
+        if (factorise(factorGamma_)) return;
+      }
+      throw InstabilityError(name() + ": the factorisation of the " + preconditionerName_ +
+                             " preconditioner failed at t = " + std::to_string(t) +
+                             " s (the pairwise conduction operator is not positive "
+                             "definite: check the conductivity data)");
     }
+  }
+  // The truncated matrix is not positive definite by construction (ThermalRhs::
+  // truncatedOperator): when its Cholesky factorisation fails, the run goes on with the
+  // pairwise matrix, which is (an M-matrix plus the identity), and says so on stderr and in
+  // the summary; the caller assembles it (P_ emptied: its pattern is analysed again). False
+  // if the matrix already was the pairwise one. (Eigen's IncompleteCholesky shifts the
+  // diagonal until its factorisation succeeds, so the incomplete variant rarely fails.)
+  bool fallBack(Real t) {
+    if (!truncated_) return false;
+    std::fprintf(stderr,
+                 "%s: the %s preconditioner's matrix is not positive definite at t = %g s; "
+                 "continuing with its pairwise counterpart\n",
+                 name().c_str(), preconditionerName_.c_str(), t);
+    restoreFallBack(t);
+    return true;
+  }
+  // The fallback's state (also from a checkpoint: fellBackAt < 0 means none).
+  void restoreFallBack(Real fellBackAt) {
+    if (fellBackAt < 0.0) return;
+    truncated_ = false;
+    fellBackAt_ = fellBackAt;
+    A1_.resize(0, 0);
+    P_.resize(0, 0);
+  }
+  // The factorised preconditioners' matrix into A1_, at the temperatures T.
+  void assemble(Real t, const Real* T) {
+    if (truncated_) rhs_->truncatedOperator(t, T, A1_);
+    else rhs_->pairwiseOperator(t, T, A1_);
   }
 
   void create(ThermalRhs& rhs, Real t, const std::vector<Real>& T) {
+    if (truncated_ && !rhs.offersTruncatedOperator())  // (here, not through ARKODE's frames)
+      throw SetupError(name() + ": preconditioner " + preconditionerName_ +
+                       " needs the conduction operator's Galerkin entries, which this "
+                       "temperature equation does not have: use a pairwise or jacobi one");
     if (mem_) ARKStepFree(&mem_);
     const std::size_t n = T.size();
     sun_.create(n);
@@ -820,18 +926,24 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
   enum class Prec { None, Jacobi, Cholesky, IncompleteCholesky };
   std::string preconditionerName_;
   Prec preconditioner_;
+  bool truncated_;  // the factorised matrix: truncatedOperator's, else pairwiseOperator's
+  Real fellBackAt_ = -1.0;  // when the truncated matrix gave way to the pairwise one (fallBack)
   void* mem_ = nullptr;
   ThermalRhs* rhs_ = nullptr;
   SundialsState sun_;
   std::vector<Real> scale_, T_, work_, diag_;
   RhsMemo memo_;  // of fi (the full g in arkode-dirk)
-  // The factorised preconditioners: A1 (ThermalRhs::pairwiseOperator), P = I + gamma S^-1 A1
-  // S^-1 with the same pattern, and its factorisations.
-  Eigen::SparseMatrix<Real> A1_, P_;
-  Eigen::SimplicialLLT<Eigen::SparseMatrix<Real>, Eigen::Lower, Eigen::AMDOrdering<int>> llt_;
-  Eigen::IncompleteCholesky<Real, Eigen::Lower, Eigen::AMDOrdering<int>> ic_;
-  Eigen::VectorXd factorWork_;  // applyFactor's permuted vector
+  // The factorised preconditioners: their matrix M in A1_ (ThermalRhs::pairwiseOperator or
+  // truncatedOperator), P = I + gamma S^-1 M S^-1 with the same pattern in single precision,
+  // and its factorisations.
+  Eigen::SparseMatrix<Real> A1_;
+  Eigen::SparseMatrix<float> P_;
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<float>, Eigen::Lower, Eigen::AMDOrdering<int>> llt_;
+  Eigen::IncompleteCholesky<float, Eigen::Lower, Eigen::AMDOrdering<int>> ic_;
+  std::array<Eigen::VectorXf, 2> factorWork_;  // applyFactor's vectors
+  Eigen::VectorXd pDiagonal_;  // P's diagonal, in double (the diagonal-only mode)
   bool analysed_ = false;
+  bool diagonalOnly_ = false;
   Real factorGamma_ = 0.0;  // the gamma of the current factorisation
   bool stale_ = false;      // problemChanged() since the preconditioner was computed
 };

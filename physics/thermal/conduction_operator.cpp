@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 
 #include "framework/errors.hpp"
 
@@ -75,6 +76,7 @@ void ConductionOperator::build(const Body& body, const std::vector<char>& prescr
   cg_.resize(pairs);
   dX_.resize(pairs);
   beta_.resize(pairs);
+  reverse_.clear();  // galerkinPairEntries' (a new graph)
   ai_.assign(pairs, 1.0);
   aj_.assign(pairs, 1.0);
   grad_.assign(n_, Vec3::Zero());
@@ -326,6 +328,61 @@ Real ConductionOperator::diagonalEntry(Index i, const Real* k, const Real* kappa
   }
   for (Offset p = b0; p < b1; ++p) pos[graph.neighbours[p]] = -1;
   return a;
+}
+
+void ConductionOperator::galerkinPairEntries(const Real* k, Real* out) {
+  const Index n = static_cast<Index>(n_);
+  const auto& graph = body_->graph();
+  const CorrectedGradient& g = body_->gradient();
+  const auto& V = body_->V();
+  const Index* nbr = graph.neighbours.data();
+  const std::size_t threads = static_cast<std::size_t>(omp_get_max_threads());
+  if (rowDense_.size() < threads) rowDense_.resize(threads);
+  if (reverse_.size() != graph.numPairs()) {  // the graph is static: once
+    reverse_.resize(graph.numPairs());
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i)
+      for (Offset p = graph.begin(i); p < graph.end(i); ++p) {
+        const Index j = nbr[p];
+        reverse_[p] = static_cast<std::int32_t>(
+            std::lower_bound(nbr + graph.begin(j), nbr + graph.end(j), i) - nbr - graph.begin(j));
+      }
+  }
+  // Entry (i, j) of G^T W V K G sums, over the particles m whose gradient reads both T_i and
+  // T_j (m = i, m = j and their common neighbours), w_m V_m k_m G_mi . Khat_m G_mj with
+  // G_mi = dgrad_m / dT_i: G_mm = -L_m^-1 S_m, G_mj = cg_(m, j), G_mi = -V_i L_m^-1 g_im.
+  // Row i computes its entries j > i (the matrix is symmetric): it adds the part j > i of
+  // each neighbour m's row (the rows are sorted: the part after i) into a dense row, with no
+  // test of membership in the inner loop and no two consecutive sums into one place, reads
+  // its own entries off it and clears what it touched.
+#pragma omp parallel
+  {
+    std::vector<Real>& row = rowDense_[omp_get_thread_num()];
+    if (row.size() != n_) row.assign(n_, 0.0);
+#pragma omp for schedule(dynamic, 64)
+    for (Index i = 0; i < n; ++i) {
+      const Offset b0 = graph.begin(i), b1 = graph.end(i);
+      const Vec3 ui = (w_[i] * V[i] * k[i]) * (Khat_[i] * (-(Linv_[i] * S_[i])));  // m = i
+      for (Offset p = b0; p < b1; ++p) {
+        const Index m = nbr[p];
+        const Vec3 um = (w_[m] * V[m] * k[m]) * (Khat_[m] * (-V[i] * (Linv_[m] * g.g(p))));
+        if (m > i) row[m] += ui.dot(cg_[p]) - um.dot(Linv_[m] * S_[m]);  // m = i and m = j
+        for (Offset t = graph.begin(m) + reverse_[p] + 1; t < graph.end(m); ++t)
+          row[nbr[t]] += um.dot(cg_[t]);  // m a common neighbour
+      }
+      for (Offset p = b0; p < b1; ++p) out[p] = row[nbr[p]];
+      for (Offset p = b0; p < b1; ++p) {
+        const Index m = nbr[p];
+        row[m] = 0.0;
+        for (Offset t = graph.begin(m) + reverse_[p] + 1; t < graph.end(m); ++t)
+          row[nbr[t]] = 0.0;
+      }
+    }
+#pragma omp for schedule(static)
+    for (Index i = 0; i < n; ++i)  // the entries j < i: row j's entry i
+      for (Offset p = graph.begin(i); p < graph.end(i) && nbr[p] < i; ++p)
+        out[p] = out[graph.begin(nbr[p]) + reverse_[p]];
+  }
 }
 
 void ConductionOperator::keyConductivities(const Real* k) {

@@ -61,6 +61,7 @@
 //     than half are also left uncorrected (counted in weakRows()). Where the Galerkin rows are
 //     consistent already (a prescribed particle inside the body) m_i = 0 and nothing changes.
 // With 1 and 2 the slab converges at second order (see tests/verification/test_thermal_slab.cpp).
+#include <cstdint>
 #include <vector>
 
 #include "framework/body.hpp"
@@ -121,6 +122,21 @@ class ConductionOperator {
   // loop, where filling that cache would race.)
   Real pairConductance(Offset p, Index i, Index j, const Real* k) const {
     return (1.0 / c_ + 0.5) * pairKappa(p, i, j, k);
+  }
+
+  // The Galerkin part of A, G^T W V K G, on the graph's pairs: out[p] = its entry (i, j) for
+  // each directed pair p = (i, j) (the same value for (j, i)), for conductivities k;
+  // its second-ring entries (i, j two rings apart) are left out. Plus the stabilisation's own
+  // pair conductances (stabilisationConductance) it is the "truncated" preconditioners'
+  // matrix (ThermalRhs::truncatedOperator): on the checkerboard, which G does not see, A is
+  // the stabilisation's term alone, and its pair part is the one-ring share of that term.
+  // O(deg^2) per particle, like the exact diagonal; the first call after build() makes the
+  // reverse pair index, and each thread keeps a dense row of n values.
+  void galerkinPairEntries(const Real* k, Real* out);
+  // kappa_ij of directed pair p = (i, j), the stabilisation's conductance (file comment):
+  // evaluated, not cached, as pairConductance.
+  Real stabilisationConductance(Offset p, Index i, Index j, const Real* k) const {
+    return pairKappa(p, i, j, k);
   }
 
   std::size_t size() const { return n_; }
@@ -197,6 +213,10 @@ class ConductionOperator {
   // row's c_ji), kept so that refreshing the diagonal every window does not allocate.
   std::vector<std::vector<Offset>> rowPos_;
   std::vector<std::vector<Vec3>> rowC_;
+  // galerkinPairEntries' work per thread: a dense row, zero between rows.
+  std::vector<std::vector<Real>> rowDense_;
+  // galerkinPairEntries' reverse pairs: for p = (i, j), i's place in row j (from its start).
+  std::vector<std::int32_t> reverse_;
   std::vector<Real> unit_;  // unit conductivities, for the weak-row test of update()
   Offset longestRow_ = 0;   // the most neighbours of any particle
   void reserveRowWork();

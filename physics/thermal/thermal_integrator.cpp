@@ -1,6 +1,13 @@
 #include "physics/thermal/thermal_integrator.hpp"
 
+#include "framework/errors.hpp"
+
 namespace tlsph {
+
+void ThermalRhs::truncatedOperator(Real, const Real*, Eigen::SparseMatrix<Real>&) {
+  throw SetupError("this temperature equation has no Galerkin conduction operator (see "
+                   "offersTruncatedOperator): use the pairwise or jacobi preconditioner");
+}
 
 nlohmann::json IntegratorStats::toJson() const {
   return nlohmann::json{{"steps", steps},

@@ -46,6 +46,18 @@ class ThermalRhs {
   // Rows and columns of prescribed particles are zero. The first call (A1 not n x n) sets up
   // the pattern; later calls overwrite the values in place.
   virtual void pairwiseOperator(Real t, const Real* T, Eigen::SparseMatrix<Real>& A1) = 0;
+  // A closer sparse approximation A2 on the same pattern, for the `truncated` preconditioners:
+  // off the diagonal, A's Galerkin part truncated to one ring of neighbours
+  // (ConductionOperator::galerkinPairEntries) plus the stabilisation's pair conductances; on
+  // the diagonal what makes each row's sum A's over the free particles (the second ring's
+  // entries lumped there, so that A2 and A agree on a constant field). The Newton matrices
+  // C + g A2 are within about [0.8, 1.25] of C + g A on the copper slab, where A1's span
+  // [0.67, 2.3] (bench/README.md, twenty-fifth pass; test_thermal_units, ThermalPreconditioner,
+  // on a box). Not an M-matrix, and not definite by construction (the integrator falls back to
+  // A1 if its factorisation fails). Only where offersTruncatedOperator(); elsewhere it throws
+  // SetupError.
+  virtual void truncatedOperator(Real t, const Real* T, Eigen::SparseMatrix<Real>& A2);
+  virtual bool offersTruncatedOperator() const { return false; }
   // The lumped heat capacity C_i = m_i c(T_i) (J/K): J = -C^-1 A is symmetric in the inner
   // product weighted by C, which the implicit integrators use to keep PCG applicable.
   virtual void capacity(const Real* T, Real* C) = 0;

@@ -723,7 +723,7 @@ void ThermalModule::diagonalOfJ(const Real* T, Real* diag, Real drift) {
   }
 }
 
-void ThermalModule::pairwiseOperator(Real, const Real* T, Eigen::SparseMatrix<Real>& A1) {
+void ThermalModule::pairPattern(Eigen::SparseMatrix<Real>& A1) {
   const auto n = static_cast<Eigen::Index>(size_);
   if (A1.rows() != n || A1.cols() != n) {
     // The pattern: the diagonal and every graph pair. It is symmetric, so column c holds the
@@ -764,6 +764,11 @@ void ThermalModule::pairwiseOperator(Real, const Real* T, Eigen::SparseMatrix<Re
   }
   Real* a = A1.valuePtr();
   std::fill(a, a + A1.nonZeros(), 0.0);
+}
+
+void ThermalModule::pairwiseOperator(Real, const Real* T, Eigen::SparseMatrix<Real>& A1) {
+  pairPattern(A1);
+  Real* a = A1.valuePtr();
   for (ThermalBody& tb : bodies_) {
     const NeighbourGraph& graph = tb.body->graph();
     const Index nb = static_cast<Index>(tb.body->size());
@@ -782,6 +787,39 @@ void ThermalModule::pairwiseOperator(Real, const Real* T, Eigen::SparseMatrix<Re
         if (!tb.prescribed[j]) a[tb.pairwiseEntry[p]] = -g;
       }
       a[diagonal[i]] = diag;
+    }
+  }
+}
+
+void ThermalModule::truncatedOperator(Real, const Real* T, Eigen::SparseMatrix<Real>& A2) {
+  pairPattern(A2);
+  Real* a = A2.valuePtr();
+  for (ThermalBody& tb : bodies_) {
+    const NeighbourGraph& graph = tb.body->graph();
+    const Index nb = static_cast<Index>(tb.body->size());
+    const std::ptrdiff_t* diagonal = pairwiseDiagonal_.data() + tb.offset;
+    conductivities(tb.material, T + tb.offset, nb, tb.k);
+    tb.galerkinPair.resize(graph.numPairs());
+    tb.conduction.galerkinPairEntries(tb.k.data(), tb.galerkinPair.data());
+    // A's row sums over the free particles: -Q of the free particles' indicator, plus the
+    // linear surface terms.
+    tb.freeIndicator.resize(tb.body->size());
+    tb.rowSum.resize(tb.body->size());
+    for (Index i = 0; i < nb; ++i) tb.freeIndicator[i] = tb.prescribed[i] ? 0.0 : 1.0;
+    tb.conduction.apply(tb.freeIndicator.data(), tb.k.data(), tb.rowSum.data());
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < nb; ++i) {
+      if (tb.prescribed[i]) continue;
+      Real offDiagonal = 0.0;
+      for (Offset p = graph.begin(i); p < graph.end(i); ++p) {
+        const Index j = graph.neighbours[p];
+        if (tb.prescribed[j]) continue;
+        const Real e =
+            tb.galerkinPair[p] - tb.conduction.stabilisationConductance(p, i, j, tb.k.data());
+        a[tb.pairwiseEntry[p]] = e;
+        offDiagonal += e;
+      }
+      a[diagonal[i]] = tb.linearCoefficient[i] - tb.rowSum[i] - offDiagonal;
     }
   }
 }

@@ -15,9 +15,9 @@
 // prescribed-temperature particles have dT/dt = 0. A body contact (thermal_boundary.hpp,
 // body_conductance.hpp) couples two bodies' surface particles: its diagonal part is in the
 // linear coefficients with the tools' and convection's, its coupling in rhsImplicit and
-// jacobianTimes. pairwiseOperator (the factorised preconditioners' A1) leaves the coupling out:
-// A1 stays block-diagonal by body, whose pattern is fixed, and only the preconditioner is
-// approximate.
+// jacobianTimes. pairwiseOperator and truncatedOperator (the factorised preconditioners'
+// matrices) leave the coupling out: they stay block-diagonal by body, whose pattern is fixed,
+// and only the preconditioner is approximate.
 #include <memory>
 #include <optional>
 #include <vector>
@@ -73,6 +73,8 @@ class ThermalModule : public Module, public ThermalRhs {
   void jacobianDiagonal(Real t, const Real* T, Real* diag) override;
   void preconditionerDiagonal(Real t, const Real* T, Real* diag) override;
   void pairwiseOperator(Real t, const Real* T, Eigen::SparseMatrix<Real>& A1) override;
+  void truncatedOperator(Real t, const Real* T, Eigen::SparseMatrix<Real>& A2) override;
+  bool offersTruncatedOperator() const override { return true; }
   void capacity(const Real* T, Real* C) override;
   // The limit at T, from a memo of the last estimate while the window's operator holds.
   Real explicitStableStep(const Real* T) override;
@@ -104,7 +106,11 @@ class ThermalModule : public Module, public ThermalRhs {
     std::vector<Real> flux;               // prescribed heat inflow (W)
     std::vector<Real> k;                  // conductivity at the current evaluation (scratch)
     std::vector<Real> Q, v;               // conduction heat rates, masked vector (scratch)
-    std::vector<std::ptrdiff_t> pairwiseEntry;  // pairwiseOperator: value index of pair p
+    // pairPattern: value index of pair p (pairwiseOperator and truncatedOperator)
+    std::vector<std::ptrdiff_t> pairwiseEntry;
+    // truncatedOperator's scratch: the Galerkin entries per pair, the free particles'
+    // indicator and the conduction's response to it.
+    std::vector<Real> galerkinPair, freeIndicator, rowSum;
     // Only in a contact (with a tool or a body): the current outward normals (of
     // surface.faceNormal), contact patches and half-particle resistances of the surface
     // particles (body_conductance.hpp); in a body contact also the coupling heat rates sum
@@ -211,7 +217,10 @@ class ThermalModule : public Module, public ThermalRhs {
     std::vector<Real> C, d, q, qPrev, z, Jz;
     std::vector<char> free;
   } lanczos_;
-  std::vector<std::ptrdiff_t> pairwiseDiagonal_;  // pairwiseOperator: value index of (i, i)
+  // The pattern of pairwiseOperator and truncatedOperator (the diagonal and every graph pair
+  // of each body), set up on the first call; the values zeroed.
+  void pairPattern(Eigen::SparseMatrix<Real>& A1);
+  std::vector<std::ptrdiff_t> pairwiseDiagonal_;  // pairPattern: value index of (i, i)
   long windows_ = 0;
   // Unless the integrator uses it (usesExplicitLimit), the explicit limit is estimated every
   // this many windows (advance()).

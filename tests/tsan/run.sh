@@ -72,9 +72,11 @@ case "$mode" in
         --set modules.thermal.integrator.type=$integrator --set time.end=7.27e-3 \
         --set coupling.window=7.27e-3
     done
-    run slab-pairwise-cholesky "$root/cases/stability/copper_slab.yaml" \
-      --set modules.thermal.integrator.preconditioner=pairwise-cholesky --set time.end=7.27e-3 \
-      --set coupling.window=7.27e-3
+    for preconditioner in pairwise-cholesky truncated-cholesky; do
+      run "slab-$preconditioner" "$root/cases/stability/copper_slab.yaml" \
+        --set modules.thermal.integrator.preconditioner=$preconditioner \
+        --set time.end=7.27e-3 --set coupling.window=7.27e-3
+    done
     ;;
   *) usage ;;
 esac

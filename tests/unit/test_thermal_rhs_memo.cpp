@@ -191,5 +191,55 @@ TEST(ThermalIntegrators, MemoAnswersWhatEvaluationGivesWithFewerEvaluations) {
   }
 }
 
+// A chain whose truncated operator (for the truncated preconditioners) is negative definite
+// once gamma makes it count: its factorisation fails, as a truncated matrix can where the
+// real operator is far from its one-ring part.
+class IndefiniteTruncationChain : public ChainRhs {
+ public:
+  using ChainRhs::ChainRhs;
+  void truncatedOperator(Real t, const Real*, Eigen::SparseMatrix<Real>& A2) override {
+    lastTruncatedCall = t;
+    A2 = (-matrix() - 50.0 * Eigen::MatrixXd::Identity(static_cast<int>(size()),
+                                                        static_cast<int>(size())))
+             .sparseView();
+  }
+  bool offersTruncatedOperator() const override { return true; }
+  Real lastTruncatedCall = -1.0;  // the time of the last call (s), -1: none
+};
+
+// Requirement: a truncated preconditioner whose matrix is not positive definite does not stop
+// the run: arkode-dirk goes on with the pairwise matrix (always positive definite), gives the
+// same answer, and says when it fell back in its summary. Reference: the analytic solution
+// of the linear ODE (eigen decomposition), to 1e-5 of the range as in the memo test; the
+// pairwise run's temperatures within the tolerance's reach (1e-5 of the range).
+TEST(ThermalIntegrators, TruncatedPreconditionerFallsBackToPairwiseWhenIndefinite) {
+  const int n = 40;
+  std::vector<Real> answer[2];
+  for (const char* preconditioner : {"pairwise-cholesky", "truncated-cholesky"}) {
+    IndefiniteTruncationChain rhs(n, true);
+    auto integrator = ThermalIntegratorRegistry::instance().create(
+        yaml(std::string("{type: arkode-dirk, rtol: 1e-8, preconditioner: ") + preconditioner +
+             "}"));
+    std::vector<Real> T(n);
+    Eigen::VectorXd T0(n);
+    for (int i = 0; i < n; ++i) T[i] = T0[i] = i < n / 2 ? 400.0 : 300.0;
+    for (int w = 0; w < 3; ++w) integrator->advance(rhs, w * 1.0, 1.0, T);
+    const Eigen::VectorXd exact = rhs.exact(T0, 3.0);
+    for (int i = 0; i < n; ++i) EXPECT_NEAR(T[i], exact[i], 1e-5 * 100.0) << preconditioner << i;
+    const nlohmann::json s = integrator->summary();
+    const bool truncated = std::string(preconditioner) == "truncated-cholesky";
+    EXPECT_EQ(s.contains("preconditioner_fell_back_at_s"), truncated) << s.dump();
+    // The pairwise matrix serves from the fallback on: no truncated matrix after it.
+    if (truncated) {
+      EXPECT_GE(rhs.lastTruncatedCall, 0.0);
+      EXPECT_LE(rhs.lastTruncatedCall, s["preconditioner_fell_back_at_s"].get<Real>());
+    } else {
+      EXPECT_EQ(rhs.lastTruncatedCall, -1.0);
+    }
+    answer[truncated] = T;
+  }
+  for (int i = 0; i < n; ++i) EXPECT_NEAR(answer[1][i], answer[0][i], 1e-5 * 100.0) << i;
+}
+
 }  // namespace
 }  // namespace tlsph

@@ -937,5 +937,160 @@ TEST(ThermalPreconditioner, PairwiseOperatorPrescribedAndConvectionRows) {
   }
 }
 
+// Requirement: galerkinPairEntries is the one-ring part of the Galerkin term of A,
+// G^T W V K G (conduction_operator.hpp), including the held particles' weight 1/2 and an
+// anisotropic pulled-back conductivity. Reference: A itself, probed column by column through
+// apply() (Q = -A T), for two stabilisations: A(c) = A_gal + c A_stab exactly (the pair
+// conductances are c times fixed ones, and the Dirichlet row correction reads linear fields,
+// on which the stabilisation vanishes), so A_gal = 2 A(1) - A(2). On a deformed box with a
+// held face and conductivities varying per particle, over the pairs of free particles and
+// those from a held row (a free row's entries in held columns also hold its Dirichlet row
+// correction, which is not a Galerkin term). Tolerance: 1e-13 of the largest entry (round-off
+// of the sums; measured 3e-16).
+TEST(ThermalPreconditioner, GalerkinPairEntriesAreTheGalerkinOperatorsOneRing) {
+  auto body = box(6, 5, 4, 1e-3);
+  deform(*body);
+  const std::size_t n = body->size();
+  const auto& F = *body->fields.find<Mat3>("deformation_gradient");
+  std::vector<char> held(n, 0);
+  std::vector<Real> k(n);
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<Real> u(20.0, 80.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    held[i] = body->X()[i].x() < 1e-3;
+    k[i] = u(gen);
+  }
+  const SurfaceParticles surface = SurfaceParticles::detect(*body);
+  ConductionOperator op[2];
+  Eigen::MatrixXd A[2];
+  std::vector<Real> e(n, 0.0), Q(n);
+  for (int c = 0; c < 2; ++c) {
+    op[c].build(*body, held, c + 1.0, &surface);
+    op[c].update(*body, &F);
+    A[c].resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+    for (std::size_t j = 0; j < n; ++j) {
+      e[j] = 1.0;
+      op[c].apply(e.data(), k.data(), Q.data());
+      e[j] = 0.0;
+      for (std::size_t i = 0; i < n; ++i) A[c](i, j) = -Q[i];
+    }
+  }
+  ASSERT_GT(op[0].correctedRows(), 0);
+  const Eigen::MatrixXd galerkin = 2.0 * A[0] - A[1];
+  const Real largest = galerkin.cwiseAbs().maxCoeff();
+  const NeighbourGraph& graph = body->graph();
+  std::vector<Real> entries(graph.numPairs());
+  op[0].galerkinPairEntries(k.data(), entries.data());
+  Real worst = 0.0;
+  for (Index i = 0; i < static_cast<Index>(n); ++i)
+    for (Offset p = graph.begin(i); p < graph.end(i); ++p) {
+      const Index j = graph.neighbours[p];
+      // (A free row's entries in the held columns also hold its Dirichlet row correction.)
+      if (!held[i] && held[j]) continue;
+      worst = std::max(worst, std::abs(entries[p] - galerkin(i, j)));
+    }
+  std::printf("largest entry %.3e, worst one-ring error %.2e of it\n", largest, worst / largest);
+  EXPECT_LT(worst, 1e-13 * largest);
+}
+
+// The dense A = -C J of a thermal module over its free particles (J probed with unit
+// vectors), with the capacities of the free particles and their indices.
+struct DenseOperator {
+  Eigen::MatrixXd A;
+  Eigen::VectorXd C;
+  std::vector<Index> free;
+};
+DenseOperator denseOperator(ThermalModule& thermal, const std::vector<Real>& T,
+                            const std::vector<char>& held) {
+  const std::size_t n = thermal.size();
+  DenseOperator d;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!held[i]) d.free.push_back(static_cast<Index>(i));
+  const auto m = static_cast<Eigen::Index>(d.free.size());
+  std::vector<Real> C(n), e(n, 0.0), Je(n);
+  thermal.capacity(T.data(), C.data());
+  d.A.resize(m, m);
+  d.C.resize(m);
+  for (Eigen::Index b = 0; b < m; ++b) {
+    e[d.free[b]] = 1.0;
+    thermal.jacobianTimes(0.0, T.data(), e.data(), Je.data());
+    e[d.free[b]] = 0.0;
+    for (Eigen::Index a = 0; a < m; ++a) d.A(a, b) = -C[d.free[a]] * Je[d.free[a]];
+    d.C[b] = C[d.free[b]];
+  }
+  return d;
+}
+
+// Requirement: the truncated preconditioners' matrix A2 (ThermalRhs::truncatedOperator) is
+// A2 = the Galerkin one-ring entries plus the stabilisation's pair conductances off the
+// diagonal, symmetric, zero in the rows and columns of held particles, with A's row sums
+// over the free particles (the second ring lumped), and spectrally closer to A than the
+// pairwise A1: the generalised eigenvalues of the Newton matrices (C + g A, C + g A2) over a
+// range of g lie in a narrower band than those of (C + g A, C + g A1). References: A (probed
+// column by column; its row sums are A2's by construction, from one application of the
+// operator, so that check is of the assembly), the definitions (the Galerkin entries
+// themselves: GalerkinPairEntriesAreTheGalerkinOperatorsOneRing); a box held on one face,
+// convecting on its surface, its conductivity varying with temperature. Tolerances:
+// round-off (1e-12 of the diagonal) for the structure; the band [0.7, 1.45] (measured
+// 0.81-1.36, and 0.67-2.19 for A1 on this box; 0.79-1.25 against 0.67-2.32 on the copper
+// slab).
+TEST(ThermalPreconditioner, TruncatedOperatorKeepsRowSumsAndIsCloserToA) {
+  Scene scene;
+  scene.bodies.push_back(box(6, 6, 6, 1e-3,
+                             "{conductivity_table: {temperature: [300, 600], value: [60, 30]},"
+                             " specific_heat: 500}"));
+  Body& body = *scene.bodies[0];
+  const std::size_t n = body.size();
+  std::vector<Index> left;
+  std::vector<char> held(n, 0);
+  for (Index i = 0; i < static_cast<Index>(n); ++i)
+    if (body.X()[i].x() < 1e-3) left.push_back(i), held[i] = 1;
+  body.addSet("left", left);
+  auto thermal = module(scene,
+                        "{boundary_conditions: [{type: temperature, set: left, value: 500},"
+                        " {type: convection, h: 1000, ambient: 290}]}");
+  std::vector<Real> T(n);
+  for (std::size_t i = 0; i < n; ++i) T[i] = 320.0 + 40.0 * body.X()[i].y() / 1e-3;
+  Eigen::SparseMatrix<Real> A1, A2;
+  thermal->pairwiseOperator(0.0, T.data(), A1);
+  thermal->truncatedOperator(0.0, T.data(), A2);
+  const Real d = A2.diagonal().maxCoeff();
+  EXPECT_LT((A2 - Eigen::SparseMatrix<Real>(A2.transpose())).cwiseAbs().sum(),
+            1e-12 * d * static_cast<Real>(n));
+  for (int c = 0; c < A2.outerSize(); ++c)
+    for (Eigen::SparseMatrix<Real>::InnerIterator it(A2, c); it; ++it)
+      if (held[it.row()] || held[it.col()]) EXPECT_EQ(it.value(), 0.0);
+  const DenseOperator dense = denseOperator(*thermal, T, held);
+  const auto m = static_cast<Eigen::Index>(dense.free.size());
+  Eigen::MatrixXd P1(m, m), P2(m, m);
+  for (Eigen::Index a = 0; a < m; ++a)
+    for (Eigen::Index b = 0; b < m; ++b) {
+      P1(a, b) = A1.coeff(dense.free[a], dense.free[b]);
+      P2(a, b) = A2.coeff(dense.free[a], dense.free[b]);
+    }
+  const Eigen::VectorXd rowA = dense.A.rowwise().sum(), row2 = P2.rowwise().sum();
+  EXPECT_LT((rowA - row2).cwiseAbs().maxCoeff(), 1e-12 * d);
+  // The explicit limit's eigenvalue, for the range of g: lambda_max of C^-1 A.
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> spectrum(
+      dense.A, Eigen::MatrixXd(dense.C.asDiagonal()), Eigen::EigenvaluesOnly);
+  const Real lambdaMax = spectrum.eigenvalues().maxCoeff();
+  for (Real g : {10.0, 100.0, 1000.0}) {
+    const Eigen::MatrixXd Cd = dense.C.asDiagonal();
+    const Eigen::MatrixXd K = Cd + (g / lambdaMax) * dense.A;
+    auto band = [&](const Eigen::MatrixXd& P) {
+      Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(
+          K, Cd + (g / lambdaMax) * P, Eigen::EigenvaluesOnly);
+      return std::pair{es.eigenvalues().minCoeff(), es.eigenvalues().maxCoeff()};
+    };
+    const auto [lo1, hi1] = band(P1);
+    const auto [lo2, hi2] = band(P2);
+    std::printf("g lambda_max %.0f: pairwise [%.3f, %.3f], truncated [%.3f, %.3f]\n", g, lo1,
+                hi1, lo2, hi2);
+    EXPECT_GT(lo2, 0.7) << g;
+    EXPECT_LT(hi2, 1.45) << g;
+    EXPECT_LT(hi2 / lo2, hi1 / lo1) << g;
+  }
+}
+
 }  // namespace
 }  // namespace tlsph

@@ -145,9 +145,9 @@ TEST(TimeLoopAllocations, CoupledForgingWindowsAllocateNothing) {
 
 // The stiff slab (thermal only, one window per step) over windows of 10 explicit limits, with
 // each integrator (DIRK and IMEX with the Jacobi preconditioner, their default); 3 windows
-// after 2. The factorised preconditioners (pairwise-cholesky, pairwise-incomplete-cholesky) are
-// not in this list: Eigen's factorize() builds its permuted copy and work arrays on every
-// refactorisation (a few allocations per window, none per step).
+// after 2. The factorised preconditioners (pairwise-* and truncated-*: cholesky and
+// incomplete-cholesky) are not in this list: Eigen's factorize() builds its permuted copy and
+// work arrays on every refactorisation (a few allocations per window, none per step).
 TEST(TimeLoopAllocations, ThermalWindowsAllocateNothing) {
   for (const char* type : {"arkode-erk", "arkode-dirk", "arkode-imex", "forward-euler"})
     expectNoAllocationInTheLoop(

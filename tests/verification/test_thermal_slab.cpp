@@ -205,6 +205,9 @@ TEST(ThermalSlab, AllIntegratorsAgree) {
       {"{type: arkode-dirk, rtol: 1e-6, atol: 1e-6, preconditioner: pairwise-cholesky}", 1e-6},
       {"{type: arkode-dirk, rtol: 1e-6, atol: 1e-6, preconditioner: "
        "pairwise-incomplete-cholesky}", 1e-6},
+      {"{type: arkode-dirk, rtol: 1e-6, atol: 1e-6, preconditioner: truncated-cholesky}", 1e-6},
+      {"{type: arkode-dirk, rtol: 1e-6, atol: 1e-6, preconditioner: "
+       "truncated-incomplete-cholesky}", 1e-6},
       {"{type: arkode-dirk, rtol: 1e-6, atol: 1e-6, preconditioner: none}", 1e-6},
       {"{type: forward-euler}", 0.0},
   };
@@ -408,29 +411,37 @@ TEST(ThermalSlab, ImplicitAccurateAtThousandTimesExplicitLimit) {
 
 // Requirement (issue #8): the preconditioners change the cost, not the answer. At 1000x the
 // explicit limit (40 layers, rtol 1e-4) every preconditioner gives the same solution (errors
-// within 20 rtol of each other, the rule of AllIntegratorsAgree) and the pairwise
-// factorisations need fewer Krylov iterations than Jacobi. Reference: the Fourier series
-// (error within 1 %, as ImplicitAccurateAtThousandTimesExplicitLimit) and the Jacobi run.
-// Measured: 1400 / 764 / 1173 iterations (jacobi / pairwise-cholesky / incomplete), the
-// errors equal to 4 digits. (On the copper slab at rtol 1e-2 the Cholesky one needs 0.29x
-// the Jacobi iterations; the tighter the tolerance, the smaller the steps and the better
+// within 20 rtol of each other, the rule of AllIntegratorsAgree), the pairwise
+// factorisations need fewer Krylov iterations than Jacobi, and the truncated ones (closer to
+// A: test_thermal_units, ThermalPreconditioner) fewer than the pairwise ones. Reference: the
+// Fourier series (error within 1 %, as ImplicitAccurateAtThousandTimesExplicitLimit) and the
+// Jacobi run. Measured: 1398 (jacobi), 839 / 1228 (pairwise Cholesky / incomplete), 711 / 1058
+// (truncated), the errors equal to 3 digits. (On the copper slab at
+// rtol 1e-2 the pairwise Cholesky one needs 0.3x the Jacobi iterations, the truncated one
+// 0.75x the pairwise; the tighter the tolerance, the smaller the steps and the better
 // conditioned the Newton matrix already is.)
-TEST(ThermalSlab, PreconditionersAgreeAndPairwiseNeedsFewerIterations) {
+TEST(ThermalSlab, PreconditionersAgreeAndCloserOnesNeedFewerIterations) {
   const Real rtol = 1e-4;
   const std::string base =
       "{type: arkode-dirk, rtol: " + std::to_string(rtol) + ", atol: 1e-6, preconditioner: ";
   const ImplicitRun jacobi = runImplicit(40, 1000.0, base + "jacobi}");
   const ImplicitRun chol = runImplicit(40, 1000.0, base + "pairwise-cholesky}");
   const ImplicitRun ic = runImplicit(40, 1000.0, base + "pairwise-incomplete-cholesky}");
+  const ImplicitRun tchol = runImplicit(40, 1000.0, base + "truncated-cholesky}");
+  const ImplicitRun tic = runImplicit(40, 1000.0, base + "truncated-incomplete-cholesky}");
   std::printf("Krylov iterations: jacobi %ld, pairwise-cholesky %ld, "
-              "pairwise-incomplete-cholesky %ld\n",
-              jacobi.linearIterations, chol.linearIterations, ic.linearIterations);
-  for (const ImplicitRun* r : {&jacobi, &chol, &ic}) {
+              "pairwise-incomplete-cholesky %ld, truncated-cholesky %ld, "
+              "truncated-incomplete-cholesky %ld\n",
+              jacobi.linearIterations, chol.linearIterations, ic.linearIterations,
+              tchol.linearIterations, tic.linearIterations);
+  for (const ImplicitRun* r : {&jacobi, &chol, &ic, &tchol, &tic}) {
     EXPECT_LT(r->error, 0.01);
     EXPECT_NEAR(r->error, jacobi.error, 20.0 * rtol);
   }
   EXPECT_LT(chol.linearIterations, jacobi.linearIterations);
   EXPECT_LT(ic.linearIterations, jacobi.linearIterations);
+  EXPECT_LT(tchol.linearIterations, chol.linearIterations);
+  EXPECT_LT(tic.linearIterations, ic.linearIterations);
 }
 
 }  // namespace

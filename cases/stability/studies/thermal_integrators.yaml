@@ -5,7 +5,7 @@
 # rtol) or sub-step (forward Euler; its stable limit is 7.27e-5 s). At tight tolerances every
 # integrator reaches the spatial error of the 81 layers (2.5e-4 of the range, 7.3e-4 of the
 # amplitude), the floor of this plot. arkode-dirk runs with its default preconditioner
-# (jacobi) unless the family says pairwise-cholesky. The wall time
+# (jacobi) unless the family says pairwise-cholesky or truncated-cholesky. The wall time
 # includes the set-up and the explicit-limit estimate every run shares (about 0.15 s);
 # thermal.integration_time_s is the integrator's own time, the cost compared in issue 8.
 # Regenerate: OMP_NUM_THREADS=1 ./build/tlsph study cases/stability/studies/thermal_integrators.yaml
@@ -31,6 +31,11 @@ families:
       - {label: "rtol 1e-2", set: "modules.thermal.integrator.type=arkode-dirk modules.thermal.integrator.order=3 modules.thermal.integrator.preconditioner=pairwise-cholesky modules.thermal.integrator.rtol=1e-2 coupling.window=0.0727"}
       - {label: "rtol 1e-3", set: "modules.thermal.integrator.type=arkode-dirk modules.thermal.integrator.order=3 modules.thermal.integrator.preconditioner=pairwise-cholesky modules.thermal.integrator.rtol=1e-3 coupling.window=0.0727"}
       - {label: "rtol 1e-4", set: "modules.thermal.integrator.type=arkode-dirk modules.thermal.integrator.order=3 modules.thermal.integrator.preconditioner=pairwise-cholesky modules.thermal.integrator.rtol=1e-4 coupling.window=0.0727"}
+  - name: arkode-dirk order 3, truncated-cholesky
+    settings:
+      - {label: "rtol 1e-2", set: "modules.thermal.integrator.type=arkode-dirk modules.thermal.integrator.order=3 modules.thermal.integrator.preconditioner=truncated-cholesky modules.thermal.integrator.rtol=1e-2 coupling.window=0.0727"}
+      - {label: "rtol 1e-3", set: "modules.thermal.integrator.type=arkode-dirk modules.thermal.integrator.order=3 modules.thermal.integrator.preconditioner=truncated-cholesky modules.thermal.integrator.rtol=1e-3 coupling.window=0.0727"}
+      - {label: "rtol 1e-4", set: "modules.thermal.integrator.type=arkode-dirk modules.thermal.integrator.order=3 modules.thermal.integrator.preconditioner=truncated-cholesky modules.thermal.integrator.rtol=1e-4 coupling.window=0.0727"}
   - name: arkode-imex
     settings:
       - {label: "rtol 1e-2", set: "modules.thermal.integrator.type=arkode-imex modules.thermal.integrator.rtol=1e-2 coupling.window=0.0727"}
