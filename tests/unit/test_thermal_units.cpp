@@ -1092,5 +1092,40 @@ TEST(ThermalPreconditioner, TruncatedOperatorKeepsRowSumsAndIsCloserToA) {
   }
 }
 
+// Requirement: with several bodies the truncated matrix has the pairwise one's pattern (each
+// body's graph at its offset: PairwisePatternIsEachBodysGraphAtItsOffset) and each body's own
+// values: its rows sum as the dense operator's, and the Newton matrices of the two-body system
+// keep the single body's band. References: the pairwise pattern, A probed column by column.
+// Tolerances: exact pattern, round-off for the sums, the band of
+// TruncatedOperatorKeepsRowSumsAndIsCloserToA (measured 0.80-1.14 at g lambda_max 100).
+TEST(ThermalPreconditioner, TruncatedOperatorOfTwoBodiesIsEachBodysOwn) {
+  Scene scene;
+  scene.bodies.push_back(box(5, 4, 4, 1e-3, "{conductivity: 50, specific_heat: 500}", "a"));
+  scene.bodies.push_back(box(4, 5, 3, 1e-3, "{conductivity: 200, specific_heat: 400}", "b"));
+  auto thermal = module(scene, "{}");
+  const std::size_t n = thermal->size();
+  std::vector<Real> T(n, 400.0);
+  Eigen::SparseMatrix<Real> A1, A2;
+  thermal->pairwiseOperator(0.0, T.data(), A1);
+  thermal->truncatedOperator(0.0, T.data(), A2);
+  ASSERT_EQ(A2.nonZeros(), A1.nonZeros());
+  for (Eigen::Index k = 0; k < A1.nonZeros(); ++k)
+    ASSERT_EQ(A2.innerIndexPtr()[k], A1.innerIndexPtr()[k]) << k;
+  const DenseOperator dense = denseOperator(*thermal, T, std::vector<char>(n, 0));
+  const Eigen::MatrixXd P2 = Eigen::MatrixXd(A2);
+  const Real d = A2.diagonal().maxCoeff();
+  EXPECT_LT((dense.A.rowwise().sum() - P2.rowwise().sum()).cwiseAbs().maxCoeff(), 1e-12 * d);
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> spectrum(
+      dense.A, Eigen::MatrixXd(dense.C.asDiagonal()), Eigen::EigenvaluesOnly);
+  const Real g = 100.0 / spectrum.eigenvalues().maxCoeff();
+  const Eigen::MatrixXd Cd = dense.C.asDiagonal();
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(Cd + g * dense.A, Cd + g * P2,
+                                                               Eigen::EigenvaluesOnly);
+  std::printf("two bodies, g lambda_max 100: truncated [%.3f, %.3f]\n",
+              es.eigenvalues().minCoeff(), es.eigenvalues().maxCoeff());
+  EXPECT_GT(es.eigenvalues().minCoeff(), 0.7);
+  EXPECT_LT(es.eigenvalues().maxCoeff(), 1.45);
+}
+
 }  // namespace
 }  // namespace tlsph
