@@ -692,10 +692,11 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
     auto* self = static_cast<ArkStepIntegrator*>(data);
     const bool jacobi = self->preconditioner_ == Prec::Jacobi;
     const bool fresh = !jok || (jacobi ? self->diag_.empty() : self->A1_.rows() == 0);
+    // The temperatures at y: a fresh set-up assembles there, and so does a fallback.
+    const Real* u = N_VGetArrayPointer(y);
+    const std::size_t n = self->scale_.size();
+    for (std::size_t i = 0; i < n; ++i) self->T_[i] = u[i] / self->scale_[i];
     if (fresh) {
-      const Real* u = N_VGetArrayPointer(y);
-      const std::size_t n = self->scale_.size();
-      for (std::size_t i = 0; i < n; ++i) self->T_[i] = u[i] / self->scale_[i];
       if (jacobi) {
         self->diag_.resize(n);
         self->jacobiDiagonal(*self->rhs_, t, self->T_.data());
@@ -706,12 +707,8 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
     *jcur = fresh ? SUNTRUE : SUNFALSE;
     if (jacobi) return 0;  // gamma enters in precSolve
     if (!fresh && gamma == self->factorGamma_) return 0;
-    if (self->factorise(gamma)) return 0;
-    if (self->fallBack(t)) {  // the pairwise matrix at the same state
-      self->assemble(t, self->T_.data());
-      if (self->factorise(gamma)) return 0;
-    }
-    return 1;  // > 0: recoverable, ARKODE retries
+    // > 0: recoverable, ARKODE retries
+    return self->factoriseOrFallBack(t, self->T_.data(), gamma) ? 0 : 1;
   }
   static int precSolve(Real, N_Vector, N_Vector, N_Vector r, N_Vector z, Real gamma, Real,
                        int, void* data) {
@@ -827,11 +824,7 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
       jacobiDiagonal(rhs, t, T.data());
     } else if (A1_.rows() > 0) {
       assemble(t, T.data());
-      if (factorise(factorGamma_)) return;
-      if (fallBack(t)) {
-        assemble(t, T.data());
-        if (factorise(factorGamma_)) return;
-      }
+      if (factoriseOrFallBack(t, T.data(), factorGamma_)) return;
       throw InstabilityError(name() + ": the factorisation of the " + preconditionerName_ +
                              " preconditioner failed at t = " + std::to_string(t) +
                              " s (the pairwise conduction operator is not positive "
@@ -841,7 +834,8 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
   // The truncated matrix is not positive definite by construction (ThermalRhs::
   // truncatedOperator): when its Cholesky factorisation fails, the run goes on with the
   // pairwise matrix, which is (an M-matrix plus the identity), and says so on stderr and in
-  // the summary; the caller assembles it (P_ emptied: its pattern is analysed again). False
+  // the summary; factoriseOrFallBack assembles it (P_ emptied: its pattern is analysed
+  // again). False
   // if the matrix already was the pairwise one. (Eigen's IncompleteCholesky shifts the
   // diagonal until its factorisation succeeds, so the incomplete variant rarely fails.)
   bool fallBack(Real t) {
@@ -852,6 +846,14 @@ class ArkStepIntegrator : public ArkodeIntegratorBase {
                  name().c_str(), preconditionerName_.c_str(), t);
     restoreFallBack(t);
     return true;
+  }
+  // factorise(gamma) of the assembled matrix; if that fails on the truncated one, fallBack
+  // and factorise the pairwise matrix assembled at the same temperatures T.
+  bool factoriseOrFallBack(Real t, const Real* T, Real gamma) {
+    if (factorise(gamma)) return true;
+    if (!fallBack(t)) return false;
+    assemble(t, T);
+    return factorise(gamma);
   }
   // The fallback's state (also from a checkpoint: fellBackAt < 0 means none).
   void restoreFallBack(Real fellBackAt) {

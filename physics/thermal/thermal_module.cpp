@@ -801,12 +801,10 @@ void ThermalModule::truncatedOperator(Real, const Real* T, Eigen::SparseMatrix<R
     conductivities(tb.material, T + tb.offset, nb, tb.k);
     tb.galerkinPair.resize(graph.numPairs());
     tb.conduction.galerkinPairEntries(tb.k.data(), tb.galerkinPair.data());
-    // A's row sums over the free particles: -Q of the free particles' indicator, plus the
-    // linear surface terms.
-    tb.freeIndicator.resize(tb.body->size());
-    tb.rowSum.resize(tb.body->size());
-    for (Index i = 0; i < nb; ++i) tb.freeIndicator[i] = tb.prescribed[i] ? 0.0 : 1.0;
-    tb.conduction.apply(tb.freeIndicator.data(), tb.k.data(), tb.rowSum.data());
+    // A's row sums over the free particles: -Q of the free particles' indicator (in the
+    // masked-vector scratch), plus the linear surface terms.
+    for (Index i = 0; i < nb; ++i) tb.v[i] = tb.prescribed[i] ? 0.0 : 1.0;
+    tb.conduction.apply(tb.v.data(), tb.k.data(), tb.Q.data());
 #pragma omp parallel for schedule(static)
     for (Index i = 0; i < nb; ++i) {
       if (tb.prescribed[i]) continue;
@@ -819,7 +817,7 @@ void ThermalModule::truncatedOperator(Real, const Real* T, Eigen::SparseMatrix<R
         a[tb.pairwiseEntry[p]] = e;
         offDiagonal += e;
       }
-      a[diagonal[i]] = tb.linearCoefficient[i] - tb.rowSum[i] - offDiagonal;
+      a[diagonal[i]] = tb.linearCoefficient[i] - tb.Q[i] - offDiagonal;
     }
   }
 }

@@ -108,9 +108,7 @@ class ThermalModule : public Module, public ThermalRhs {
     std::vector<Real> Q, v;               // conduction heat rates, masked vector (scratch)
     // pairPattern: value index of pair p (pairwiseOperator and truncatedOperator)
     std::vector<std::ptrdiff_t> pairwiseEntry;
-    // truncatedOperator's scratch: the Galerkin entries per pair, the free particles'
-    // indicator and the conduction's response to it.
-    std::vector<Real> galerkinPair, freeIndicator, rowSum;
+    std::vector<Real> galerkinPair;  // truncatedOperator's Galerkin entries per pair (scratch)
     // Only in a contact (with a tool or a body): the current outward normals (of
     // surface.faceNormal), contact patches and half-particle resistances of the surface
     // particles (body_conductance.hpp); in a body contact also the coupling heat rates sum

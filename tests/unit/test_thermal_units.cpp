@@ -994,11 +994,13 @@ TEST(ThermalPreconditioner, GalerkinPairEntriesAreTheGalerkinOperatorsOneRing) {
 }
 
 // The dense A = -C J of a thermal module over its free particles (J probed with unit
-// vectors), with the capacities of the free particles and their indices.
+// vectors), with the capacities of the free particles, their indices and the explicit limit's
+// eigenvalue lambda_max of C^-1 A.
 struct DenseOperator {
   Eigen::MatrixXd A;
   Eigen::VectorXd C;
   std::vector<Index> free;
+  Real lambdaMax = 0.0;
 };
 DenseOperator denseOperator(ThermalModule& thermal, const std::vector<Real>& T,
                             const std::vector<char>& held) {
@@ -1018,7 +1020,21 @@ DenseOperator denseOperator(ThermalModule& thermal, const std::vector<Real>& T,
     for (Eigen::Index a = 0; a < m; ++a) d.A(a, b) = -C[d.free[a]] * Je[d.free[a]];
     d.C[b] = C[d.free[b]];
   }
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> spectrum(
+      d.A, Eigen::MatrixXd(d.C.asDiagonal()), Eigen::EigenvaluesOnly);
+  d.lambdaMax = spectrum.eigenvalues().maxCoeff();
   return d;
+}
+
+// The range of the generalised eigenvalues of the Newton matrices (C + g A, C + g P) over the
+// free particles, at g lambda_max = gLambda.
+std::pair<Real, Real> newtonBand(const DenseOperator& d, const Eigen::MatrixXd& P,
+                                 Real gLambda) {
+  const Real g = gLambda / d.lambdaMax;
+  const Eigen::MatrixXd Cd = d.C.asDiagonal();
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(Cd + g * d.A, Cd + g * P,
+                                                               Eigen::EigenvaluesOnly);
+  return {es.eigenvalues().minCoeff(), es.eigenvalues().maxCoeff()};
 }
 
 // Requirement: the truncated preconditioners' matrix A2 (ThermalRhs::truncatedOperator) is
@@ -1070,20 +1086,9 @@ TEST(ThermalPreconditioner, TruncatedOperatorKeepsRowSumsAndIsCloserToA) {
     }
   const Eigen::VectorXd rowA = dense.A.rowwise().sum(), row2 = P2.rowwise().sum();
   EXPECT_LT((rowA - row2).cwiseAbs().maxCoeff(), 1e-12 * d);
-  // The explicit limit's eigenvalue, for the range of g: lambda_max of C^-1 A.
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> spectrum(
-      dense.A, Eigen::MatrixXd(dense.C.asDiagonal()), Eigen::EigenvaluesOnly);
-  const Real lambdaMax = spectrum.eigenvalues().maxCoeff();
   for (Real g : {10.0, 100.0, 1000.0}) {
-    const Eigen::MatrixXd Cd = dense.C.asDiagonal();
-    const Eigen::MatrixXd K = Cd + (g / lambdaMax) * dense.A;
-    auto band = [&](const Eigen::MatrixXd& P) {
-      Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(
-          K, Cd + (g / lambdaMax) * P, Eigen::EigenvaluesOnly);
-      return std::pair{es.eigenvalues().minCoeff(), es.eigenvalues().maxCoeff()};
-    };
-    const auto [lo1, hi1] = band(P1);
-    const auto [lo2, hi2] = band(P2);
+    const auto [lo1, hi1] = newtonBand(dense, P1, g);
+    const auto [lo2, hi2] = newtonBand(dense, P2, g);
     std::printf("g lambda_max %.0f: pairwise [%.3f, %.3f], truncated [%.3f, %.3f]\n", g, lo1,
                 hi1, lo2, hi2);
     EXPECT_GT(lo2, 0.7) << g;
@@ -1115,16 +1120,10 @@ TEST(ThermalPreconditioner, TruncatedOperatorOfTwoBodiesIsEachBodysOwn) {
   const Eigen::MatrixXd P2 = Eigen::MatrixXd(A2);
   const Real d = A2.diagonal().maxCoeff();
   EXPECT_LT((dense.A.rowwise().sum() - P2.rowwise().sum()).cwiseAbs().maxCoeff(), 1e-12 * d);
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> spectrum(
-      dense.A, Eigen::MatrixXd(dense.C.asDiagonal()), Eigen::EigenvaluesOnly);
-  const Real g = 100.0 / spectrum.eigenvalues().maxCoeff();
-  const Eigen::MatrixXd Cd = dense.C.asDiagonal();
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(Cd + g * dense.A, Cd + g * P2,
-                                                               Eigen::EigenvaluesOnly);
-  std::printf("two bodies, g lambda_max 100: truncated [%.3f, %.3f]\n",
-              es.eigenvalues().minCoeff(), es.eigenvalues().maxCoeff());
-  EXPECT_GT(es.eigenvalues().minCoeff(), 0.7);
-  EXPECT_LT(es.eigenvalues().maxCoeff(), 1.45);
+  const auto [lo, hi] = newtonBand(dense, P2, 100.0);
+  std::printf("two bodies, g lambda_max 100: truncated [%.3f, %.3f]\n", lo, hi);
+  EXPECT_GT(lo, 0.7);
+  EXPECT_LT(hi, 1.45);
 }
 
 }  // namespace
